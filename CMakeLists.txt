@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(rsim VERSION 0.1.0 LANGUAGES C CXX)
+
+# Options (see README "Building").
+option(RSIM_BUILD_TESTS "Build the gtest suite" ON)
+option(RSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(RSIM_WERROR "Treat compiler warnings as errors (on in CI and the set-up script)" OFF)
+set(RSIM_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address;undefined' or 'thread'")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(RsimOptions)
+include(RsimDependencies)
+
+# Layers, in dependency order: each folder is one library and may only use the ones above it.
+add_subdirectory(manifest)
+add_subdirectory(eval)
+
+if(RSIM_BUILD_TESTS)
+  enable_testing()
+  include(RsimTesting)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,14 @@
+include(GoogleTest)
+
+# rsim_add_test(<name> SRCS a_test.cc... LIBS rsim::manifest... [LABELS l...])
+# Tests get absolute paths to the source tree, so they run from any working directory.
+function(rsim_add_test name)
+  cmake_parse_arguments(ARG "" "" "SRCS;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SRCS})
+  rsim_target_defaults(${name})
+  target_link_libraries(${name} PRIVATE GTest::gmock GTest::gtest_main ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE RSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             RSIM_TESTDATA_DIR="${PROJECT_SOURCE_DIR}/tests/testdata")
+  set(_labels unit ${ARG_LABELS})
+  gtest_discover_tests(${name} PROPERTIES LABELS "${_labels}" TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+endfunction()

@@ -1,0 +1,23 @@
+# rsim::eval — the rsim command line and (later) rollouts, evaluation, results and gates.
+execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse --short=12 HEAD
+                OUTPUT_VARIABLE RSIM_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT RSIM_GIT_REVISION)
+  set(RSIM_GIT_REVISION "unknown")
+endif()
+
+add_library(rsim_eval
+  cli.cc
+  workspace.cc
+)
+add_library(rsim::eval ALIAS rsim_eval)
+rsim_target_defaults(rsim_eval)
+target_link_libraries(rsim_eval PUBLIC rsim::manifest PRIVATE CLI11::CLI11)
+target_compile_definitions(rsim_eval PRIVATE
+  RSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RSIM_VERSION="${PROJECT_VERSION}"
+  RSIM_GIT_REVISION="${RSIM_GIT_REVISION}")
+
+add_executable(rsim main.cc)
+rsim_target_defaults(rsim)
+target_link_libraries(rsim PRIVATE rsim::eval)

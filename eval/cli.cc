@@ -1,0 +1,201 @@
+#include "eval/cli.h"
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <iomanip>
+
+#include "eval/workspace.h"
+#include "manifest/error.h"
+#include "manifest/manifest.h"
+#include "manifest/robot_description.h"
+#include "manifest/suite.h"
+#include "manifest/vocabulary.h"
+
+#ifndef RSIM_VERSION
+#define RSIM_VERSION "0.0.0"
+#endif
+#ifndef RSIM_GIT_REVISION
+#define RSIM_GIT_REVISION "unknown"
+#endif
+
+namespace rsim::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+enum class DocumentKind { kManifest, kRobot, kSuite };
+
+// What a file is, from where it lives: robot.yaml, eval/suites/*.yaml, else a manifest.
+DocumentKind GuessKind(const fs::path& file) {
+  if (file.filename() == "robot.yaml" || file.filename().string().ends_with("_robot.yaml")) {
+    return DocumentKind::kRobot;
+  }
+  if (file.parent_path().filename() == "suites") return DocumentKind::kSuite;
+  return DocumentKind::kManifest;
+}
+
+struct ValidateOptions {
+  std::vector<std::string> files;
+  std::string as;
+  bool explain = false;
+};
+
+int Validate(const Workspace& ws, const ValidateOptions& options, std::ostream& out,
+             std::ostream& err) {
+  std::vector<fs::path> files(options.files.begin(), options.files.end());
+  if (files.empty()) {
+    // Everything in-tree: skills, robots, suites.
+    for (const auto& f : ws.SkillManifests()) files.push_back(f);
+    for (const auto& f : ws.RobotFiles()) files.push_back(f);
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(ws.suites_dir(), ec)) {
+      if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+    }
+  }
+  manifest::ManifestContext context;
+  context.suite_ids = manifest::SuiteIds(ws.suites_dir());
+  int failed = 0;
+  for (const fs::path& file : files) {
+    DocumentKind kind = GuessKind(file);
+    if (options.as == "manifest") kind = DocumentKind::kManifest;
+    if (options.as == "robot") kind = DocumentKind::kRobot;
+    if (options.as == "suite") kind = DocumentKind::kSuite;
+    try {
+      switch (kind) {
+        case DocumentKind::kManifest: {
+          const manifest::LoadedManifest loaded = manifest::LoadManifest(file, context);
+          if (options.explain) out << manifest::ExplainManifest(loaded).dump(2) << '\n';
+          out << "ok  " << file.string() << "  (skill " << loaded.manifest.name << ")\n";
+          break;
+        }
+        case DocumentKind::kRobot: {
+          const manifest::LoadedRobot loaded = manifest::LoadRobot(file);
+          out << "ok  " << file.string() << "  (robot " << loaded.robot.name << ")\n";
+          break;
+        }
+        case DocumentKind::kSuite: {
+          const manifest::LoadedSuite loaded = manifest::LoadSuite(file);
+          out << "ok  " << file.string() << "  (suite " << loaded.suite.id << ")\n";
+          break;
+        }
+      }
+    } catch (const InputError& e) {
+      ++failed;
+      err << e.what() << '\n';
+      out << "FAIL " << file.string() << "  (" << e.diagnostics().size() << " error"
+          << (e.diagnostics().size() == 1 ? "" : "s") << ")\n";
+    }
+  }
+  out << files.size() - failed << " of " << files.size() << " files valid\n";
+  return failed == 0 ? kExitOk : kExitBadInput;
+}
+
+int List(const Workspace& ws, const std::string& what, std::ostream& out) {
+  if (what == "skills") {
+    manifest::ManifestContext context;
+    context.suite_ids = manifest::SuiteIds(ws.suites_dir());
+    for (const auto& file : ws.SkillManifests()) {
+      const std::string dir = file.parent_path().filename().string();
+      try {
+        const auto loaded = manifest::LoadManifest(file, context);
+        std::string tags;
+        for (const auto& t : loaded.manifest.embodiment_tags) tags += (tags.empty() ? "" : ",") + t;
+        out << std::left << std::setw(22) << dir << ' ' << std::setw(10)
+            << loaded.manifest.model_family.value_or(loaded.manifest.kind) << ' ' << std::setw(16)
+            << tags << ' ' << loaded.manifest.weights_uri.value_or("-") << '\n';
+      } catch (const InputError& e) {
+        out << std::left << std::setw(22) << dir << " INVALID (" << e.diagnostics().size()
+            << " errors; rsim validate " << file.string() << ")\n";
+      }
+    }
+  } else if (what == "embodiments") {
+    for (const std::string& e : manifest::CanonicalEmbodiments()) {
+      const bool has_scene = fs::is_regular_file(ws.scenes_dir() / e / "robot.yaml");
+      out << std::left << std::setw(16) << e << ' '
+          << (has_scene ? (ws.scenes_dir() / e).string() : std::string("(no scene yet)")) << '\n';
+    }
+  } else if (what == "suites") {
+    for (const auto& loaded : manifest::LoadSuites(ws.suites_dir())) {
+      const auto& s = loaded.suite;
+      std::string tasks;
+      for (const auto& t : s.tasks) tasks += (tasks.empty() ? "" : ",") + t;
+      out << std::left << std::setw(30) << s.id << ' ' << std::setw(14) << s.embodiment << ' '
+          << std::setw(24) << tasks << ' ' << s.episodes << " episodes from seed " << s.base_seed
+          << '\n';
+    }
+  }
+  return kExitOk;
+}
+
+int Schema(const Workspace& ws, const std::string& what, std::ostream& out) {
+  if (what == "manifest") {
+    out << manifest::ManifestJsonSchema(manifest::SuiteIds(ws.suites_dir())).dump(2) << '\n';
+  }
+  if (what == "robot") out << manifest::RobotJsonSchema().dump(2) << '\n';
+  if (what == "suite") out << manifest::SuiteJsonSchema().dump(2) << '\n';
+  return kExitOk;
+}
+
+}  // namespace
+
+int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  CLI::App app{"rsim: simulation and benchmarking harness for robot-learning policies", "rsim"};
+  app.set_version_flag("--version",
+                       std::string("rsim ") + RSIM_VERSION + " (git " + RSIM_GIT_REVISION + ")");
+  app.require_subcommand(1);
+
+  ValidateOptions validate;
+  CLI::App* validate_cmd = app.add_subcommand(
+      "validate", "Validate rSkill manifests, robot files and suite files (default: all in-tree)");
+  validate_cmd->add_option("files", validate.files, "Files to validate");
+  validate_cmd->add_option("--as", validate.as, "Treat every file as this kind")
+      ->check(CLI::IsMember({"manifest", "robot", "suite"}));
+  validate_cmd->add_flag(
+      "--explain", validate.explain,
+      "Print each manifest normalised: defaults, derived fields, resolved weights");
+
+  std::string list_what;
+  CLI::App* list_cmd = app.add_subcommand("list", "List in-tree skills, embodiments or suites");
+  list_cmd->add_option("what", list_what, "skills | embodiments | suites")
+      ->required()
+      ->check(CLI::IsMember({"skills", "embodiments", "suites"}));
+
+  std::string schema_what;
+  CLI::App* schema_cmd = app.add_subcommand("schema", "Print a JSON Schema (draft 2020-12)");
+  schema_cmd->add_option("what", schema_what, "manifest | robot | suite")
+      ->required()
+      ->check(CLI::IsMember({"manifest", "robot", "suite"}));
+
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  try {
+    app.parse(static_cast<int>(argv.size()), const_cast<char**>(argv.data()));
+  } catch (const CLI::ParseError& e) {
+    std::ostringstream usage_out, usage_err;
+    const int code = app.exit(e, usage_out, usage_err);
+    out << usage_out.str();
+    err << usage_err.str();
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+
+  const Workspace ws = Workspace::Discover();
+  try {
+    if (validate_cmd->parsed()) return Validate(ws, validate, out, err);
+    if (list_cmd->parsed()) return List(ws, list_what, out);
+    if (schema_cmd->parsed()) return Schema(ws, schema_what, out);
+  } catch (const InputError& e) {
+    err << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const Error& e) {
+    err << "error: " << e.what() << '\n';
+    return kExitRuntime;
+  } catch (const std::exception& e) {
+    err << "internal error: " << e.what() << '\n';
+    return kExitRuntime;
+  }
+  return kExitBadInput;
+}
+
+}  // namespace rsim::eval

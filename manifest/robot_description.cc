@@ -1,0 +1,197 @@
+#include "manifest/robot_description.h"
+
+#include <algorithm>
+#include <set>
+
+#include "manifest/field_reader.h"
+#include "manifest/patterns.h"
+#include "manifest/vocabulary.h"
+
+namespace rsim::manifest {
+namespace {
+
+Spec<std::string> Name() {
+  return String({.pattern = patterns::kIdentifier, .expected = "a name (letters, digits, _./-)"});
+}
+
+void ParseJoint(ObjectReader& r, JointDescription& j) {
+  r.Required("name", j.name, Name());
+  r.Optional("mjcf_joint", j.mjcf_joint, Name(), "the MJCF joint; default: name");
+  r.Required("type", j.type, Enum(JointTypes()));
+  r.Default("role", j.role, Enum(JointRoles()));
+  r.Optional("range", j.range, ListOf(Number(), {.min_items = 2}), "[lo, hi] in rad or m");
+}
+
+void ParseCamera(ObjectReader& r, CameraDescription& c) {
+  r.Required("name", c.name, Name());
+  r.Optional("mjcf_camera", c.mjcf_camera, Name(), "the MJCF camera; default: name");
+  r.Required("width", c.width, Integer({.minimum = 1, .maximum = 8192}));
+  r.Required("height", c.height, Integer({.minimum = 1, .maximum = 8192}));
+  r.Required("fps", c.fps, Number({.exclusive_minimum = 0.0}));
+  r.Default("modality", c.modality, Enum(SensorModalities()));
+  r.Required("vla_feature_key", c.vla_feature_key, String({.min_length = 1}));
+}
+
+void ParseDof(ObjectReader& r, ActionDof& d) {
+  r.Required("joint", d.joint, Name());
+  r.Required("actuator", d.actuator, Name());
+  r.Default("scale", d.scale, Number(), "ctrl = scale * action + offset");
+  r.Default("offset", d.offset, Number());
+  r.Optional("gripper_convention", d.gripper_convention, Enum(GripperConventions()));
+}
+
+void ParseGroup(ObjectReader& r, ActionGroup& g) {
+  r.Required("group", g.group, Integer({.minimum = 0, .maximum = 5}), "the MJCF actuator group");
+  r.Required("control_mode", g.control_mode, Enum(ControlModes()));
+  r.Required("vla_action_key", g.vla_action_key, String({.min_length = 1}));
+  r.Required("n_dof", g.n_dof, Integer({.minimum = 1}));
+  r.Required("dofs", g.dofs, ListOf(ObjectOf<ActionDof>("ActionDof", ParseDof), {.min_items = 1}),
+             "one entry per action dimension, in action order");
+}
+
+void ParseState(ObjectReader& r, StateDescription& s) {
+  r.Default("vla_feature_key", s.vla_feature_key, String({.min_length = 1}));
+  r.Required("group", s.group, Integer({.minimum = 0, .maximum = 5}),
+             "the state is this group's joints in its action units");
+}
+
+void ParseRobotFields(ObjectReader& r, RobotDescription& robot) {
+  r.Default("schema_version", robot.schema_version, String({.constant = "0.1"}));
+  r.Required("name", robot.name, Name());
+  r.Required("description", robot.description, String({.min_length = 1, .max_length = 500}));
+  r.Required("embodiment_kind", robot.embodiment_kind, Enum(EmbodimentKinds()));
+  r.Required("embodiment_tags", robot.embodiment_tags, ListOf(Name(), {.min_items = 1}),
+             "open tags; a canonical robot carries its embodiment's tag");
+  r.Required("mjcf", robot.mjcf, String({.min_length = 1}),
+             "the robot's MJCF, relative to this file's folder");
+  r.Required("joints", robot.joints,
+             ListOf(ObjectOf<JointDescription>("Joint", ParseJoint), {.min_items = 1}));
+  r.Default("cameras", robot.cameras, ListOf(ObjectOf<CameraDescription>("Camera", ParseCamera)));
+  r.Required("action_groups", robot.action_groups,
+             ListOf(ObjectOf<ActionGroup>("ActionGroup", ParseGroup), {.min_items = 1}));
+  r.Optional("state", robot.state, ObjectOf<StateDescription>("State", ParseState));
+  r.Default("capabilities", robot.capabilities, MapOf(Enum(CapabilityFlags()), AnyScalar()));
+}
+
+template <typename T, typename Key>
+void CheckUnique(Context& ctx, const std::vector<T>& items, Key key, const std::string& list,
+                 const char* what) {
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const std::string k = key(items[i]);
+    if (!seen.insert(k).second) {
+      ctx.ErrorAtPath(list + "[" + std::to_string(i) + "]", std::string("duplicate ") + what,
+                      "'" + k + "'", "each " + std::string(what) + " once");
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> ActionGroup::joint_order() const {
+  std::vector<std::string> order;
+  for (const ActionDof& d : dofs) order.push_back(d.joint);
+  return order;
+}
+
+const JointDescription* RobotDescription::FindJoint(std::string_view n) const {
+  for (const auto& j : joints) {
+    if (j.name == n) return &j;
+  }
+  return nullptr;
+}
+const CameraDescription* RobotDescription::FindCamera(std::string_view n) const {
+  for (const auto& c : cameras) {
+    if (c.name == n) return &c;
+  }
+  return nullptr;
+}
+const ActionGroup* RobotDescription::FindGroup(std::int64_t group) const {
+  for (const auto& g : action_groups) {
+    if (g.group == group) return &g;
+  }
+  return nullptr;
+}
+
+LoadedRobot ParseRobot(const YamlDocument& document) {
+  LoadedRobot loaded;
+  loaded.file = document.file;
+  Context ctx(document.file);
+  ObjectReader reader(ctx, document.root, "");
+  RobotDescription& robot = loaded.robot;
+  ParseRobotFields(reader, robot);
+  reader.Finish();
+
+  CheckUnique(
+      ctx, robot.joints, [](const auto& j) { return j.name; }, "joints", "joint");
+  CheckUnique(
+      ctx, robot.cameras, [](const auto& c) { return c.name; }, "cameras", "camera");
+  CheckUnique(
+      ctx, robot.action_groups, [](const auto& g) { return std::to_string(g.group); },
+      "action_groups", "group");
+  std::set<std::string> actuators;
+  for (std::size_t gi = 0; gi < robot.action_groups.size(); ++gi) {
+    const ActionGroup& g = robot.action_groups[gi];
+    const std::string gp = "action_groups[" + std::to_string(gi) + "]";
+    if (static_cast<std::int64_t>(g.dofs.size()) != g.n_dof) {
+      ctx.ErrorAtPath(gp + ".n_dof", "n_dof differs from the number of dofs",
+                      std::to_string(g.n_dof), std::to_string(g.dofs.size()) + " (dofs listed)");
+    }
+    for (std::size_t di = 0; di < g.dofs.size(); ++di) {
+      const ActionDof& d = g.dofs[di];
+      const std::string dp = gp + ".dofs[" + std::to_string(di) + "]";
+      if (!robot.FindJoint(d.joint)) {
+        std::vector<std::string> names;
+        for (const auto& j : robot.joints) names.push_back(j.name);
+        const std::string near = ClosestMatch(d.joint, names);
+        ctx.ErrorAtPath(dp + ".joint", "unknown joint", "'" + d.joint + "'",
+                        "a joint declared under joints",
+                        near.empty() ? "" : "did you mean '" + near + "'?");
+      }
+      if (!actuators.insert(d.actuator).second) {
+        ctx.ErrorAtPath(dp + ".actuator", "actuator bound twice", "'" + d.actuator + "'",
+                        "each actuator in one dof of one group");
+      }
+      if (d.scale == 0.0) {
+        ctx.ErrorAtPath(dp + ".scale", "scale must not be zero", "0", "a non-zero factor");
+      }
+    }
+  }
+  if (robot.state && !robot.FindGroup(robot.state->group)) {
+    ctx.ErrorAtPath("state.group", "state names an undeclared action group",
+                    std::to_string(robot.state->group), "one of the action_groups' group numbers");
+  }
+  // The MJCF must stay inside the robot's folder (untrusted input: no path escapes).
+  const std::filesystem::path mjcf(robot.mjcf);
+  bool escapes = mjcf.is_absolute();
+  for (const auto& part : mjcf) escapes = escapes || part == "..";
+  if (!robot.mjcf.empty() && escapes) {
+    ctx.ErrorAtPath("mjcf", "MJCF path leaves the robot's folder", "'" + robot.mjcf + "'",
+                    "a relative path inside " + loaded.file.parent_path().string());
+  } else if (!robot.mjcf.empty()) {
+    loaded.mjcf_path = (loaded.file.parent_path() / mjcf).lexically_normal();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(loaded.mjcf_path, ec)) {
+      ctx.ErrorAtPath("mjcf", "MJCF file not found", loaded.mjcf_path.string(), "an existing file");
+    }
+  }
+  ctx.ThrowIfErrors();
+  return loaded;
+}
+
+LoadedRobot LoadRobot(const std::filesystem::path& file) { return ParseRobot(LoadYamlFile(file)); }
+
+nlohmann::json RobotJsonSchema() {
+  Context ctx = Context::ForSchema();
+  RobotDescription robot;
+  ObjectReader reader(ctx, YAML::Node(), "");
+  ParseRobotFields(reader, robot);
+  nlohmann::json out = {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
+                        {"$id", "https://rsim.dev/schema/robot-0.1.json"},
+                        {"title", "rsim robot description (scenes/<embodiment>/robot.yaml)"}};
+  out.update(reader.TakeSchema());
+  out["$defs"] = ctx.defs();
+  return out;
+}
+
+}  // namespace rsim::manifest

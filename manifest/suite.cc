@@ -1,0 +1,113 @@
+#include "manifest/suite.h"
+
+#include <algorithm>
+
+#include "manifest/field_reader.h"
+#include "manifest/patterns.h"
+#include "manifest/vocabulary.h"
+
+namespace rsim::manifest {
+namespace {
+
+void ParseRender(ObjectReader& r, RenderSettings& s) {
+  r.Default("width", s.width, Integer({.minimum = 16, .maximum = 4096}));
+  r.Default("height", s.height, Integer({.minimum = 16, .maximum = 4096}));
+  r.Default("shadows", s.shadows, Boolean());
+  r.Default("msaa_samples", s.msaa_samples, Integer({.minimum = 0, .maximum = 16}));
+}
+
+void ParseSuiteFields(ObjectReader& r, Suite& s) {
+  r.Required("id", s.id,
+             String({.pattern = "^rsim_[a-z0-9_]+$",
+                     .expected = "rsim_<lowercase_words>, equal to the file name"}));
+  r.Required("description", s.description, String({.min_length = 1, .max_length = 500}));
+  r.Required("embodiment", s.embodiment, Enum(EnumSet{"embodiment", CanonicalEmbodiments()}));
+  r.Required("tasks", s.tasks,
+             ListOf(String({.pattern = "^[a-z][a-z0-9_]*$", .expected = "a task name"}),
+                    {.min_items = 1}));
+  r.Required("episodes", s.episodes, Integer({.minimum = 1, .maximum = 100000}));
+  r.Required("base_seed", s.base_seed, Integer({.minimum = 0}),
+             "episode i uses seed base_seed + i");
+  r.Optional("max_steps", s.max_steps, Integer({.minimum = 1}));
+  r.Default("render", s.render, ObjectOf<RenderSettings>("RenderSettings", ParseRender));
+}
+
+}  // namespace
+
+LoadedSuite ParseSuite(const YamlDocument& document) {
+  LoadedSuite loaded;
+  loaded.file = document.file;
+  Context ctx(document.file);
+  ObjectReader reader(ctx, document.root, "");
+  ParseSuiteFields(reader, loaded.suite);
+  reader.Finish();
+  const Suite& s = loaded.suite;
+  const std::string stem = loaded.file.stem().string();
+  if (!s.id.empty() && s.id != stem) {
+    ctx.ErrorAtPath("id", "suite id differs from its file name", "'" + s.id + "'",
+                    "'" + stem + "' (the file is " + loaded.file.filename().string() + ")");
+  }
+  const auto& external = ExternalBenchmarkNames();
+  if (std::find(external.begin(), external.end(), s.id) != external.end()) {
+    ctx.ErrorAtPath("id", "suite id collides with an external benchmark name", s.id, "an rsim_ id");
+  }
+  std::vector<std::string> seen;
+  for (std::size_t i = 0; i < s.tasks.size(); ++i) {
+    if (std::find(seen.begin(), seen.end(), s.tasks[i]) != seen.end()) {
+      ctx.ErrorAtPath("tasks[" + std::to_string(i) + "]", "duplicate task", s.tasks[i],
+                      "each task once");
+    }
+    seen.push_back(s.tasks[i]);
+  }
+  ctx.ThrowIfErrors();
+  return loaded;
+}
+
+LoadedSuite LoadSuite(const std::filesystem::path& file) { return ParseSuite(LoadYamlFile(file)); }
+
+static std::vector<std::filesystem::path> SuiteFiles(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> files;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".yaml") {
+      files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::vector<LoadedSuite> LoadSuites(const std::filesystem::path& dir) {
+  std::vector<LoadedSuite> suites;
+  std::vector<Diagnostic> errors;
+  for (const auto& file : SuiteFiles(dir)) {
+    try {
+      suites.push_back(LoadSuite(file));
+    } catch (const InputError& e) {
+      errors.insert(errors.end(), e.diagnostics().begin(), e.diagnostics().end());
+    }
+  }
+  if (!errors.empty()) throw InputError(errors);
+  return suites;
+}
+
+std::set<std::string> SuiteIds(const std::filesystem::path& dir) {
+  std::set<std::string> ids;
+  for (const auto& file : SuiteFiles(dir)) ids.insert(file.stem().string());
+  return ids;
+}
+
+nlohmann::json SuiteJsonSchema() {
+  Context ctx = Context::ForSchema();
+  Suite s;
+  ObjectReader reader(ctx, YAML::Node(), "");
+  ParseSuiteFields(reader, s);
+  nlohmann::json out = {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
+                        {"$id", "https://rsim.dev/schema/suite-0.1.json"},
+                        {"title", "rsim benchmark suite (eval/suites/<id>.yaml)"}};
+  out.update(reader.TakeSchema());
+  out["$defs"] = ctx.defs();
+  return out;
+}
+
+}  // namespace rsim::manifest

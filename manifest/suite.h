@@ -1,0 +1,55 @@
+#pragma once
+
+// Benchmark suites: one file per suite, eval/suites/<id>.yaml. The set of suite files is rsim's
+// closed set of `benchmarks` keys. Suite ids start with "rsim_" so they can never be mistaken for
+// an external benchmark's score (a score on rsim's scene is not a gym-aloha score).
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "manifest/yaml_document.h"
+
+namespace rsim::manifest {
+
+struct RenderSettings {
+  std::int64_t width = 640;
+  std::int64_t height = 480;
+  bool shadows = false;
+  std::int64_t msaa_samples = 0;  // offscreen multisampling; 0 is off
+};
+
+struct Suite {
+  std::string id;
+  std::string description;
+  std::string embodiment;
+  std::vector<std::string> tasks;
+  std::int64_t episodes = 0;
+  std::int64_t base_seed = 0;
+  std::optional<std::int64_t> max_steps;  // default: the task's own episode length
+  RenderSettings render;
+};
+
+struct LoadedSuite {
+  Suite suite;
+  std::filesystem::path file;
+};
+
+// Throws rsim::InputError on any problem, including an id that is not the file stem, does not
+// start with "rsim_", or names an external benchmark.
+LoadedSuite LoadSuite(const std::filesystem::path& file);
+LoadedSuite ParseSuite(const YamlDocument& document);
+
+// Every suite under `dir` (*.yaml), sorted by id. Throws with every broken file's errors.
+std::vector<LoadedSuite> LoadSuites(const std::filesystem::path& dir);
+// Only the ids (file stems) under `dir`: cheap, used to validate `benchmarks` keys.
+std::set<std::string> SuiteIds(const std::filesystem::path& dir);
+
+nlohmann::json SuiteJsonSchema();
+
+}  // namespace rsim::manifest

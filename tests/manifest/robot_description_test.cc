@@ -1,0 +1,85 @@
+#include "manifest/robot_description.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tests/manifest/test_util.h"
+
+namespace rsim::manifest {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using testing::InputErrorFrom;
+using testing::WithKey;
+
+constexpr char kRobot[] = R"(name: twolink
+description: A two-joint test arm.
+embodiment_kind: manipulator
+embodiment_tags: [custom]
+mjcf: robot.xml
+joints: [{name: j1, type: revolute, role: arm, range: [-1, 1]}, {name: j2, type: revolute}, {name: finger, mjcf_joint: finger_left, type: prismatic, role: gripper}]
+cameras: [{name: top, width: 64, height: 48, fps: 10, vla_feature_key: observation.images.top}]
+action_groups: [{group: 1, control_mode: joint_position, vla_action_key: action, n_dof: 3, dofs: [{joint: j1, actuator: a1}, {joint: j2, actuator: a2}, {joint: finger, actuator: grip, scale: 0.04, offset: 0.01, gripper_convention: normalized_open_unit}]}]
+state: {group: 1}
+)";
+
+class RobotDescriptionTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / "rsim_robot_test";
+    std::filesystem::create_directories(dir_);
+    std::ofstream(dir_ / "robot.xml") << "<mujoco/>";
+  }
+  LoadedRobot Parse(const std::string& yaml) {
+    return ParseRobot(LoadYamlString(yaml, (dir_ / "robot.yaml").string()));
+  }
+  std::string ErrorOf(const std::string& yaml) {
+    return InputErrorFrom([&] { Parse(yaml); });
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(RobotDescriptionTest, ParsesGroupsAndResolvesTheMjcf) {
+  const LoadedRobot loaded = Parse(kRobot);
+  ASSERT_EQ(loaded.robot.action_groups.size(), 1u);
+  EXPECT_EQ(loaded.robot.action_groups[0].joint_order(),
+            (std::vector<std::string>{"j1", "j2", "finger"}));
+  EXPECT_DOUBLE_EQ(loaded.robot.action_groups[0].dofs[2].scale, 0.04);
+  EXPECT_EQ(loaded.robot.FindJoint("finger")->mjcf_name(), "finger_left");
+  EXPECT_EQ(loaded.mjcf_path, dir_ / "robot.xml");
+}
+
+TEST_F(RobotDescriptionTest, UnknownKeysAreRefused) {
+  // The reference silently drops unknown robot keys; rsim does not.
+  EXPECT_THAT(ErrorOf(std::string(kRobot) + "sensor: []\n"),
+              AllOf(HasSubstr("robot.yaml:10:1: error: sensor: unknown key 'sensor'")));
+  EXPECT_THAT(ErrorOf(WithKey(kRobot, "cameras",
+                              "cameras: [{name: top, width: 64, height: 48, fps: 10, "
+                              "vla_feature_key: k, fov: 3}]")),
+              HasSubstr("cameras[0].fov: unknown key 'fov'"));
+}
+
+TEST_F(RobotDescriptionTest, CrossFieldRules) {
+  const std::string groups =
+      "action_groups: [{group: 1, control_mode: joint_position, vla_action_key: action, n_dof: 4, "
+      "dofs: [{joint: j1, actuator: a1}, {joint: j3, actuator: a1}]}]";
+  const std::string error = ErrorOf(WithKey(kRobot, "action_groups", groups));
+  EXPECT_THAT(error,
+              AllOf(HasSubstr("action_groups[0].n_dof: n_dof differs from the number of dofs; "
+                              "got 4; expected 2"),
+                    HasSubstr("action_groups[0].dofs[1].joint: unknown joint; got 'j3'"),
+                    HasSubstr("action_groups[0].dofs[1].actuator: actuator bound twice")));
+  EXPECT_THAT(ErrorOf(WithKey(kRobot, "state", "state: {group: 2}")),
+              HasSubstr("state.group: state names an undeclared action group; got 2"));
+  EXPECT_THAT(ErrorOf(WithKey(kRobot, "mjcf", "mjcf: ../elsewhere/robot.xml")),
+              HasSubstr("mjcf: MJCF path leaves the robot's folder"));
+  EXPECT_THAT(ErrorOf(WithKey(kRobot, "mjcf", "mjcf: missing.xml")),
+              HasSubstr("mjcf: MJCF file not found"));
+}
+
+}  // namespace
+}  // namespace rsim::manifest
