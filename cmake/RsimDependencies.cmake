@@ -14,3 +14,30 @@ endif()
 if(TARGET yaml-cpp AND NOT TARGET yaml-cpp::yaml-cpp)
   add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)
 endif()
+
+# MuJoCo 3.x: an installed package if CMake finds one (mujoco_DIR), else the C SDK that
+# scripts/fetch_mujoco.sh unpacks from the pinned PyPI wheel into .deps/.
+file(STRINGS "${PROJECT_SOURCE_DIR}/scripts/mujoco-version.txt" RSIM_MUJOCO_VERSION LIMIT_COUNT 1)
+set(RSIM_MUJOCO_DIR "${PROJECT_SOURCE_DIR}/.deps/mujoco-${RSIM_MUJOCO_VERSION}" CACHE PATH
+    "MuJoCo C SDK folder (include/, lib/) used when no installed MuJoCo package is found")
+find_package(mujoco 3 QUIET CONFIG)
+if(NOT TARGET mujoco::mujoco)
+  find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h PATHS "${RSIM_MUJOCO_DIR}/include" NO_DEFAULT_PATH)
+  find_library(MUJOCO_LIBRARY NAMES mujoco PATHS "${RSIM_MUJOCO_DIR}/lib" NO_DEFAULT_PATH)
+  if(NOT MUJOCO_INCLUDE_DIR OR NOT MUJOCO_LIBRARY)
+    message(FATAL_ERROR "MuJoCo 3.x not found: run scripts/fetch_mujoco.sh (or scripts/setup.sh), "
+                        "or point mujoco_DIR at an installed MuJoCo 3.x")
+  endif()
+  add_library(mujoco::mujoco SHARED IMPORTED)
+  set_target_properties(mujoco::mujoco PROPERTIES
+    IMPORTED_LOCATION "${MUJOCO_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${MUJOCO_INCLUDE_DIR}")
+  message(STATUS "MuJoCo SDK: ${MUJOCO_LIBRARY}")
+endif()
+# Binaries find libmujoco through their RPATH (build tree) wherever they run from.
+set(CMAKE_BUILD_RPATH_USE_ORIGIN OFF)
+
+# Headless rendering: EGL (Mesa's surfaceless llvmpipe, or an NVIDIA device) and desktop GL.
+find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)

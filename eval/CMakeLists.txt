@@ -7,12 +7,13 @@ if(NOT RSIM_GIT_REVISION)
 endif()
 
 add_library(rsim_eval
+  check_command.cc
   cli.cc
   workspace.cc
 )
 add_library(rsim::eval ALIAS rsim_eval)
 rsim_target_defaults(rsim_eval)
-target_link_libraries(rsim_eval PUBLIC rsim::manifest PRIVATE CLI11::CLI11)
+target_link_libraries(rsim_eval PUBLIC rsim::manifest rsim::sim PRIVATE CLI11::CLI11)
 target_compile_definitions(rsim_eval PRIVATE
   RSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RSIM_VERSION="${PROJECT_VERSION}"

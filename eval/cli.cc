@@ -6,7 +6,9 @@
 #include <functional>
 #include <iomanip>
 
+#include "eval/check_command.h"
 #include "eval/workspace.h"
+#include "sim/scene.h"
 #include "manifest/error.h"
 #include "manifest/manifest.h"
 #include "manifest/robot_description.h"
@@ -168,6 +170,20 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
       ->required()
       ->check(CLI::IsMember({"manifest", "robot", "suite"}));
 
+  CheckOptions check;
+  CLI::App* check_cmd = app.add_subcommand(
+      "check", "Check a skill against an embodiment's scene: sensors onto cameras, actuators onto "
+               "actuator groups; every mismatch at once (exit 3 on any)");
+  check_cmd->add_option("--skill", check.skill, "Skill name under rskills/, folder or rskill.yaml")
+      ->required();
+  check_cmd->add_option("--embodiment", check.embodiment,
+                        "Embodiment to check against (default: the skill's first with a scene)");
+  check_cmd->add_option("--scene", check.scene, "A custom rig's MJCF (with --robot)");
+  check_cmd->add_option("--robot", check.robot, "The robot file describing --scene");
+  check_cmd->add_option("--width", check.width, "Render width (default: each camera's own)");
+  check_cmd->add_option("--height", check.height, "Render height (default: each camera's own)");
+  check_cmd->add_flag("--json", check.json, "Print the report as JSON");
+
   std::vector<const char*> argv;
   for (const auto& a : args) argv.push_back(a.c_str());
   try {
@@ -185,7 +201,11 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (validate_cmd->parsed()) return Validate(ws, validate, out, err);
     if (list_cmd->parsed()) return List(ws, list_what, out);
     if (schema_cmd->parsed()) return Schema(ws, schema_what, out);
+    if (check_cmd->parsed()) return CheckCommand(ws, check, out);
   } catch (const InputError& e) {
+    err << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const sim::SceneError& e) {
     err << e.what() << '\n';
     return kExitBadInput;
   } catch (const Error& e) {

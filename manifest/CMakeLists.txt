@@ -1,6 +1,7 @@
 # rsim::manifest — rSkill manifests, robot descriptions and suites: YAML in, validated types out.
 # Depends on nothing else of rsim.
 add_library(rsim_manifest
+  compatibility.cc
   error.cc
   field_reader.cc
   manifest.cc

@@ -2,6 +2,7 @@
 # Quick start, step 1 of 2: install what is missing, build rsim, run the main job.
 # Debian 12 (bookworm). Every dependency comes from a registry by name:
 #   - Debian packages (release pinned: bookworm), listed in scripts/debian-packages.txt;
+#   - MuJoCo's C SDK from the PyPI wheel, version pinned in scripts/mujoco-version.txt;
 #   - npm packages pinned exactly in tools/schema-check/package-lock.json (schema cross-check).
 # Re-running is cheap: installed packages are skipped and the build is incremental.
 #   scripts/setup.sh [--no-run]     --no-run: install and build only
@@ -36,6 +37,8 @@ if [ -f tools/schema-check/package-lock.json ] && [ ! -d tools/schema-check/node
   echo "setup: installing the pinned npm packages of tools/schema-check"
   (cd tools/schema-check && npm ci --ignore-scripts --no-audit --no-fund --silent)
 fi
+
+bash scripts/fetch_mujoco.sh
 
 build_dir=${RSIM_BUILD_DIR:-build}
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRSIM_WERROR=ON >/dev/null

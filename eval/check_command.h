@@ -1,0 +1,29 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "eval/workspace.h"
+#include "manifest/compatibility.h"
+
+namespace rsim::eval {
+
+struct CheckOptions {
+  std::string skill;
+  std::string embodiment;   // default: the skill's first embodiment tag with an rsim scene
+  std::string scene;        // custom: the user's MJCF
+  std::string robot;        // custom: the user's robot file describing that scene
+  std::optional<std::int64_t> width, height;  // render size (default: each camera's own)
+  bool json = false;
+};
+
+// Loads the skill, its robot and scene, and checks them. Throws rsim::InputError on bad input
+// (unknown skill or embodiment, invalid files) and sim::SceneError on a scene that does not load.
+manifest::CompatibilityReport RunCheck(const Workspace& ws, const CheckOptions& options);
+
+// `rsim check`: prints the report; returns 0 when compatible, 3 on any mismatch.
+int CheckCommand(const Workspace& ws, const CheckOptions& options, std::ostream& out);
+
+}  // namespace rsim::eval
