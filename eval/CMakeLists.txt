@@ -9,10 +9,14 @@ endif()
 add_library(rsim_eval
   check_command.cc
   cli.cc
+  rollout.cc
+  video_writer.cc
   workspace.cc
 )
 add_library(rsim::eval ALIAS rsim_eval)
 rsim_target_defaults(rsim_eval)
+target_link_libraries(rsim_eval PRIVATE ${OpenCV_LIBS})
+target_include_directories(rsim_eval SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(rsim_eval PUBLIC rsim::manifest rsim::sim PRIVATE CLI11::CLI11)
 target_compile_definitions(rsim_eval PRIVATE
   RSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

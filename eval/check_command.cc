@@ -50,13 +50,15 @@ std::string ChooseEmbodiment(const Workspace& ws, const manifest::Manifest& m,
 manifest::CompatibilityReport RunCheck(const Workspace& ws, const CheckOptions& options) {
   manifest::ManifestContext context;
   context.suite_ids = manifest::SuiteIds(ws.suites_dir());
-  const manifest::LoadedManifest skill = manifest::LoadManifest(ws.ResolveSkill(options.skill), context);
+  const manifest::LoadedManifest skill =
+      manifest::LoadManifest(ws.ResolveSkill(options.skill), context);
 
   std::filesystem::path robot_file;
   std::filesystem::path scene_file;
   if (!options.scene.empty() || !options.robot.empty()) {
     if (options.scene.empty() || options.robot.empty()) {
-      Fail("--scene/--robot", "a custom rig needs both files", "--scene USER.xml --robot USER_robot.yaml");
+      Fail("--scene/--robot", "a custom rig needs both files",
+           "--scene USER.xml --robot USER_robot.yaml");
     }
     robot_file = options.robot;
     scene_file = options.scene;
@@ -70,9 +72,9 @@ manifest::CompatibilityReport RunCheck(const Workspace& ws, const CheckOptions& 
   }
   const manifest::LoadedRobot robot = manifest::LoadRobot(robot_file);
   if (scene_file.empty()) scene_file = robot.mjcf_path;
-  const sim::ModelPtr model =
-      sim::LoadModel(scene_file, options.scene.empty() ? robot.file.parent_path()
-                                                       : std::filesystem::path(options.scene).parent_path());
+  const sim::ModelPtr model = sim::LoadModel(
+      scene_file, options.scene.empty() ? robot.file.parent_path()
+                                        : std::filesystem::path(options.scene).parent_path());
   const manifest::SceneSurface surface = sim::ExtractSurface(*model, scene_file.string());
   manifest::RenderRequest render{options.width, options.height};
   return manifest::CheckCompatibility(skill.manifest, robot.robot, surface, render);

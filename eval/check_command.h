@@ -12,9 +12,9 @@ namespace rsim::eval {
 
 struct CheckOptions {
   std::string skill;
-  std::string embodiment;   // default: the skill's first embodiment tag with an rsim scene
-  std::string scene;        // custom: the user's MJCF
-  std::string robot;        // custom: the user's robot file describing that scene
+  std::string embodiment;  // default: the skill's first embodiment tag with an rsim scene
+  std::string scene;       // custom: the user's MJCF
+  std::string robot;       // custom: the user's robot file describing that scene
   std::optional<std::int64_t> width, height;  // render size (default: each camera's own)
   bool json = false;
 };

@@ -8,12 +8,12 @@
 
 #include "eval/check_command.h"
 #include "eval/workspace.h"
-#include "sim/scene.h"
 #include "manifest/error.h"
 #include "manifest/manifest.h"
 #include "manifest/robot_description.h"
 #include "manifest/suite.h"
 #include "manifest/vocabulary.h"
+#include "sim/scene.h"
 
 #ifndef RSIM_VERSION
 #define RSIM_VERSION "0.0.0"
@@ -172,8 +172,9 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
 
   CheckOptions check;
   CLI::App* check_cmd = app.add_subcommand(
-      "check", "Check a skill against an embodiment's scene: sensors onto cameras, actuators onto "
-               "actuator groups; every mismatch at once (exit 3 on any)");
+      "check",
+      "Check a skill against an embodiment's scene: sensors onto cameras, actuators onto "
+      "actuator groups; every mismatch at once (exit 3 on any)");
   check_cmd->add_option("--skill", check.skill, "Skill name under rskills/, folder or rskill.yaml")
       ->required();
   check_cmd->add_option("--embodiment", check.embodiment,

@@ -26,8 +26,8 @@ class Checker {
 
   bool Add(std::string subject, std::string what, bool passed, std::string expected,
            std::string found) {
-    checks_.push_back({std::move(subject), std::move(what), passed, std::move(expected),
-                       std::move(found)});
+    checks_.push_back(
+        {std::move(subject), std::move(what), passed, std::move(expected), std::move(found)});
     return passed;
   }
 
@@ -87,8 +87,8 @@ std::string CompatibilityReport::Format() const {
 }
 
 nlohmann::json CompatibilityReport::ToJson() const {
-  nlohmann::json j = {{"skill", skill}, {"robot", robot}, {"compatible", ok()},
-                      {"action_dim", action_dim}};
+  nlohmann::json j = {
+      {"skill", skill}, {"robot", robot}, {"compatible", ok()}, {"action_dim", action_dim}};
   j["checks"] = nlohmann::json::array();
   for (const Check& c : checks) {
     j["checks"].push_back({{"subject", c.subject},
@@ -116,19 +116,22 @@ nlohmann::json CompatibilityReport::ToJson() const {
   return j;
 }
 
-std::vector<Check> VerifyRobotAgainstScene(const RobotDescription& robot, const SceneSurface& scene) {
+std::vector<Check> VerifyRobotAgainstScene(const RobotDescription& robot,
+                                           const SceneSurface& scene) {
   std::vector<Check> checks;
   Checker c(checks);
   const std::string subject = "robot file";
   for (const auto& joint : robot.joints) {
-    const bool found =
-        std::find(scene.joints.begin(), scene.joints.end(), joint.mjcf_name()) != scene.joints.end();
+    const bool found = std::find(scene.joints.begin(), scene.joints.end(), joint.mjcf_name()) !=
+                       scene.joints.end();
     c.Add(subject, "joint " + joint.name + " exists in the scene", found,
-          "MJCF joint '" + joint.mjcf_name() + "'", found ? "" : "no such joint in " + scene.source);
+          "MJCF joint '" + joint.mjcf_name() + "'",
+          found ? "" : "no such joint in " + scene.source);
   }
   for (const auto& camera : robot.cameras) {
-    const bool found = std::any_of(scene.cameras.begin(), scene.cameras.end(),
-                                   [&](const SceneCamera& s) { return s.name == camera.mjcf_name(); });
+    const bool found =
+        std::any_of(scene.cameras.begin(), scene.cameras.end(),
+                    [&](const SceneCamera& s) { return s.name == camera.mjcf_name(); });
     std::vector<std::string> names;
     for (const auto& s : scene.cameras) names.push_back(s.name);
     c.Add(subject, "camera " + camera.name + " exists in the scene", found,
@@ -150,11 +153,12 @@ std::vector<Check> VerifyRobotAgainstScene(const RobotDescription& robot, const 
       const bool type_ok = std::find(modes.begin(), modes.end(), group.control_mode) != modes.end();
       const bool group_ok = a->group == group.group;
       const JointDescription* joint = robot.FindJoint(dof.joint);
-      const bool target_ok = joint == nullptr || a->transmission != "joint" ||
-                             a->target == joint->mjcf_name();
+      const bool target_ok =
+          joint == nullptr || a->transmission != "joint" || a->target == joint->mjcf_name();
       std::string found;
       if (!group_ok) found += "MJCF group " + std::to_string(a->group) + "; ";
-      if (!type_ok) found += a->servo + " actuator on a " + a->transmission + " (serves " + Join(modes) + "); ";
+      if (!type_ok)
+        found += a->servo + " actuator on a " + a->transmission + " (serves " + Join(modes) + "); ";
       if (!target_ok) found += "drives joint " + a->target + "; ";
       c.Add(subject, what, group_ok && type_ok && target_ok,
             "MJCF group " + std::to_string(group.group) + ", an actuator serving " +
@@ -165,8 +169,8 @@ std::vector<Check> VerifyRobotAgainstScene(const RobotDescription& robot, const 
   for (const auto& a : scene.actuators) {
     if (declared.count(a.name) == 0) {
       c.Add(subject, "scene actuator " + a.name + " belongs to a declared group", false,
-            "every MJCF actuator listed in an action group", "undeclared (MJCF group " +
-                                                                 std::to_string(a.group) + ")");
+            "every MJCF actuator listed in an action group",
+            "undeclared (MJCF group " + std::to_string(a.group) + ")");
     }
   }
   return checks;
@@ -189,7 +193,8 @@ CompatibilityReport CheckCompatibility(const Manifest& m, const RobotDescription
     }
   }
   c.Add("embodiment", "the skill's embodiment tags include the robot's", any || !shared.empty(),
-        "one of [" + Join(robot.embodiment_tags) + "] (or any)", "[" + Join(m.embodiment_tags) + "]");
+        "one of [" + Join(robot.embodiment_tags) + "] (or any)",
+        "[" + Join(m.embodiment_tags) + "]");
 
   // Sensors: the manifest's, plus a custom rig's declared surface when the robot is custom.
   std::vector<SensorRequirement> sensors = m.sensors_required;
@@ -207,12 +212,13 @@ CompatibilityReport CheckCompatibility(const Manifest& m, const RobotDescription
   for (std::size_t i = 0; i < sensors.size(); ++i) {
     const SensorRequirement& s = sensors[i];
     const std::string subject =
-        "sensor " + (s.vla_feature_key ? *s.vla_feature_key : s.modality + " x" + std::to_string(s.count));
+        "sensor " +
+        (s.vla_feature_key ? *s.vla_feature_key : s.modality + " x" + std::to_string(s.count));
     const std::string min = Size(s.min_width.value_or(0), s.min_height.value_or(0));
     if (s.vla_feature_key) {
-      const auto it = std::find_if(robot.cameras.begin(), robot.cameras.end(), [&](const auto& cam) {
-        return cam.vla_feature_key == *s.vla_feature_key;
-      });
+      const auto it =
+          std::find_if(robot.cameras.begin(), robot.cameras.end(),
+                       [&](const auto& cam) { return cam.vla_feature_key == *s.vla_feature_key; });
       if (!c.Add(subject, "a camera with this feature key", it != robot.cameras.end(),
                  "a camera keyed " + *s.vla_feature_key, "camera keys: " + Join(keys))) {
         continue;
@@ -255,7 +261,8 @@ CompatibilityReport CheckCompatibility(const Manifest& m, const RobotDescription
       if (g.control_mode == a.kind && bound.count(g.group) == 0) candidates.push_back(&g);
     }
     if (candidates.size() > 1 && a.vla_action_key) {
-      std::erase_if(candidates, [&](const ActionGroup* g) { return g->vla_action_key != *a.vla_action_key; });
+      std::erase_if(candidates,
+                    [&](const ActionGroup* g) { return g->vla_action_key != *a.vla_action_key; });
     }
     if (!c.Add(subject, "the robot advertises a group of this kind", !candidates.empty(),
                "a " + a.kind + " action group", "robot groups: " + Join(offered))) {
@@ -279,8 +286,8 @@ CompatibilityReport CheckCompatibility(const Manifest& m, const RobotDescription
                   *a.vla_action_key, g.vla_action_key);
     }
     ok &= c.Add(subject, "control mode semantics", a.control_mode_semantics.mode == "absolute",
-                a.control_mode_semantics.mode, "group " + std::to_string(g.group) +
-                                                    " takes absolute targets");
+                a.control_mode_semantics.mode,
+                "group " + std::to_string(g.group) + " takes absolute targets");
     if (a.control_mode_semantics.joint_order) {
       ok &= c.Add(subject, "joint order", *a.control_mode_semantics.joint_order == g.joint_order(),
                   "[" + Join(*a.control_mode_semantics.joint_order) + "]",

@@ -44,7 +44,7 @@ struct SceneSurface {
   std::vector<SceneActuator> actuators;
   std::vector<SceneCamera> cameras;
   std::vector<std::string> sensors;
-  int offscreen_width = 0;   // the model's offscreen buffer: the largest renderable image
+  int offscreen_width = 0;  // the model's offscreen buffer: the largest renderable image
   int offscreen_height = 0;
 };
 
@@ -54,8 +54,8 @@ struct SceneSurface {
 std::vector<std::string> ModesServedBy(const SceneActuator& actuator);
 
 struct Check {
-  std::string subject;   // "robot", "embodiment", "sensor observation.images.top", "actuator[0]" ...
-  std::string what;      // the rule checked
+  std::string subject;  // "robot", "embodiment", "sensor observation.images.top", "actuator[0]" ...
+  std::string what;     // the rule checked
   bool passed = false;
   std::string expected;
   std::string found;
@@ -101,7 +101,8 @@ struct RenderRequest {
 // Verifies that `robot` describes `scene`: its joints, cameras and actuators exist, every actuator
 // of each group sits in that MJCF group with a type that serves the group's control mode and
 // drives the dof's joint, and every scene actuator belongs to a declared group.
-std::vector<Check> VerifyRobotAgainstScene(const RobotDescription& robot, const SceneSurface& scene);
+std::vector<Check> VerifyRobotAgainstScene(const RobotDescription& robot,
+                                           const SceneSurface& scene);
 
 // The full check of a manifest against a robot and its compiled scene.
 CompatibilityReport CheckCompatibility(const Manifest& manifest, const RobotDescription& robot,

@@ -23,20 +23,24 @@ void CheckFileReferences(const fs::path& xml, const fs::path& root, int depth = 
   std::ifstream in(xml);
   std::stringstream text;
   text << in.rdbuf();
-  static const std::regex kFileAttribute(R"(\b(file|meshdir|texturedir|assetdir)\s*=\s*"([^"]*)\")");
+  static const std::regex kFileAttribute(
+      R"(\b(file|meshdir|texturedir|assetdir)\s*=\s*"([^"]*)\")");
   const std::string content = text.str();
   for (auto it = std::sregex_iterator(content.begin(), content.end(), kFileAttribute);
        it != std::sregex_iterator(); ++it) {
     const std::string value = (*it)[2];
     const fs::path target = (xml.parent_path() / value).lexically_normal();
-    const auto [root_end, unused] = std::mismatch(root.begin(), root.end(), target.begin(), target.end());
+    const auto [root_end, unused] =
+        std::mismatch(root.begin(), root.end(), target.begin(), target.end());
     if (fs::path(value).is_absolute() || root_end != root.end()) {
-      const std::size_t line = std::count(content.begin(), content.begin() + it->position(), '\n') + 1;
+      const std::size_t line =
+          std::count(content.begin(), content.begin() + it->position(), '\n') + 1;
       throw SceneError(xml.string() + ":" + std::to_string(line) + ": error: " + (*it)[1].str() +
                        "=\"" + value + "\" leaves the scene folder; expected a path inside " +
                        root.string());
     }
-    if ((*it)[1] == "file" && target.extension() == ".xml") CheckFileReferences(target, root, depth + 1);
+    if ((*it)[1] == "file" && target.extension() == ".xml")
+      CheckFileReferences(target, root, depth + 1);
   }
 }
 

@@ -1,4 +1,6 @@
 rsim_add_test(cli_test SRCS cli_test.cc LIBS rsim::eval)
+rsim_add_test(rollout_test SRCS rollout_test.cc LIBS rsim::eval)
+rsim_add_test(video_writer_test SRCS video_writer_test.cc LIBS rsim::eval)
 
 # The exported JSON Schemas, proven by an independent validator (ajv, from npm): every in-tree
 # file passes, a known-bad one fails.

@@ -1,0 +1,218 @@
+#include "eval/rollout.h"
+
+#include <cmath>
+#include <exception>
+
+#include "sim/mujoco_errors.h"
+
+namespace rsim::eval {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MillisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Warning counters that mean the simulation went numerically wrong (MuJoCo may even have reset
+// the state by itself); such an episode is `diverged`, never scored as if nothing happened.
+const char* DivergenceWarning(const mjData& data) {
+  if (data.warning[mjWARN_BADQACC].number > 0) return "bad qacc (MuJoCo reset the simulation)";
+  if (data.warning[mjWARN_BADQPOS].number > 0) return "bad qpos";
+  if (data.warning[mjWARN_BADQVEL].number > 0) return "bad qvel";
+  return nullptr;
+}
+
+}  // namespace
+
+std::string_view OutcomeName(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::kCompleted:
+      return "completed";
+    case Outcome::kDiverged:
+      return "diverged";
+    case Outcome::kPolicyError:
+      return "policy_error";
+    case Outcome::kActionInvalid:
+      return "action_invalid";
+    case Outcome::kSimError:
+      return "sim_error";
+  }
+  return "?";
+}
+
+Interval WilsonInterval(int successes, int trials, double z) {
+  if (trials <= 0) return {0, 1};
+  const double n = trials;
+  const double p = successes / n;
+  const double z2 = z * z;
+  const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+EpisodeRunner::EpisodeRunner(const mjModel& model, const sim::Task& task,
+                             const sim::ActionMap& actions, policies::Policy& policy,
+                             FrameSource* frames, RolloutConfig config)
+    : model_(model),
+      task_(task),
+      actions_(actions),
+      policy_(policy),
+      frames_(frames),
+      config_(config),
+      data_(mj_makeData(&model)),
+      state_(actions.dim()),
+      action_(actions.dim()) {
+  if (config_.chunks.temporal_ensemble_coefficient) {
+    const int keep = std::max(1, config_.chunks.chunk_size);
+    history_.resize(keep);
+    history_start_.assign(keep, 0);
+  }
+}
+
+void EpisodeRunner::Reset() {
+  chunk_.rows = 0;
+  chunk_row_ = 0;
+  chunk_executed_ = 0;
+  history_next_ = 0;
+  history_count_ = 0;
+}
+
+bool EpisodeRunner::NextAction(int step, std::vector<double>& action) {
+  if (config_.chunks.temporal_ensemble_coefficient) return false;  // ask every step
+  const int limit = config_.chunks.n_action_steps > 0 ? config_.chunks.n_action_steps : chunk_.rows;
+  if (chunk_row_ >= chunk_.rows || chunk_executed_ >= limit) return false;
+  (void)step;
+  const auto row = chunk_.Row(chunk_row_++);
+  ++chunk_executed_;
+  std::copy(row.begin(), row.end(), action.begin());
+  return true;
+}
+
+EpisodeResult EpisodeRunner::Run(std::uint64_t seed, StepObserver* observer) {
+  EpisodeResult result;
+  result.seed = seed;
+  result.policy_call_ms.reserve(static_cast<std::size_t>(config_.max_steps));
+  Reset();
+  mjData& d = *data_;
+  std::string error;
+  auto reset = [&] { task_.Reset(model_, d, seed); };
+  if (!sim::Guarded(reset, &error)) {
+    result.outcome = Outcome::kSimError;
+    result.detail = "reset: MuJoCo: " + error;
+    return result;
+  }
+  policy_.Reset(seed);
+  if (observer) observer->OnReset(d);
+  const std::size_t dim = actions_.dim();
+
+  for (int step = 0; step < config_.max_steps; ++step) {
+    // Observe.
+    std::span<const policies::ImageView> images;
+    if (frames_ != nullptr) {
+      const auto start = Clock::now();
+      const bool rendered = frames_->Render(d, &error);
+      result.total.render_ms += MillisecondsSince(start);
+      if (!rendered) {
+        result.outcome = Outcome::kSimError;
+        result.detail = "render: " + error;
+        break;
+      }
+      images = frames_->images();
+    }
+    actions_.ReadState(d, state_);
+
+    // Decide.
+    if (!NextAction(step, action_)) {
+      policies::Observation obs{step, state_, images, &d};
+      const auto start = Clock::now();
+      try {
+        policy_.Act(obs, chunk_);
+      } catch (const std::exception& e) {
+        result.outcome = Outcome::kPolicyError;
+        result.detail = std::string("policy: ") + e.what();
+        break;
+      } catch (...) {
+        result.outcome = Outcome::kPolicyError;
+        result.detail = "policy: unknown exception";
+        break;
+      }
+      const double ms = MillisecondsSince(start);
+      result.total.policy_ms += ms;
+      result.policy_call_ms.push_back(ms);
+      ++result.policy_calls;
+      if (chunk_.rows < 1 || chunk_.dim != static_cast<int>(dim) ||
+          chunk_.values.size() != static_cast<std::size_t>(chunk_.rows) * dim) {
+        result.outcome = Outcome::kActionInvalid;
+        result.detail = "policy returned a chunk of " + std::to_string(chunk_.rows) + " x " +
+                        std::to_string(chunk_.dim) + "; expected rows >= 1 x " +
+                        std::to_string(dim);
+        break;
+      }
+      if (config_.chunks.temporal_ensemble_coefficient) {
+        std::swap(history_[history_next_], chunk_);
+        history_start_[history_next_] = step;
+        history_next_ = (history_next_ + 1) % static_cast<int>(history_.size());
+        history_count_ = std::min<int>(history_count_ + 1, static_cast<int>(history_.size()));
+        // Average every stored chunk's prediction for this step, oldest first.
+        std::fill(action_.begin(), action_.end(), 0.0);
+        double weight_sum = 0;
+        int i = 0;
+        for (int k = history_count_; k >= 1; --k) {
+          const int slot = (history_next_ - k + static_cast<int>(history_.size())) %
+                           static_cast<int>(history_.size());
+          const int row = step - history_start_[slot];
+          if (row < 0 || row >= history_[slot].rows) continue;
+          const double w = std::exp(-*config_.chunks.temporal_ensemble_coefficient * i++);
+          const auto values = history_[slot].Row(row);
+          for (std::size_t j = 0; j < dim; ++j) action_[j] += w * values[j];
+          weight_sum += w;
+        }
+        for (double& v : action_) v /= weight_sum;
+      } else {
+        chunk_row_ = 0;
+        chunk_executed_ = 0;
+        NextAction(step, action_);
+      }
+    }
+    bool finite = true;
+    for (double v : action_) finite = finite && std::isfinite(v);
+    if (!finite) {
+      result.outcome = Outcome::kActionInvalid;
+      result.detail = "policy returned a NaN or infinite action at step " + std::to_string(step);
+      break;
+    }
+
+    // Act.
+    result.clamped_values += actions_.Apply(action_, d);
+    const auto start = Clock::now();
+    auto physics = [&] {
+      for (int s = 0; s < config_.substeps; ++s) mj_step(&model_, &d);
+    };
+    const bool stepped = sim::Guarded(physics, &error);
+    result.total.physics_ms += MillisecondsSince(start);
+    if (!stepped) {
+      result.outcome = Outcome::kSimError;
+      result.detail = "MuJoCo: " + error;
+      break;
+    }
+    if (const char* why = DivergenceWarning(d)) {
+      result.outcome = Outcome::kDiverged;
+      result.detail = std::string("diverged at step ") + std::to_string(step) + ": " + why;
+      break;
+    }
+
+    // Score.
+    const double reward = task_.Reward(model_, d);
+    result.sum_reward += reward;
+    result.max_reward = std::max(result.max_reward, reward);
+    const bool success = task_.IsSuccess(reward);
+    result.success = result.success || success;
+    result.success_at_end = success;
+    result.steps = step + 1;
+    if (observer) observer->OnStep(step, d, reward);
+  }
+  return result;
+}
+
+}  // namespace rsim::eval

@@ -1,0 +1,83 @@
+#pragma once
+
+// The policy interface: observations in, a chunk of actions (rows x dim, action units) out.
+// Learned and scripted policies share it; scripted experts may also read the simulator state
+// (privileged access), but act only through the action, like any policy.
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "sim/action_map.h"
+#include "sim/task.h"
+
+namespace rsim::policies {
+
+// An image in row-major HWC uint8 RGB, row 0 at the top.
+struct ImageView {
+  std::string feature_key;  // e.g. observation.images.top
+  int width = 0, height = 0;
+  std::span<const std::uint8_t> rgb;
+};
+
+struct Observation {
+  int step = 0;                        // control step index in the episode
+  std::span<const double> state;       // observation.state, in action units
+  std::span<const ImageView> images;   // only the cameras the skill requires
+  const mjData* privileged = nullptr;  // simulator state, for scripted experts only
+};
+
+// A chunk of actions: rows x dim, row-major.
+struct ActionChunk {
+  int rows = 0;
+  int dim = 0;
+  std::vector<double> values;  // rows * dim
+
+  std::span<const double> Row(int r) const {
+    return {values.data() + r * dim, static_cast<std::size_t>(dim)};
+  }
+  std::span<double> Row(int r) { return {values.data() + r * dim, static_cast<std::size_t>(dim)}; }
+  void Resize(int r, int d) {
+    rows = r;
+    dim = d;
+    values.resize(static_cast<std::size_t>(r) * d);
+  }
+};
+
+class Policy {
+ public:
+  virtual ~Policy() = default;
+  // Starts an episode; all randomness of the episode derives from `seed`.
+  virtual void Reset(std::uint64_t seed) = 0;
+  // Fills `chunk` with at least one row of `dim` actions. May throw rsim::Error: the runner
+  // turns it into the episode outcome policy_error.
+  virtual void Act(const Observation& observation, ActionChunk& chunk) = 0;
+};
+
+// What a policy is built against.
+struct PolicyContext {
+  const mjModel& model;
+  const sim::TaskSpec& task;
+  const sim::ActionMap& actions;
+};
+
+struct PolicyEntry {
+  std::string_view name;
+  std::string_view summary;
+  // Tasks the policy serves ("" = any task): scripted experts are per task.
+  std::string_view task;
+  std::unique_ptr<Policy> (*create)(const PolicyContext& context);
+};
+
+// Every built-in policy, one line each (policies/registry.cc).
+const std::vector<PolicyEntry>& BuiltinPolicies();
+// Finds `name` for `task`; `scripted` resolves to the task's expert. Throws rsim::InputError
+// listing the policies that serve the task.
+const PolicyEntry& FindPolicy(std::string_view name, std::string_view task);
+
+}  // namespace rsim::policies

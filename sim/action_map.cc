@@ -1,0 +1,79 @@
+#include "sim/action_map.h"
+
+#include <algorithm>
+
+#include "manifest/error.h"
+
+namespace rsim::sim {
+namespace {
+
+void AddGroup(const mjModel& model, const manifest::RobotDescription& robot,
+              const manifest::ActionGroup& group, std::vector<DofMap>& dofs) {
+  for (const manifest::ActionDof& dof : group.dofs) {
+    DofMap map;
+    map.joint = dof.joint;
+    map.actuator = dof.actuator;
+    map.scale = dof.scale;
+    map.offset = dof.offset;
+    map.is_gripper = dof.gripper_convention.has_value();
+    map.actuator_id = mj_name2id(&model, mjOBJ_ACTUATOR, dof.actuator.c_str());
+    if (map.actuator_id < 0) {
+      throw Error("action group " + std::to_string(group.group) + ": no actuator '" + dof.actuator +
+                  "' in the compiled scene");
+    }
+    const manifest::JointDescription* joint = robot.FindJoint(dof.joint);
+    const std::string mjcf_joint = joint != nullptr ? joint->mjcf_name() : dof.joint;
+    const int joint_id = mj_name2id(&model, mjOBJ_JOINT, mjcf_joint.c_str());
+    if (joint_id < 0) {
+      throw Error("action group " + std::to_string(group.group) + ": no joint '" + mjcf_joint +
+                  "' in the compiled scene");
+    }
+    map.qpos_address = model.jnt_qposadr[joint_id];
+    map.dof_address = model.jnt_dofadr[joint_id];
+    map.ctrl_limited = model.actuator_ctrllimited[map.actuator_id] != 0;
+    map.ctrl_min = model.actuator_ctrlrange[2 * map.actuator_id];
+    map.ctrl_max = model.actuator_ctrlrange[2 * map.actuator_id + 1];
+    dofs.push_back(std::move(map));
+  }
+}
+
+}  // namespace
+
+ActionMap ActionMap::Build(const mjModel& model, const manifest::RobotDescription& robot,
+                           const std::vector<manifest::ActuatorBinding>& bindings) {
+  ActionMap map;
+  for (const auto& binding : bindings) {
+    const manifest::ActionGroup* group = robot.FindGroup(binding.group);
+    if (group == nullptr) throw Error("no action group " + std::to_string(binding.group));
+    AddGroup(model, robot, *group, map.dofs_);
+  }
+  return map;
+}
+
+ActionMap ActionMap::BuildAll(const mjModel& model, const manifest::RobotDescription& robot) {
+  ActionMap map;
+  for (const auto& group : robot.action_groups) AddGroup(model, robot, group, map.dofs_);
+  return map;
+}
+
+int ActionMap::Apply(std::span<const double> action, mjData& data) const {
+  int clamped = 0;
+  for (std::size_t i = 0; i < dofs_.size(); ++i) {
+    const DofMap& dof = dofs_[i];
+    double ctrl = dof.scale * action[i] + dof.offset;
+    if (dof.ctrl_limited && (ctrl < dof.ctrl_min || ctrl > dof.ctrl_max)) {
+      ctrl = std::clamp(ctrl, dof.ctrl_min, dof.ctrl_max);
+      ++clamped;
+    }
+    data.ctrl[dof.actuator_id] = ctrl;
+  }
+  return clamped;
+}
+
+void ActionMap::ReadState(const mjData& data, std::span<double> state) const {
+  for (std::size_t i = 0; i < dofs_.size(); ++i) {
+    state[i] = (data.qpos[dofs_[i].qpos_address] - dofs_[i].offset) / dofs_[i].scale;
+  }
+}
+
+}  // namespace rsim::sim

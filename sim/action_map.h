@@ -1,0 +1,59 @@
+#pragma once
+
+// The action contract between a policy and the scene: the bound action groups' DoFs in action
+// order, each an affine map from action units to one actuator's ctrl (ALOHA's normalised gripper
+// 0..1 -> finger travel). Built once per scene from the robot file and the compatibility
+// bindings; applying an action allocates nothing.
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "manifest/compatibility.h"
+#include "manifest/robot_description.h"
+
+namespace rsim::sim {
+
+struct DofMap {
+  std::string joint;     // robot-file joint name
+  std::string actuator;  // MJCF actuator name
+  int actuator_id = -1;
+  int qpos_address = -1;  // the driven joint's qpos, for the state vector
+  int dof_address = -1;   // its qvel
+  double scale = 1.0;     // ctrl = scale * action + offset
+  double offset = 0.0;
+  bool ctrl_limited = false;
+  double ctrl_min = 0, ctrl_max = 0;
+  bool is_gripper = false;
+};
+
+class ActionMap {
+ public:
+  // Maps the bound groups (in binding order) onto `model`. Throws rsim::Error if a bound
+  // actuator or joint is missing from the model (the checker rules this out first).
+  static ActionMap Build(const mjModel& model, const manifest::RobotDescription& robot,
+                         const std::vector<manifest::ActuatorBinding>& bindings);
+  // All groups of the robot, in file order (runs without a skill, e.g. `--embodiment`).
+  static ActionMap BuildAll(const mjModel& model, const manifest::RobotDescription& robot);
+
+  std::size_t dim() const { return dofs_.size(); }
+  const std::vector<DofMap>& dofs() const { return dofs_; }
+
+  // Writes ctrl = scale * action + offset for each DoF, clamped to ctrlrange. Returns how many
+  // values were clamped. `action.size()` must equal dim().
+  int Apply(std::span<const double> action, mjData& data) const;
+  // The state vector: each DoF's joint position in action units, (qpos - offset) / scale.
+  void ReadState(const mjData& data, std::span<double> state) const;
+  // Action units for a desired ctrl value of DoF `i` (experts plan in ctrl space).
+  double ToAction(std::size_t i, double ctrl) const {
+    return (ctrl - dofs_[i].offset) / dofs_[i].scale;
+  }
+
+ private:
+  std::vector<DofMap> dofs_;
+};
+
+}  // namespace rsim::sim
