@@ -1,5 +1,6 @@
 add_subdirectory(manifest)
 add_subdirectory(sim)
+add_subdirectory(policies)
 add_subdirectory(eval)
 
 # Formatting is part of the suite: clang-format (Debian 12's, v14) over every C++ file.

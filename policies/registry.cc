@@ -1,0 +1,69 @@
+#include <string>
+#include <vector>
+
+#include "manifest/error.h"
+#include "manifest/field_reader.h"
+#include "policies/baselines.h"
+#include "policies/policy.h"
+#include "policies/scripted/aloha_experts.h"
+
+namespace rsim::policies {
+namespace {
+
+constexpr std::string_view kScripted = "scripted";
+
+bool Serves(const PolicyEntry& entry, std::string_view task) {
+  return entry.task.empty() || entry.task == task;
+}
+
+}  // namespace
+
+// To add a policy: write it under policies/, then add ONE line below (sorted by name).
+const std::vector<PolicyEntry>& BuiltinPolicies() {
+  static const std::vector<PolicyEntry> kPolicies = {
+      {"hold", "hold the reset pose (first observed state)", "", &CreateHoldPolicy},
+      {"random", "uniform in each DoF's ctrlrange, seeded per episode", "", &CreateRandomPolicy},
+      {"scripted_insertion", "privileged IK expert: peg into socket", "insertion",
+       &scripted::CreateInsertionExpert},
+      {"scripted_transfer_cube", "privileged IK expert: cube hand-over", "transfer_cube",
+       &scripted::CreateTransferCubeExpert},
+      {"zero", "the all-zero action", "", &CreateZeroPolicy},
+  };
+  return kPolicies;
+}
+
+const PolicyEntry& FindPolicy(std::string_view name, std::string_view task) {
+  std::vector<std::string> names;
+  const PolicyEntry* other_task = nullptr;
+  bool has_expert = false;
+  for (const PolicyEntry& entry : BuiltinPolicies()) {
+    const bool serves = Serves(entry, task);
+    const bool expert = !entry.task.empty() && entry.name.starts_with(kScripted);
+    if (serves && (entry.name == name || (name == kScripted && expert))) return entry;
+    if (entry.name == name) other_task = &entry;
+    if (serves) {
+      names.emplace_back(entry.name);
+      has_expert = has_expert || expert;
+    }
+  }
+  if (has_expert) names.emplace_back(kScripted);
+  Diagnostic d;
+  d.file = "--policy";
+  if (other_task != nullptr) {
+    d.what = "policy '" + std::string(name) + "' serves task '" + std::string(other_task->task) +
+             "', not '" + std::string(task) + "'";
+  } else if (name == kScripted) {
+    d.what = "no scripted expert for task '" + std::string(task) + "'";
+  } else {
+    d.what = "no policy '" + std::string(name) + "' for task '" + std::string(task) + "'";
+  }
+  d.expected = "one of " + manifest::JoinChoices(names);
+  if (other_task == nullptr) {
+    if (std::string near = manifest::ClosestMatch(name, names); !near.empty()) {
+      d.hint = "did you mean '" + near + "'?";
+    }
+  }
+  throw InputError({d});
+}
+
+}  // namespace rsim::policies
