@@ -10,6 +10,7 @@ add_library(rsim_eval
   check_command.cc
   cli.cc
   rollout.cc
+  run_command.cc
   video_writer.cc
   workspace.cc
 )

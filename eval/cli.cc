@@ -7,6 +7,7 @@
 #include <iomanip>
 
 #include "eval/check_command.h"
+#include "eval/run_command.h"
 #include "eval/workspace.h"
 #include "manifest/error.h"
 #include "manifest/manifest.h"
@@ -185,6 +186,25 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   check_cmd->add_option("--height", check.height, "Render height (default: each camera's own)");
   check_cmd->add_flag("--json", check.json, "Print the report as JSON");
 
+  RunOptions run;
+  CLI::App* run_cmd = app.add_subcommand(
+      "run",
+      "Roll out episodes headless (EGL): a skill on its embodiment, or --embodiment E alone");
+  run_cmd->add_option("--skill", run.skill, "Skill name under rskills/, folder or rskill.yaml");
+  run_cmd->add_option("--embodiment", run.embodiment, "Embodiment (default: the skill's)");
+  run_cmd->add_option("--task", run.task, "Task (default: the skill's evaluated task)");
+  run_cmd->add_option("--policy", run.policy,
+                      "Registered policy instead of the skill's own: scripted, hold, random, zero");
+  run_cmd->add_option("--episodes", run.episodes, "Number of episodes")->capture_default_str();
+  run_cmd->add_option("--seed", run.seed, "Seed of the first episode (episode i: seed + i)");
+  run_cmd->add_option("--video", run.video, "Write an H.264 mp4 of the observed camera");
+  run_cmd->add_option("--json", run.json, "Write per-episode results and the summary as JSON");
+  run_cmd->add_option("--renderer", run.renderer, "auto | gpu (fails without one) | cpu")
+      ->check(CLI::IsMember({"auto", "gpu", "cpu"}))
+      ->capture_default_str();
+  run_cmd->add_option("--width", run.width, "Render width (default: the cameras' own)");
+  run_cmd->add_option("--height", run.height, "Render height (default: the cameras' own)");
+
   std::vector<const char*> argv;
   for (const auto& a : args) argv.push_back(a.c_str());
   try {
@@ -203,6 +223,14 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (list_cmd->parsed()) return List(ws, list_what, out);
     if (schema_cmd->parsed()) return Schema(ws, schema_what, out);
     if (check_cmd->parsed()) return CheckCommand(ws, check, out);
+    if (run_cmd->parsed()) {
+      if (run.skill.empty() && run.embodiment.empty()) {
+        err << "rsim run: give --skill S or --embodiment E\n";
+        return kExitBadInput;
+      }
+      for (const auto& a : args) run.command_line += (run.command_line.empty() ? "" : " ") + a;
+      return RunCommand(ws, run, out, err);
+    }
   } catch (const InputError& e) {
     err << e.what() << '\n';
     return kExitBadInput;

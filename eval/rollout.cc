@@ -119,6 +119,7 @@ EpisodeResult EpisodeRunner::Run(std::uint64_t seed, StepObserver* observer) {
         break;
       }
       images = frames_->images();
+      if (observer) observer->OnObserved(step, images);
     }
     actions_.ReadState(d, state_);
 

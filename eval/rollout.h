@@ -70,6 +70,8 @@ class StepObserver {
  public:
   virtual ~StepObserver() = default;
   virtual void OnReset(const mjData& data) = 0;
+  // The cameras the policy observes at `step`, right after they are rendered.
+  virtual void OnObserved(int /*step*/, std::span<const policies::ImageView> /*images*/) {}
   virtual void OnStep(int step, const mjData& data, double reward) = 0;
 };
 

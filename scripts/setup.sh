@@ -45,6 +45,8 @@ cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRSIM_WER
 cmake --build "$build_dir" -j "$(nproc)"
 
 if [ "$run_main_job" = 1 ]; then
-  echo "setup: main job: rsim validate (every manifest, robot and suite in the tree)"
-  "$build_dir/eval/rsim" validate
+  # The main job: ACT's transfer-cube skill on rsim's ALOHA, with the scripted expert until the
+  # in-tree ONNX ACT policy lands (rsim run --skill act-aloha explains why it cannot run yet).
+  echo "setup: main job: rsim run --skill act-aloha --policy scripted"
+  "$build_dir/eval/rsim" run --skill act-aloha --policy scripted
 fi

@@ -1,5 +1,7 @@
 rsim_add_test(cli_test SRCS cli_test.cc LIBS rsim::eval)
 rsim_add_test(rollout_test SRCS rollout_test.cc LIBS rsim::eval)
+rsim_add_test(check_command_test SRCS check_command_test.cc LIBS rsim::eval)
+rsim_add_test(aloha_rollout_test SRCS aloha_rollout_test.cc LIBS rsim::eval)
 rsim_add_test(video_writer_test SRCS video_writer_test.cc LIBS rsim::eval)
 
 # The exported JSON Schemas, proven by an independent validator (ajv, from npm): every in-tree

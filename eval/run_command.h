@@ -1,0 +1,33 @@
+#pragma once
+
+// `rsim run`: roll out episodes of a skill (or of a bare embodiment) and report them.
+
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "eval/workspace.h"
+
+namespace rsim::eval {
+
+struct RunOptions {
+  std::string skill;       // a skill; or empty with `embodiment` for a run without one
+  std::string embodiment;  // default: the skill's embodiment
+  std::string task;        // default: the skill's evaluated task, else the embodiment's first
+  std::string policy;      // registered policy; default: the skill's own
+  int episodes = 1;
+  std::optional<std::uint64_t> seed;  // first episode's seed; default: the suite's base seed
+  std::string video;                  // write an H.264 mp4 of the observed camera
+  std::string json;                   // write per-episode results and the summary
+  std::string renderer = "auto";      // auto | gpu | cpu
+  std::optional<int> width, height;
+  std::string command_line;  // recorded in the JSON
+};
+
+// Returns the exit code: 0 when every episode ran (whatever its success), 2 on bad input or a
+// skill whose own policy cannot run, 3 on a compatibility mismatch, 4 on a runtime failure.
+int RunCommand(const Workspace& ws, const RunOptions& options, std::ostream& out,
+               std::ostream& err);
+
+}  // namespace rsim::eval

@@ -1,0 +1,145 @@
+#include "eval/check_command.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "eval/cli.h"
+#include "tests/manifest/test_util.h"
+
+namespace rsim::eval {
+namespace {
+
+using manifest::testing::WithKey;
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+
+// act-aloha's requirements in one-line form, so a test can break one at a time.
+constexpr char kAloha[] = R"(name: OpenRAL/rskill-act-test
+version: 0.1.0
+kind: vla
+model_family: act
+embodiment_tags: [aloha]
+sensors_required: [{modality: rgb, vla_feature_key: observation.images.top, min_width: 640, min_height: 480}]
+actuators_required: [{kind: joint_position, control_mode_semantics: {mode: absolute}}]
+weights_uri: hf://lerobot/act_aloha_sim_transfer_cube_human
+chunk_size: 100
+latency_budget: {per_chunk_ms: 25}
+description: ACT test skill.
+actions: [transfer]
+)";
+
+class CheckTest : public ::testing::Test {
+ protected:
+  std::string Write(const std::string& yaml) {
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("rsim_check_" + std::to_string(n_++));
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "rskill.yaml") << yaml;
+    return (dir / "rskill.yaml").string();
+  }
+  // Runs `rsim check` on `yaml`; returns {exit code, report text}.
+  std::pair<int, std::string> Check(const std::string& yaml) {
+    std::ostringstream out;
+    CheckOptions options;
+    options.skill = Write(yaml);
+    const int code = CheckCommand(Workspace::Discover(), options, out);
+    return {code, out.str()};
+  }
+  int n_ = 0;
+};
+
+TEST_F(CheckTest, InTreeActAlohaPasses) {
+  CheckOptions options;
+  options.skill = "act-aloha";
+  std::ostringstream out;
+  EXPECT_EQ(CheckCommand(Workspace::Discover(), options, out), kExitOk) << out.str();
+  EXPECT_THAT(out.str(), AllOf(HasSubstr("compatible: OpenRAL/rskill-act-aloha on aloha"),
+                               HasSubstr("n_dof filled from the robot; expected ; found 14"),
+                               HasSubstr("action dim 14")));
+}
+
+TEST_F(CheckTest, EachFaultExitsThreeNamingTheMismatch) {
+  const std::string cartesian =
+      "actuators_required: [{kind: cartesian_delta, control_mode_semantics: {mode: delta, "
+      "reference_frame: world}}]";
+  auto [code, report] = Check(WithKey(kAloha, "actuators_required", cartesian));
+  EXPECT_EQ(code, kExitMismatch);
+  EXPECT_THAT(report, AllOf(HasSubstr("FAIL actuators_required[0] cartesian_delta: the robot "
+                                      "advertises a group of this kind; expected a cartesian_delta "
+                                      "action group"),
+                            HasSubstr("found robot groups: joint_position (group 1, 14 dof")));
+
+  std::tie(code, report) = Check(WithKey(
+      kAloha, "actuators_required",
+      "actuators_required: [{kind: joint_torque, control_mode_semantics: {mode: absolute}}]"));
+  EXPECT_EQ(code, kExitMismatch);
+  EXPECT_THAT(report, HasSubstr("FAIL actuators_required[0] joint_torque: the robot advertises a "
+                                "group of this kind"));
+
+  std::tie(code, report) = Check(WithKey(
+      kAloha, "actuators_required",
+      "actuators_required: [{kind: joint_position, n_dof: 7, control_mode_semantics: {mode: "
+      "absolute}}]"));
+  EXPECT_EQ(code, kExitMismatch);
+  EXPECT_THAT(report, HasSubstr("FAIL actuators_required[0] joint_position: n_dof; expected 7; "
+                                "found 14 in group 1"));
+
+  std::tie(code, report) = Check(
+      WithKey(kAloha, "sensors_required",
+              "sensors_required: [{modality: rgb, vla_feature_key: observation.images.cam_high}]"));
+  EXPECT_EQ(code, kExitMismatch);
+  EXPECT_THAT(report, AllOf(HasSubstr("FAIL sensor observation.images.cam_high: a camera with this "
+                                      "feature key"),
+                            HasSubstr("observation.images.top")));
+
+  std::tie(code, report) = Check(WithKey(
+      kAloha, "sensors_required",
+      "sensors_required: [{modality: rgb, vla_feature_key: observation.images.top, min_width: "
+      "1920, min_height: 1080}]"));
+  EXPECT_EQ(code, kExitMismatch);
+  EXPECT_THAT(report, HasSubstr("FAIL sensor observation.images.top: render size meets the "
+                                "minimum; expected at least 1920x1080; found top renders at "
+                                "640x480"));
+}
+
+TEST_F(CheckTest, AllFiveFaultsInOneReport) {
+  std::string yaml = WithKey(kAloha, "sensors_required",
+                             "sensors_required: [{modality: rgb, vla_feature_key: "
+                             "observation.images.top, min_width: 1920, min_height: 1080}, "
+                             "{modality: rgb, vla_feature_key: observation.images.cam_high}]");
+  yaml = WithKey(yaml, "actuators_required",
+                 "actuators_required: [{kind: joint_position, n_dof: 7, control_mode_semantics: "
+                 "{mode: absolute}}, {kind: cartesian_delta, control_mode_semantics: {mode: delta, "
+                 "reference_frame: world}}, {kind: joint_torque, control_mode_semantics: {mode: "
+                 "absolute}}]");
+  const auto [code, report] = Check(yaml);
+  EXPECT_EQ(code, kExitMismatch);
+  EXPECT_THAT(report,
+              AllOf(HasSubstr("n_dof; expected 7"), HasSubstr("cartesian_delta: the robot"),
+                    HasSubstr("joint_torque: the robot"),
+                    HasSubstr("observation.images.cam_high: a camera with this feature key"),
+                    HasSubstr("at least 1920x1080")));
+  EXPECT_THAT(report, HasSubstr("NOT compatible"));
+}
+
+TEST_F(CheckTest, JsonReport) {
+  std::ostringstream out;
+  CheckOptions options;
+  options.skill = "act-aloha";
+  options.json = true;
+  EXPECT_EQ(CheckCommand(Workspace::Discover(), options, out), kExitOk);
+  EXPECT_THAT(out.str(), AllOf(HasSubstr("\"compatible\": true"), HasSubstr("\"n_dof\": 14")));
+}
+
+TEST_F(CheckTest, SkillWithNoSceneYetIsBadInput) {
+  CheckOptions options;
+  options.skill = "smolvla-libero";
+  EXPECT_THROW(RunCheck(Workspace::Discover(), options), InputError);
+}
+
+}  // namespace
+}  // namespace rsim::eval
