@@ -557,6 +557,62 @@ TEST(ManifestTest, PerKindRules) {
               HasSubstr("only playbook skills carry a playbook block"));
 }
 
+TEST(ManifestTest, MoreReferencePinnedCases) {
+  EXPECT_THAT(ErrorWith("actuators_required",
+                        "actuators_required: [{kind: warp_drive, control_mode_semantics: {mode: "
+                        "absolute}}]"),
+              HasSubstr("unknown control mode; got warp_drive"));
+  EXPECT_THAT(ErrorWith("actuators_required",
+                        "actuators_required: [{kind: joint_position, speed: 3, "
+                        "control_mode_semantics: {mode: absolute}}]"),
+              HasSubstr("actuators_required[0].speed: unknown key 'speed'"));
+  EXPECT_THAT(ErrorWith("model_family", "model_family: qwen35"),
+              HasSubstr("model_family: unknown model family; got qwen35"));
+  EXPECT_THAT(ErrorOf(KindFixture("vlm",
+                                  "ros_integration: {package: p, interface_type: t, "
+                                  "interface_name: /x}\n")),
+              HasSubstr("kind 'vlm' must not declare ros_integration"));
+  for (const char* bad : {"frame_window_s: 0", "target_fps: -1", "num_bins: 0"}) {
+    EXPECT_THAT(ErrorOf(KindFixture("reward", std::string("reward: {") + bad + "}\n")),
+                HasSubstr("out of range"))
+        << bad;
+  }
+  std::string playbook =
+      WithKey(KindFixture("playbook",
+                          "playbook: {trigger: t, body_uri: b, composes_tools: [], "
+                          "done_predicate: d, max_steps: 0}\nactuators_required: [{kind: "
+                          "joint_position, control_mode_semantics: {mode: absolute}}]\n"),
+              "role", "role: s2");
+  const std::string pb = ErrorOf(playbook);
+  EXPECT_THAT(pb, AllOf(HasSubstr("playbook.composes_tools: too few entries"),
+                        HasSubstr("playbook.max_steps: out of range; got 0")));
+  std::string playbook_ok =
+      WithKey(WithKey(KindFixture("playbook",
+                                  "playbook: {trigger: t, body_uri: b, composes_tools: [x], "
+                                  "done_predicate: d, max_steps: 3}\n"),
+                      "role", "role: s2"),
+              "actions", "actions: [plan]");
+  playbook_ok = WithKey(playbook_ok, "chunk_size", "chunk_size: 1");
+  EXPECT_THAT(ErrorOf(playbook_ok), HasSubstr("kind 'playbook' must not declare weights_uri"));
+  EXPECT_NO_THROW(Parse(WithKey(playbook_ok, "weights_uri", "")));
+  EXPECT_THAT(ErrorOf(WithKey(playbook_ok, "weights_uri", "") +
+                      "actuators_required: [{kind: joint_position, control_mode_semantics: {mode: "
+                      "absolute}}]\n"),
+              HasSubstr("A playbook composes other skills and actuates nothing itself."));
+  for (const char* uri : {"rskill://x/pre.json", "https://hf.co/x/pre.json"}) {
+    EXPECT_THAT(ErrorWith("processors", std::string("processors: {preprocessor_uri: ") + uri +
+                                            ", postprocessor_uri: hf://a/b/post.json}"),
+                HasSubstr("processors.preprocessor_uri: malformed value"))
+        << uri;
+  }
+  // Empty tags are refused for every kind.
+  for (const char* kind : {"vlm", "detector", "reward"}) {
+    EXPECT_THAT(ErrorOf(WithKey(KindFixture(kind, ""), "embodiment_tags", "embodiment_tags: []")),
+                HasSubstr("embodiment_tags must be non-empty"))
+        << kind;
+  }
+}
+
 TEST(ManifestTest, EveryErrorOfAFileInOneRun) {
   std::string yaml = WithKey(kValid, "schema_version", "schema_version: 0.1");
   yaml = WithKey(yaml, "chunk_size", "chunk_size: \"16\"");
