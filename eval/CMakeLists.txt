@@ -9,6 +9,7 @@ endif()
 add_library(rsim_eval
   check_command.cc
   cli.cc
+  render_command.cc
   rollout.cc
   run_command.cc
   video_writer.cc

@@ -7,6 +7,7 @@
 #include <iomanip>
 
 #include "eval/check_command.h"
+#include "eval/render_command.h"
 #include "eval/run_command.h"
 #include "eval/workspace.h"
 #include "manifest/error.h"
@@ -205,6 +206,19 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   run_cmd->add_option("--width", run.width, "Render width (default: the cameras' own)");
   run_cmd->add_option("--height", run.height, "Render height (default: the cameras' own)");
 
+  RenderStillOptions still;
+  CLI::App* render_cmd =
+      app.add_subcommand("render", "Render a task's reset state from a robot camera to a PNG");
+  render_cmd->add_option("--embodiment", still.embodiment, "Embodiment")->required();
+  render_cmd->add_option("--task", still.task, "Task (default: the embodiment's first)");
+  render_cmd->add_option("--camera", still.camera, "Robot camera (default: the first)");
+  render_cmd->add_option("--seed", still.seed, "Episode seed of the reset")->capture_default_str();
+  render_cmd->add_option("--width", still.width, "Width (default: the camera's)");
+  render_cmd->add_option("--height", still.height, "Height (default: the camera's)");
+  render_cmd->add_option("--out", still.out, "PNG file to write")->required();
+  render_cmd->add_option("--renderer", still.renderer, "auto | gpu | cpu")
+      ->check(CLI::IsMember({"auto", "gpu", "cpu"}));
+
   std::vector<const char*> argv;
   for (const auto& a : args) argv.push_back(a.c_str());
   try {
@@ -223,6 +237,7 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (list_cmd->parsed()) return List(ws, list_what, out);
     if (schema_cmd->parsed()) return Schema(ws, schema_what, out);
     if (check_cmd->parsed()) return CheckCommand(ws, check, out);
+    if (render_cmd->parsed()) return RenderStillCommand(ws, still, out);
     if (run_cmd->parsed()) {
       if (run.skill.empty() && run.embodiment.empty()) {
         err << "rsim run: give --skill S or --embodiment E\n";
