@@ -29,8 +29,9 @@ int RenderStillCommand(const Workspace& ws, const RenderStillOptions& options, s
   const manifest::LoadedRobot robot = manifest::LoadRobot(spec.robot_file);
   const sim::ModelPtr model = sim::LoadModel(spec.scene_xml, ws.scenes_dir() / options.embodiment);
   if (robot.robot.cameras.empty()) throw Error("robot '" + robot.robot.name + "' has no camera");
-  const manifest::CameraDescription* camera =
-      options.camera.empty() ? &robot.robot.cameras.front() : robot.robot.FindCamera(options.camera);
+  const manifest::CameraDescription* camera = options.camera.empty()
+                                                  ? &robot.robot.cameras.front()
+                                                  : robot.robot.FindCamera(options.camera);
   if (camera == nullptr) {
     std::vector<std::string> names;
     for (const auto& c : robot.robot.cameras) names.push_back(c.name);

@@ -63,14 +63,15 @@ TEST_P(SceneSmokeTest, LoadsHoldsStillAndRendersEveryCamera) {
                                .height = static_cast<int>(camera.height)});
     std::vector<std::uint8_t> rgb(renderer.frame_bytes());
     renderer.Render(*data, id, rgb);
-    EXPECT_FALSE(AnalyzeFrame(rgb).constant) << "camera " << camera.name << " renders a constant image";
+    EXPECT_FALSE(AnalyzeFrame(rgb).constant)
+        << "camera " << camera.name << " renders a constant image";
   }
 }
 
 std::string TestName(const ::testing::TestParamInfo<std::string>& info) {
   const fs::path p(info.param);
-  std::string name = p.parent_path().parent_path().filename().string() + "_" +
-                     p.parent_path().filename().string();
+  std::string name =
+      p.parent_path().parent_path().filename().string() + "_" + p.parent_path().filename().string();
   for (char& c : name) {
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   }
