@@ -4,7 +4,14 @@ add_library(rsim_policies
   baselines.cc
   registry.cc
   scripted/aloha_experts.cc
+  scripted/franka_panda_expert.cc
+  scripted/google_robot_expert.cc
   scripted/ik.cc
+  scripted/pusht_expert.cc
+  scripted/sawyer_expert.cc
+  scripted/so100_follower_expert.cc
+  scripted/ur_expert.cc
+  scripted/widowx_expert.cc
 )
 add_library(rsim::policies ALIAS rsim_policies)
 rsim_target_defaults(rsim_policies)

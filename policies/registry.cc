@@ -6,6 +6,13 @@
 #include "policies/baselines.h"
 #include "policies/policy.h"
 #include "policies/scripted/aloha_experts.h"
+#include "policies/scripted/franka_panda_expert.h"
+#include "policies/scripted/google_robot_expert.h"
+#include "policies/scripted/pusht_expert.h"
+#include "policies/scripted/sawyer_expert.h"
+#include "policies/scripted/so100_follower_expert.h"
+#include "policies/scripted/ur_expert.h"
+#include "policies/scripted/widowx_expert.h"
 
 namespace rsim::policies {
 namespace {
@@ -25,6 +32,20 @@ const std::vector<PolicyEntry>& BuiltinPolicies() {
       {"random", "uniform in each DoF's ctrlrange, seeded per episode", "", &CreateRandomPolicy},
       {"scripted_insertion", "privileged IK expert: peg into socket", "insertion",
        &scripted::CreateInsertionExpert},
+      {"scripted_pick_can", "privileged IK expert: lift the coke can", "pick_can",
+       &scripted::CreatePickCanExpert},
+      {"scripted_pick_lift", "privileged IK expert: lift the cube (SO-100)", "pick_lift",
+       &scripted::CreateSo100PickLiftExpert},
+      {"scripted_pick_place", "privileged IK expert: cube into the basket", "pick_place",
+       &scripted::CreateFrankaPickPlaceExpert},
+      {"scripted_push", "privileged IK expert: puck onto the goal (Sawyer)", "push",
+       &scripted::CreateSawyerPushExpert},
+      {"scripted_push_t", "privileged push planner on the simulator: T onto the goal", "push_t",
+       &scripted::CreatePushTExpert},
+      {"scripted_push_to_target", "privileged IK expert: push the block (UR arms)",
+       "push_to_target", &scripted::CreatePushToTargetExpert},
+      {"scripted_put_on_towel", "privileged IK expert: spoon onto the towel (WidowX)",
+       "put_on_towel", &scripted::CreateWidowxPutOnTowelExpert},
       {"scripted_transfer_cube", "privileged IK expert: cube hand-over", "transfer_cube",
        &scripted::CreateTransferCubeExpert},
       {"zero", "the all-zero action", "", &CreateZeroPolicy},

@@ -10,6 +10,14 @@ add_library(rsim_sim
   task_registry.cc
   tasks/task_util.cc
   tasks/aloha/aloha_tasks.cc
+  tasks/pusht/coverage.cc
+  tasks/pusht/pusht_tasks.cc
+  tasks/franka_panda/franka_panda_tasks.cc
+  tasks/google_robot/google_robot_tasks.cc
+  tasks/sawyer/sawyer_tasks.cc
+  tasks/ur/ur_tasks.cc
+  tasks/so100_follower/so100_follower_tasks.cc
+  tasks/widowx/widowx_tasks.cc
 )
 add_library(rsim::sim ALIAS rsim_sim)
 rsim_target_defaults(rsim_sim)

@@ -46,7 +46,10 @@ class Task {
   // The reward of the current state, in [0, max_reward()].
   virtual double Reward(const mjModel& model, const mjData& data) const = 0;
   virtual double max_reward() const = 0;
-  bool IsSuccess(double reward) const { return reward >= max_reward(); }
+  // The reward at or above which a step counts as a success: max_reward() unless a task succeeds
+  // below its best reward (PushT: reward = coverage in [0, 1], success at coverage >= 0.95).
+  virtual double SuccessThreshold() const { return max_reward(); }
+  bool IsSuccess(double reward) const { return reward >= SuccessThreshold(); }
 };
 
 struct TaskEntry {

@@ -4,6 +4,13 @@
 #include "manifest/field_reader.h"
 #include "sim/task.h"
 #include "sim/tasks/aloha/aloha_tasks.h"
+#include "sim/tasks/franka_panda/franka_panda_tasks.h"
+#include "sim/tasks/google_robot/google_robot_tasks.h"
+#include "sim/tasks/pusht/pusht_tasks.h"
+#include "sim/tasks/sawyer/sawyer_tasks.h"
+#include "sim/tasks/so100_follower/so100_follower_tasks.h"
+#include "sim/tasks/ur/ur_tasks.h"
+#include "sim/tasks/widowx/widowx_tasks.h"
 
 namespace rsim::sim {
 
@@ -14,6 +21,18 @@ const std::vector<TaskEntry>& BuiltinTasks() {
       {"insertion", "aloha", "peg into socket, mid-air (ACT)", &tasks::CreateAlohaInsertion},
       {"transfer_cube", "aloha", "hand the cube from the right arm to the left (ACT)",
        &tasks::CreateAlohaTransferCube},
+      {"pick_place", "franka_panda", "cube into the basket (LIBERO-style)",
+       &tasks::CreateFrankaPickPlace},
+      {"pick_can", "google_robot", "pick up the coke can (SimplerEnv)",
+       &tasks::CreateGoogleRobotPickCan},
+      {"push_t", "pusht", "push the T block onto its goal pose (gym-pusht)",
+       &tasks::CreatePushtPushT},
+      {"push", "sawyer", "push the puck onto the goal (Meta-World push-v3-like)",
+       &tasks::CreateSawyerPush},
+      {"pick_lift", "so100_follower", "lift the cube 5 cm (SO-100)", &tasks::CreateSo100PickLift},
+      {"push_to_target", "ur10e", "push the block onto the goal", &tasks::CreateUrPushToTarget},
+      {"push_to_target", "ur5e", "push the block onto the goal", &tasks::CreateUrPushToTarget},
+      {"put_on_towel", "widowx", "spoon onto the towel (Bridge)", &tasks::CreateWidowxPutOnTowel},
   };
   return kTasks;
 }

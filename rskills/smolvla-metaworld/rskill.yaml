@@ -40,6 +40,7 @@ description: >-
   and does not run them in-process.
 actions: [pick_and_place, push, open, close, generalist]
 scenes: [tabletop]
-action_contract:
-  dim: 4
-  representation: delta_ee_3d_plus_gripper
+# No action_contract: the upstream checkpoint emits Meta-World's 4-D action (end-effector xyz
+# delta via mocap, plus gripper), which rsim's joint-position Sawyer does not execute. The ADR's
+# joint_position declaration above stands (7 DoF, auto-filled from the sawyer robot file); the
+# former `action_contract: {dim: 4, representation: delta_ee_3d_plus_gripper}` contradicted it.

@@ -135,10 +135,17 @@ TEST_F(CheckTest, JsonReport) {
   EXPECT_THAT(out.str(), AllOf(HasSubstr("\"compatible\": true"), HasSubstr("\"n_dof\": 14")));
 }
 
-TEST_F(CheckTest, SkillWithNoSceneYetIsBadInput) {
+TEST_F(CheckTest, UnknownEmbodimentIsBadInputWithASuggestion) {
   CheckOptions options;
-  options.skill = "smolvla-libero";
-  EXPECT_THROW(RunCheck(Workspace::Discover(), options), InputError);
+  options.skill = "act-aloha";
+  options.embodiment = "alohaa";
+  try {
+    RunCheck(Workspace::Discover(), options);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("unknown embodiment 'alohaa'"),
+                                HasSubstr("did you mean 'aloha'?")));
+  }
 }
 
 }  // namespace

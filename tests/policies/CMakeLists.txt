@@ -1,1 +1,8 @@
 rsim_add_test(policies_test SRCS policies_test.cc LIBS rsim::policies)
+rsim_add_test(franka_panda_expert_test SRCS franka_panda_expert_test.cc LIBS rsim::policies)
+rsim_add_test(sawyer_expert_test SRCS sawyer_expert_test.cc LIBS rsim::policies)
+rsim_add_test(pusht_expert_test SRCS pusht_expert_test.cc LIBS rsim::policies)
+rsim_add_test(ur_expert_test SRCS ur_expert_test.cc LIBS rsim::policies)
+rsim_add_test(google_robot_expert_test SRCS google_robot_expert_test.cc LIBS rsim::policies)
+rsim_add_test(so100_follower_expert_test SRCS so100_follower_expert_test.cc LIBS rsim::policies)
+rsim_add_test(widowx_expert_test SRCS widowx_expert_test.cc LIBS rsim::policies)
