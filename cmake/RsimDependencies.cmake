@@ -40,4 +40,6 @@ set(CMAKE_BUILD_RPATH_USE_ORIGIN OFF)
 # Headless rendering: EGL (Mesa's surfaceless llvmpipe, or an NVIDIA device) and desktop GL.
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# sha256 of scene, suite and weight files in results' provenance.
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)

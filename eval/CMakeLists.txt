@@ -9,17 +9,24 @@ endif()
 add_library(rsim_eval
   check_command.cc
   cli.cc
+  eval_command.cc
+  gate.cc
+  gate_command.cc
+  nightly_command.cc
   render_command.cc
+  session.cc
+  results.cc
   rollout.cc
   run_command.cc
   video_writer.cc
   workspace.cc
+  writeback.cc
 )
 add_library(rsim::eval ALIAS rsim_eval)
 rsim_target_defaults(rsim_eval)
 target_link_libraries(rsim_eval PRIVATE ${OpenCV_LIBS})
 target_include_directories(rsim_eval SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(rsim_eval PUBLIC rsim::manifest rsim::sim rsim::policies PRIVATE CLI11::CLI11)
+target_link_libraries(rsim_eval PUBLIC rsim::manifest rsim::sim rsim::policies PRIVATE CLI11::CLI11 OpenSSL::Crypto)
 target_compile_definitions(rsim_eval PRIVATE
   RSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RSIM_VERSION="${PROJECT_VERSION}"

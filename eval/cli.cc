@@ -7,7 +7,11 @@
 #include <iomanip>
 
 #include "eval/check_command.h"
+#include "eval/eval_command.h"
+#include "eval/gate_command.h"
+#include "eval/nightly_command.h"
 #include "eval/render_command.h"
+#include "eval/results.h"
 #include "eval/run_command.h"
 #include "eval/workspace.h"
 #include "manifest/error.h"
@@ -219,6 +223,56 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   render_cmd->add_option("--renderer", still.renderer, "auto | gpu | cpu")
       ->check(CLI::IsMember({"auto", "gpu", "cpu"}));
 
+  EvalOptions eval;
+  CLI::App* eval_cmd = app.add_subcommand(
+      "eval", "Evaluate a skill on a benchmark suite over N workers (same results for any N)");
+  eval_cmd->add_option("--skill", eval.skill, "Skill name under rskills/, folder or rskill.yaml")
+      ->required();
+  eval_cmd->add_option("--suite", eval.suite, "Suite id (eval/suites/<id>.yaml)")->required();
+  eval_cmd->add_option("--jobs", eval.jobs, "Worker threads")->capture_default_str();
+  eval_cmd->add_option("--episodes", eval.episodes,
+                       "Episodes per task (fewer than the suite's is a smoke run: never recorded)");
+  eval_cmd->add_option("--policy", eval.policy, "A registered policy instead of the skill's own");
+  eval_cmd->add_option("--out", eval.out, "Output folder (default: results/runs/...)");
+  eval_cmd->add_flag("--record", eval.record,
+                     "Write rskills/<skill>/eval/<suite>.json and the manifest's benchmarks entry "
+                     "(full-protocol runs of the skill's own policy only)");
+  eval_cmd->add_option("--shard", eval.shard,
+                       "K/N: run episodes i with i mod N == K (default: from Slurm or Kubernetes "
+                       "Indexed Job variables, else 0/1)");
+  eval_cmd->add_option("--renderer", eval.renderer, "auto | gpu | cpu")
+      ->check(CLI::IsMember({"auto", "gpu", "cpu"}));
+
+  GateOptions gate;
+  CLI::App* gate_cmd = app.add_subcommand(
+      "gate", "Regression gate: static checks for every skill; --dynamic re-runs recorded suites");
+  gate_cmd->add_option("--skill", gate.skill, "One skill");
+  gate_cmd->add_flag("--all", gate.all, "Every skill under rskills/");
+  gate_cmd->add_flag("--dynamic", gate.dynamic,
+                     "Re-run each recorded suite on the same seeds and test for a real drop");
+  gate_cmd->add_option("--episodes", gate.episodes, "Dynamic: the first N episodes of each suite");
+  gate_cmd->add_option("--policy", gate.policy,
+                       "Dynamic: a candidate policy in place of the skill's own");
+  gate_cmd->add_option("--jobs", gate.jobs, "Worker threads")->capture_default_str();
+  gate_cmd->add_option("--junit", gate.junit, "Write JUnit XML");
+
+  NightlyOptions nightly;
+  CLI::App* nightly_cmd = app.add_subcommand(
+      "nightly", "Run every runnable skill's suites, gate them, and write a summary page");
+  nightly_cmd->add_option("--out", nightly.out, "Output folder, e.g. results/nightly/2026-12-12")
+      ->required();
+  nightly_cmd->add_option("--jobs", nightly.jobs, "Worker threads")->capture_default_str();
+  nightly_cmd->add_flag(
+      "--no-videos", [&](std::int64_t) { nightly.videos = false; },
+      "Skip filming the first episode of each suite");
+
+  std::string merge_out;
+  std::vector<std::string> merge_inputs;
+  CLI::App* merge_cmd = app.add_subcommand(
+      "merge", "Merge shard results (rsim eval --shard K/N) into the single run's result");
+  merge_cmd->add_option("--out", merge_out, "Merged result.json to write")->required();
+  merge_cmd->add_option("shards", merge_inputs, "Shard result.json files")->required();
+
   std::vector<const char*> argv;
   for (const auto& a : args) argv.push_back(a.c_str());
   try {
@@ -238,6 +292,26 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (schema_cmd->parsed()) return Schema(ws, schema_what, out);
     if (check_cmd->parsed()) return CheckCommand(ws, check, out);
     if (render_cmd->parsed()) return RenderStillCommand(ws, still, out);
+    if (eval_cmd->parsed()) {
+      for (const auto& a : args) eval.command_line += (eval.command_line.empty() ? "" : " ") + a;
+      return EvalCommand(ws, eval, out, err);
+    }
+    if (gate_cmd->parsed()) return GateCommand(ws, gate, out, err);
+    if (nightly_cmd->parsed()) {
+      for (const auto& a : args)
+        nightly.command_line += (nightly.command_line.empty() ? "" : " ") + a;
+      return NightlyCommand(ws, nightly, out, err);
+    }
+    if (merge_cmd->parsed()) {
+      std::vector<nlohmann::json> shards;
+      for (const auto& f : merge_inputs) shards.push_back(ReadJsonFile(f));
+      const nlohmann::json merged = MergeShards(shards);
+      WriteJsonAtomically(merge_out, merged);
+      out << "merged " << shards.size() << " shards (" << merged["episodes"].size()
+          << " episodes, score " << merged["summary"]["score"].get<double>() << ") into "
+          << merge_out << '\n';
+      return kExitOk;
+    }
     if (run_cmd->parsed()) {
       if (run.skill.empty() && run.embodiment.empty()) {
         err << "rsim run: give --skill S or --embodiment E\n";

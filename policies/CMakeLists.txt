@@ -2,6 +2,7 @@
 # (IK on the simulator state). Depends on rsim::sim and Eigen.
 add_library(rsim_policies
   baselines.cc
+  fault_policies.cc
   registry.cc
   scripted/aloha_experts.cc
   scripted/franka_panda_expert.cc

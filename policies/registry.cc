@@ -4,6 +4,7 @@
 #include "manifest/error.h"
 #include "manifest/field_reader.h"
 #include "policies/baselines.h"
+#include "policies/fault_policies.h"
 #include "policies/policy.h"
 #include "policies/scripted/aloha_experts.h"
 #include "policies/scripted/franka_panda_expert.h"
@@ -29,6 +30,7 @@ bool Serves(const PolicyEntry& entry, std::string_view task) {
 const std::vector<PolicyEntry>& BuiltinPolicies() {
   static const std::vector<PolicyEntry> kPolicies = {
       {"hold", "hold the reset pose (first observed state)", "", &CreateHoldPolicy},
+      {"nan", "fault injection: NaN actions (recorded as action_invalid)", "", &CreateNanPolicy},
       {"random", "uniform in each DoF's ctrlrange, seeded per episode", "", &CreateRandomPolicy},
       {"scripted_insertion", "privileged IK expert: peg into socket", "insertion",
        &scripted::CreateInsertionExpert},
@@ -48,6 +50,8 @@ const std::vector<PolicyEntry>& BuiltinPolicies() {
        "put_on_towel", &scripted::CreateWidowxPutOnTowelExpert},
       {"scripted_transfer_cube", "privileged IK expert: cube hand-over", "transfer_cube",
        &scripted::CreateTransferCubeExpert},
+      {"scripted_weakened", "fault injection: the task's expert, frozen in ~25% of episodes", "",
+       &CreateWeakenedExpert},
       {"zero", "the all-zero action", "", &CreateZeroPolicy},
   };
   return kPolicies;

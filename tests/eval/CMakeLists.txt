@@ -2,6 +2,8 @@ rsim_add_test(cli_test SRCS cli_test.cc LIBS rsim::eval)
 rsim_add_test(rollout_test SRCS rollout_test.cc LIBS rsim::eval)
 rsim_add_test(check_command_test SRCS check_command_test.cc LIBS rsim::eval)
 rsim_add_test(aloha_rollout_test SRCS aloha_rollout_test.cc LIBS rsim::eval)
+rsim_add_test(eval_test SRCS eval_test.cc LIBS rsim::eval)
+rsim_add_test(gate_test SRCS gate_test.cc LIBS rsim::eval)
 rsim_add_test(video_writer_test SRCS video_writer_test.cc LIBS rsim::eval)
 
 # The exported JSON Schemas, proven by an independent validator (ajv, from npm): every in-tree
@@ -24,8 +26,25 @@ if(NODE_EXECUTABLE)
            ${_schemas}/manifest.schema.json
            ${PROJECT_SOURCE_DIR}/tests/testdata/bad/string_chunk_size.rskill.yaml)
   set_tests_properties(schema_ajv_refuses_bad_manifest PROPERTIES WILL_FAIL TRUE)
+  file(GLOB _records ${PROJECT_SOURCE_DIR}/rskills/*/eval/*.json)
+  add_test(NAME schema_ajv_eval_records COMMAND ${NODE_EXECUTABLE} ${_check}
+           ${PROJECT_SOURCE_DIR}/eval/schema/run_result.schema.json ${_records})
+  set_tests_properties(schema_ajv_eval_records PROPERTIES LABELS "schema" TIMEOUT 60)
   set_tests_properties(schema_ajv_manifests schema_ajv_robots schema_ajv_suites
                        schema_ajv_refuses_bad_manifest PROPERTIES LABELS "schema" TIMEOUT 60)
 else()
   message(WARNING "node not found: the ajv schema checks are not registered (run scripts/setup.sh)")
 endif()
+
+# The regression gates CI runs on every commit: static for every in-tree skill, and a small
+# dynamic gate of the scripted skills against their recorded baselines (same seeds).
+add_test(NAME gate_static_all
+         COMMAND rsim gate --all --junit ${CMAKE_BINARY_DIR}/gate_static.xml)
+add_test(NAME gate_dynamic_scripted_transfer_cube
+         COMMAND rsim gate --skill scripted-aloha-transfer-cube --dynamic --episodes 10 --jobs 2
+                 --junit ${CMAKE_BINARY_DIR}/gate_dynamic_transfer_cube.xml)
+add_test(NAME gate_dynamic_scripted_insertion
+         COMMAND rsim gate --skill scripted-aloha-insertion --dynamic --episodes 10 --jobs 2
+                 --junit ${CMAKE_BINARY_DIR}/gate_dynamic_insertion.xml)
+set_tests_properties(gate_static_all gate_dynamic_scripted_transfer_cube
+                     gate_dynamic_scripted_insertion PROPERTIES LABELS "gate" TIMEOUT 300)

@@ -114,7 +114,7 @@ TEST(RunCommandTest, EmbodimentRunWritesJsonWithEveryEpisode) {
   EXPECT_EQ(j["episodes"][0]["outcome"], "completed");
   EXPECT_EQ(j["episodes"][0]["steps"], 400);
   EXPECT_EQ(j["summary"]["success_rate"], 0.0);
-  EXPECT_EQ(j["mujoco_version"], "3.17.0");
+  EXPECT_EQ(j["provenance"]["mujoco_version"], "3.17.0");
 }
 
 TEST(RunCommandTest, UnknownPolicyAndTaskNameTheChoices) {

@@ -1,0 +1,361 @@
+#include "eval/eval_command.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
+#include <iomanip>
+#include <map>
+#include <mutex>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "eval/cli.h"
+#include "eval/results.h"
+#include "eval/session.h"
+#include "eval/writeback.h"
+#include "manifest/field_reader.h"
+#include "manifest/manifest.h"
+#include "manifest/suite.h"
+
+namespace rsim::eval {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+[[noreturn]] void Fail(std::string where, std::string what, std::string got, std::string expected) {
+  Diagnostic d;
+  d.file = std::move(where);
+  d.what = std::move(what);
+  d.got = std::move(got);
+  d.expected = std::move(expected);
+  throw InputError({d});
+}
+
+int EnvInt(const char* name, int fallback) {
+  const char* v = std::getenv(name);
+  return v != nullptr && *v != '\0' ? std::atoi(v) : fallback;
+}
+
+std::string UtcStamp() {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof(stamp), "%Y%m%dT%H%M%SZ", std::gmtime(&now));
+  return stamp;
+}
+
+// Progress on stderr: a bar with ETA on a terminal, a plain line per episode otherwise.
+class Progress {
+ public:
+  Progress(std::ostream& err, int total, bool bar)
+      : err_(err), total_(total), bar_(bar && isatty(STDERR_FILENO)), start_(Clock::now()) {}
+  void Done(const EpisodeRecord& rec) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++done_;
+    successes_ += rec.result.success;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    const double eta = done_ > 0 ? elapsed / done_ * (total_ - done_) : 0;
+    if (bar_) {
+      const int width = 30;
+      const int filled = total_ > 0 ? width * done_ / total_ : width;
+      err_ << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << done_
+           << "/" << total_ << " episodes, " << successes_ << " successes, ETA " << std::fixed
+           << std::setprecision(0) << eta << " s   " << std::defaultfloat << std::flush;
+      if (done_ == total_) err_ << '\n';
+    } else {
+      err_ << "episode " << done_ << "/" << total_ << ": " << rec.task << " #" << rec.index
+           << " seed " << rec.result.seed << " " << (rec.result.success ? "success" : "failure")
+           << " (" << OutcomeName(rec.result.outcome) << "), ETA " << std::fixed
+           << std::setprecision(0) << eta << " s" << std::defaultfloat << '\n';
+    }
+  }
+
+ private:
+  std::ostream& err_;
+  const int total_;
+  const bool bar_;
+  const Clock::time_point start_;
+  std::mutex mutex_;
+  int done_ = 0;
+  int successes_ = 0;
+};
+
+}  // namespace
+
+Shard ResolveShard(const std::string& flag) {
+  Shard shard;
+  if (!flag.empty()) {
+    static const std::regex kShard(R"(^(\d+)/(\d+)$)");
+    std::smatch m;
+    if (!std::regex_match(flag, m, kShard))
+      Fail("--shard", "malformed shard", flag, "K/N, e.g. 0/3");
+    shard = {std::stoi(m[1]), std::stoi(m[2])};
+  } else if (std::getenv("SLURM_ARRAY_TASK_ID") != nullptr) {
+    shard = {EnvInt("SLURM_ARRAY_TASK_ID", 0) - EnvInt("SLURM_ARRAY_TASK_MIN", 0),
+             EnvInt("SLURM_ARRAY_TASK_COUNT", 1)};
+  } else if (std::getenv("JOB_COMPLETION_INDEX") != nullptr) {
+    shard = {EnvInt("JOB_COMPLETION_INDEX", 0), EnvInt("RSIM_SHARD_COUNT", 1)};
+  }
+  if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count) {
+    Fail("--shard", "shard index out of range",
+         std::to_string(shard.index) + "/" + std::to_string(shard.count), "0 <= K < N");
+  }
+  return shard;
+}
+
+nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, std::ostream& out,
+                             std::ostream& err) {
+  const fs::path suite_file = ws.suites_dir() / (options.suite + ".yaml");
+  if (!fs::is_regular_file(suite_file)) {
+    const auto ids = manifest::SuiteIds(ws.suites_dir());
+    std::vector<std::string> names(ids.begin(), ids.end());
+    Diagnostic d;
+    d.file = "--suite";
+    d.what = "no suite '" + options.suite + "'";
+    d.expected = "one of " + manifest::JoinChoices(names);
+    if (std::string near = manifest::ClosestMatch(options.suite, names); !near.empty()) {
+      d.hint = "did you mean '" + near + "'?";
+    }
+    throw InputError({d});
+  }
+  const manifest::Suite suite = manifest::LoadSuite(suite_file).suite;
+  const Shard shard = ResolveShard(options.shard);
+  const int episodes = options.episodes.value_or(static_cast<int>(suite.episodes));
+  if (episodes < 1) Fail("--episodes", "at least one episode", std::to_string(episodes), ">= 1");
+  if (options.jobs < 1) Fail("--jobs", "at least one worker", std::to_string(options.jobs), ">= 1");
+
+  // Sessions: one per task, shared by the workers (one const mjModel each).
+  std::vector<std::unique_ptr<Session>> sessions;
+  for (const std::string& task : suite.tasks) {
+    SessionOptions so;
+    so.skill = options.skill;
+    so.embodiment = suite.embodiment;
+    so.task = task;
+    so.policy = options.policy;
+    so.width = static_cast<int>(suite.render.width);
+    so.height = static_cast<int>(suite.render.height);
+    so.shadows = suite.render.shadows;
+    so.msaa_samples = static_cast<int>(suite.render.msaa_samples);
+    so.renderer = options.renderer;
+    if (suite.max_steps) so.max_steps = static_cast<int>(*suite.max_steps);
+    sessions.push_back(Session::Open(ws, so));
+  }
+  const Session& first = *sessions.front();
+  const bool full_protocol = !options.episodes.has_value() || *options.episodes == suite.episodes;
+  const bool own_policy = first.policy_is_skills_own();
+  if (options.record) {
+    std::string why;
+    if (!full_protocol)
+      why = "a smoke run (--episodes " + std::to_string(episodes) + " of " +
+            std::to_string(suite.episodes) + ")";
+    if (shard.count > 1)
+      why = "one shard (" + std::to_string(shard.index) + "/" + std::to_string(shard.count) +
+            "); merge the shards, then record";
+    if (!own_policy) why = "a --policy override (" + std::string(first.policy().name) + ")";
+    if (!why.empty()) {
+      Fail("--record", "only a full-protocol run of the skill's own policy is recorded", why,
+           "all " + std::to_string(suite.episodes) + " episodes of " + suite.id +
+               ", no --policy, no --shard");
+    }
+  }
+
+  // Work items: (task, episode index) of this shard, in a fixed order.
+  struct Item {
+    std::size_t task;
+    int index;
+  };
+  std::vector<Item> items;
+  for (std::size_t t = 0; t < sessions.size(); ++t) {
+    for (int i = 0; i < episodes; ++i) {
+      if (i % shard.count == shard.index) items.push_back({t, i});
+    }
+  }
+  std::vector<EpisodeRecord> records(items.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex error_mutex;
+  std::string worker_error;
+  std::string gl_renderer = "none (no camera rendered)";
+  Progress progress(err, static_cast<int>(items.size()), options.progress_bar);
+  const auto start = Clock::now();
+  auto work = [&](int worker_index) {
+    try {
+      // Each worker owns its EGL context, renderer, mjData, task and policy per task.
+      std::map<std::size_t, std::unique_ptr<Worker>> workers;
+      for (std::size_t k; (k = next.fetch_add(1)) < items.size();) {
+        const Item& item = items[k];
+        auto& w = workers[item.task];
+        if (!w) {
+          w = std::make_unique<Worker>(*sessions[item.task]);
+          if (w->frames() && worker_index == 0) {
+            std::lock_guard<std::mutex> lock(error_mutex);
+            gl_renderer = w->frames()->context().gl_renderer();
+          }
+        }
+        const std::uint64_t seed = static_cast<std::uint64_t>(suite.base_seed + item.index);
+        records[k] = {suite.tasks[item.task], item.index, w->Run(seed)};
+        progress.Done(records[k]);
+      }
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      worker_error = e.what();
+      next = items.size();  // stop the others
+    }
+  };
+  std::vector<std::thread> threads;
+  const int jobs = std::min<int>(options.jobs, std::max<int>(1, static_cast<int>(items.size())));
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(work, j);
+  work(0);
+  for (auto& t : threads) t.join();
+  if (!worker_error.empty()) throw Error("evaluation worker failed: " + worker_error);
+  const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+
+  // The results file.
+  nlohmann::json j;
+  j["kind"] = "suite";
+  j["suite"] = suite.id;
+  j["skill"] = first.skill() ? nlohmann::json(first.skill()->manifest.name) : nullptr;
+  j["embodiment"] = suite.embodiment;
+  j["tasks"] = suite.tasks;
+  j["policy"] = first.policy().name;
+  j["policy_is_skills_own"] = own_policy;
+  j["protocol"] = {{"episodes_per_task", episodes},
+                   {"suite_episodes_per_task", suite.episodes},
+                   {"base_seed", suite.base_seed},
+                   {"max_steps", first.rollout().max_steps},
+                   {"full_protocol", full_protocol && shard.count == 1},
+                   {"shard", {{"index", shard.index}, {"count", shard.count}}},
+                   {"render",
+                    {{"width", suite.render.width},
+                     {"height", suite.render.height},
+                     {"shadows", suite.render.shadows},
+                     {"msaa_samples", suite.render.msaa_samples}}},
+                   {"jobs", jobs}};
+  nlohmann::json prov = BaseProvenance(options.command_line);
+  prov["gl_renderer"] = gl_renderer;
+  nlohmann::json hashes = nlohmann::json::object();
+  for (const auto& s : sessions) {
+    for (const auto& f : s->scene_files())
+      hashes[fs::relative(f, ws.root).string()] = Sha256File(f);
+  }
+  prov["scene_sha256"] = hashes;
+  prov["suite_sha256"] = Sha256File(suite_file);
+  if (!first.policy_weights().empty() && fs::is_regular_file(first.policy_weights())) {
+    prov["policy_weights_sha256"] = Sha256File(first.policy_weights());
+  }
+  if (first.skill()) prov["manifest_sha256"] = Sha256File(first.skill()->file);
+  j["provenance"] = prov;
+  j["episodes"] = nlohmann::json::array();
+  for (const auto& rec : records) j["episodes"].push_back(EpisodeToJson(rec));
+  j["summary"] = SuiteAggregates(records, suite.tasks, wall_s);
+
+  const std::string skill_dir =
+      first.skill() ? first.skill()->file.parent_path().filename().string() : first.embodiment();
+  const fs::path out_dir =
+      options.out.empty()
+          ? ws.root / "results" / "runs" / (suite.id + "__" + skill_dir + "__" + UtcStamp())
+          : fs::path(options.out);
+  WriteJsonAtomically(out_dir / "result.json", j);
+  out << "suite " << suite.id << ": " << (first.skill() ? first.skill()->manifest.name : "-")
+      << " with " << first.policy().name << ", " << records.size() << " episodes on " << jobs
+      << " worker(s) in " << std::fixed << std::setprecision(1) << wall_s << " s\n";
+  for (const auto& [task, agg] : j["summary"]["per_task"].items()) {
+    out << "  " << task << ": " << agg["successes"].get<int>() << "/" << agg["episodes"].get<int>()
+        << " = " << 100 * agg["success_rate"].get<double>() << "% (95% Wilson "
+        << 100 * agg["success_rate_wilson95"][0].get<double>() << "-"
+        << 100 * agg["success_rate_wilson95"][1].get<double>() << "%)\n";
+  }
+  out << "  score " << std::setprecision(4) << j["summary"]["score"].get<double>()
+      << std::defaultfloat << "  ->  " << (out_dir / "result.json").string() << '\n';
+
+  if (options.record) {
+    // The eval JSON first, then the manifest: a crash in between leaves an old manifest next to
+    // a new, complete eval file, never a score without its record.
+    const fs::path skill_folder = first.skill()->file.parent_path();
+    WriteJsonAtomically(skill_folder / "eval" / (suite.id + ".json"), j);
+    const std::string before = ReadFile(first.skill()->file);
+    const std::string after = WithBenchmark(before, suite.id, j["summary"]["score"].get<double>());
+    manifest::ManifestContext context;
+    context.suite_ids = manifest::SuiteIds(ws.suites_dir());
+    context.skill_dir = skill_folder;
+    manifest::ParseManifest(manifest::LoadYamlString(after, first.skill()->file.string()), context);
+    WriteFileAtomically(first.skill()->file, after);
+    out << "  recorded " << suite.id << " = " << j["summary"]["score"].get<double>() << " in "
+        << first.skill()->file.string()
+        << " (record: " << (skill_folder / "eval" / (suite.id + ".json")).string() << ")\n";
+  }
+  return j;
+}
+
+int EvalCommand(const Workspace& ws, const EvalOptions& options, std::ostream& out,
+                std::ostream& err) {
+  try {
+    RunEvaluation(ws, options, out, err);
+  } catch (const MismatchError& e) {
+    err << "rsim eval: " << e.what() << '\n';
+    return kExitMismatch;
+  } catch (const PolicyUnavailable& e) {
+    err << "rsim eval: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  return kExitOk;
+}
+
+nlohmann::json MergeShards(const std::vector<nlohmann::json>& shards) {
+  if (shards.empty()) Fail("rsim merge", "no shard files", "", "at least one result.json");
+  const nlohmann::json& first = shards.front();
+  const int count = first["protocol"]["shard"]["count"].get<int>();
+  std::vector<bool> seen(static_cast<std::size_t>(count), false);
+  std::vector<EpisodeRecord> records;
+  double wall_s = 0;
+  for (const auto& s : shards) {
+    for (const char* key : {"suite", "skill", "policy", "embodiment"}) {
+      if (s[key] != first[key]) {
+        Fail("rsim merge", std::string("shards disagree on ") + key, s[key].dump(),
+             first[key].dump());
+      }
+    }
+    if (s["provenance"]["scene_sha256"] != first["provenance"]["scene_sha256"] ||
+        s["provenance"]["suite_sha256"] != first["provenance"]["suite_sha256"]) {
+      Fail("rsim merge", "shards ran on different scene or suite files", "",
+           "one code and data revision");
+    }
+    const int k = s["protocol"]["shard"]["index"].get<int>();
+    if (s["protocol"]["shard"]["count"].get<int>() != count || k < 0 || k >= count || seen[k]) {
+      Fail("rsim merge", "shard set is not 0..N-1 of one N",
+           std::to_string(k) + "/" + s["protocol"]["shard"]["count"].dump(),
+           "each of 0/" + std::to_string(count) + " .. " + std::to_string(count - 1) + "/" +
+               std::to_string(count) + " once");
+    }
+    seen[k] = true;
+    for (const auto& e : s["episodes"])
+      records.push_back(EpisodeFromJson(e, "shard " + std::to_string(k)));
+    wall_s = std::max(wall_s, s["summary"]["wall_s"].get<double>());
+  }
+  for (int k = 0; k < count; ++k) {
+    if (!seen[k])
+      Fail("rsim merge", "missing shard", std::to_string(k) + "/" + std::to_string(count),
+           "every shard");
+  }
+  // The single run's order: task by task, episode index ascending.
+  const std::vector<std::string> tasks = first["tasks"].get<std::vector<std::string>>();
+  std::sort(records.begin(), records.end(), [&](const EpisodeRecord& a, const EpisodeRecord& b) {
+    const auto ta = std::find(tasks.begin(), tasks.end(), a.task) - tasks.begin();
+    const auto tb = std::find(tasks.begin(), tasks.end(), b.task) - tasks.begin();
+    return std::tie(ta, a.index) < std::tie(tb, b.index);
+  });
+  nlohmann::json merged = first;
+  merged["protocol"]["shard"] = {{"index", 0}, {"count", 1}};
+  merged["protocol"]["merged_from_shards"] = count;
+  merged["protocol"]["full_protocol"] =
+      first["protocol"]["episodes_per_task"] == first["protocol"]["suite_episodes_per_task"];
+  merged["episodes"] = nlohmann::json::array();
+  for (const auto& r : records) merged["episodes"].push_back(EpisodeToJson(r));
+  merged["summary"] = SuiteAggregates(records, tasks, wall_s);
+  return merged;
+}
+
+}  // namespace rsim::eval

@@ -1,0 +1,184 @@
+#include "eval/gate_command.h"
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "eval/check_command.h"
+#include "eval/cli.h"
+#include "eval/eval_command.h"
+#include "eval/results.h"
+#include "manifest/manifest.h"
+#include "manifest/suite.h"
+#include "manifest/vocabulary.h"
+#include "sim/mujoco_errors.h"
+
+namespace rsim::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Why a recorded baseline cannot be compared with a fresh run here, or "" when it can.
+std::string Staleness(const nlohmann::json& recorded, const nlohmann::json& fresh,
+                      bool same_policy) {
+  const auto& a = recorded["provenance"];
+  const auto& b = fresh["provenance"];
+  if (a.value("mujoco_version", "") != b.value("mujoco_version", "")) {
+    return "recorded with MuJoCo " + a.value("mujoco_version", "?") + ", this build has " +
+           b.value("mujoco_version", "?");
+  }
+  if (a["scene_sha256"] != b["scene_sha256"]) return "the scene files changed since the recording";
+  if (a.value("suite_sha256", "") != b.value("suite_sha256", "")) {
+    return "the suite file changed since the recording";
+  }
+  // A candidate policy (--policy) is compared with the recorded one on purpose.
+  if (same_policy && a.value("policy_weights_sha256", "") != b.value("policy_weights_sha256", "")) {
+    return "the policy weights changed since the recording";
+  }
+  return "";
+}
+
+void StaticCases(const Workspace& ws, const fs::path& file, std::vector<GateCase>& cases) {
+  const std::string skill = file.parent_path().filename().string();
+  manifest::ManifestContext context;
+  context.suite_ids = manifest::SuiteIds(ws.suites_dir());
+  manifest::LoadedManifest loaded;
+  try {
+    loaded = manifest::LoadManifest(file, context);
+    cases.push_back({skill, "static: manifest valid", true, false, ""});
+  } catch (const InputError& e) {
+    cases.push_back({skill, "static: manifest valid", false, false, e.what()});
+    return;
+  }
+  std::vector<std::string> embodiments;
+  for (const auto& tag : loaded.manifest.embodiment_tags) {
+    if (fs::is_regular_file(ws.scenes_dir() / tag / "robot.yaml")) embodiments.push_back(tag);
+  }
+  if (embodiments.empty()) {
+    cases.push_back({skill, "static: embodiment resolved", false, false,
+                     "no rsim scene for embodiment tags [" +
+                         manifest::JoinChoices(loaded.manifest.embodiment_tags) + "]"});
+    return;
+  }
+  cases.push_back(
+      {skill, "static: embodiment resolved", true, false, manifest::JoinChoices(embodiments)});
+  for (const auto& e : embodiments) {
+    CheckOptions check;
+    check.skill = file.string();
+    check.embodiment = e;
+    GateCase c{skill, "static: compatibility on " + e, true, false, ""};
+    try {
+      const manifest::CompatibilityReport report = RunCheck(ws, check);
+      c.passed = report.ok();
+      if (!c.passed) {
+        for (const manifest::Check* f : report.failures()) {
+          c.message += f->subject + ": " + f->what + "; expected " + f->expected + "; found " +
+                       f->found + "\n";
+        }
+      }
+    } catch (const Error& err) {
+      c.passed = false;
+      c.message = err.what();
+    }
+    cases.push_back(c);
+  }
+}
+
+void DynamicCases(const Workspace& ws, const GateOptions& options, const fs::path& file,
+                  std::vector<GateCase>& cases) {
+  const std::string skill = file.parent_path().filename().string();
+  const fs::path records = file.parent_path() / "eval";
+  std::error_code ec;
+  if (!fs::is_directory(records, ec)) return;
+  for (const auto& entry : fs::directory_iterator(records)) {
+    if (entry.path().extension() != ".json") continue;
+    GateCase c{skill, "dynamic: " + entry.path().stem().string(), true, false, ""};
+    try {
+      const nlohmann::json recorded = ReadJsonFile(entry.path());
+      EvalOptions eval;
+      eval.skill = file.string();
+      eval.suite = recorded.at("suite").get<std::string>();
+      eval.policy = options.policy;
+      eval.jobs = options.jobs;
+      eval.episodes = options.episodes;
+      eval.renderer = options.renderer;
+      eval.progress_bar = false;
+      eval.out = (ws.root / "results" / "runs" / ("gate__" + skill + "__" + eval.suite)).string();
+      std::ostringstream quiet_out, quiet_err;
+      const nlohmann::json fresh = RunEvaluation(ws, eval, quiet_out, quiet_err);
+      if (const std::string stale = Staleness(recorded, fresh, options.policy.empty());
+          !stale.empty()) {
+        c.passed = false;
+        c.message = "baseline not comparable: " + stale + "; re-record with rsim eval --skill " +
+                    skill + " --suite " + eval.suite + " --record";
+      } else {
+        // Pair by (task, index): the fresh run may cover only the first N episodes.
+        std::map<std::pair<std::string, int>, bool> old_outcomes;
+        for (const auto& e : recorded["episodes"]) {
+          old_outcomes[{e["task"].get<std::string>(), e["index"].get<int>()}] =
+              e["success"].get<bool>();
+        }
+        std::vector<bool> a, b;
+        for (const auto& e : fresh["episodes"]) {
+          auto it = old_outcomes.find({e["task"].get<std::string>(), e["index"].get<int>()});
+          if (it == old_outcomes.end()) continue;
+          a.push_back(it->second);
+          b.push_back(e["success"].get<bool>());
+        }
+        const PairedVerdict v = ComparePaired(a, b);
+        c.passed = !v.regression;
+        c.message = (v.regression ? "statistically real drop: " : "no real drop: ") + v.reason;
+      }
+    } catch (const std::exception& e) {
+      c.passed = false;
+      c.message = e.what();
+    }
+    cases.push_back(c);
+  }
+}
+
+}  // namespace
+
+std::vector<GateCase> RunGate(const Workspace& ws, const GateOptions& options) {
+  std::vector<fs::path> files;
+  if (options.all) {
+    files = ws.SkillManifests();
+  } else {
+    files.push_back(ws.ResolveSkill(options.skill));
+  }
+  std::vector<GateCase> cases;
+  for (const auto& file : files) {
+    StaticCases(ws, file, cases);
+    if (options.dynamic) DynamicCases(ws, options, file, cases);
+  }
+  return cases;
+}
+
+int GateCommand(const Workspace& ws, const GateOptions& options, std::ostream& out,
+                std::ostream& err) {
+  if (!options.all && options.skill.empty()) {
+    err << "rsim gate: give --skill S or --all\n";
+    return kExitBadInput;
+  }
+  const std::vector<GateCase> cases = RunGate(ws, options);
+  int failed = 0;
+  for (const auto& c : cases) {
+    failed += !c.passed;
+    out << (c.passed ? "PASS " : "FAIL ") << c.skill << "  " << c.name;
+    if (!c.message.empty())
+      out << "  (" << c.message.substr(0, c.message.find_last_not_of('\n') + 1) << ")";
+    out << '\n';
+  }
+  out << cases.size() - failed << " of " << cases.size() << " gate checks passed\n";
+  if (!options.junit.empty()) {
+    std::ofstream junit(options.junit);
+    junit << JunitXml(cases);
+    if (!junit) {
+      err << "rsim gate: cannot write " << options.junit << '\n';
+      return kExitRuntime;
+    }
+  }
+  return failed == 0 ? kExitOk : kExitGateFailed;
+}
+
+}  // namespace rsim::eval

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "eval/gate.h"
+#include "eval/workspace.h"
+
+namespace rsim::eval {
+
+struct GateOptions {
+  std::string skill;  // or all skills
+  bool all = false;
+  bool dynamic = false;         // also re-run every recorded suite and compare
+  std::optional<int> episodes;  // dynamic: only the first N episodes of each recorded suite
+  std::string policy;           // dynamic: a candidate policy in place of the skill's own
+  std::string junit;            // write JUnit XML here
+  int jobs = 1;
+  std::string renderer = "auto";
+};
+
+// Runs the gate; every case is printed with its reason. Returns 0 when all pass, 1 when any
+// fails, 2 on bad input.
+int GateCommand(const Workspace& ws, const GateOptions& options, std::ostream& out,
+                std::ostream& err);
+
+std::vector<GateCase> RunGate(const Workspace& ws, const GateOptions& options);
+
+}  // namespace rsim::eval

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "eval/workspace.h"
+
+namespace rsim::eval {
+
+struct NightlyOptions {
+  std::string out;  // results/nightly/<date>
+  int jobs = 2;
+  bool videos = true;  // film the first episode of each suite
+  std::string renderer = "auto";
+  std::string command_line;
+};
+
+// Runs every runnable skill's suites (a skill whose own policy rsim can run), compares each with
+// its recorded baseline (the dynamic gate), and writes summary.json, summary.md and index.html
+// (a success-rate chart per skill across the earlier nightlies beside `out`, and the videos).
+// Returns 0, or 1 if a gate failed.
+int NightlyCommand(const Workspace& ws, const NightlyOptions& options, std::ostream& out,
+                   std::ostream& err);
+
+}  // namespace rsim::eval

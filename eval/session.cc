@@ -1,0 +1,204 @@
+#include "eval/session.h"
+
+#include <algorithm>
+
+#include "manifest/field_reader.h"
+#include "manifest/suite.h"
+#include "manifest/vocabulary.h"
+
+namespace rsim::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void Fail(std::string where, std::string what, std::string expected,
+                       std::string hint = {}) {
+  Diagnostic d;
+  d.file = std::move(where);
+  d.what = std::move(what);
+  d.expected = std::move(expected);
+  d.hint = std::move(hint);
+  throw InputError({d});
+}
+
+std::string ChooseTask(const Workspace& ws, const std::string& embodiment,
+                       const std::string& requested, const manifest::Manifest* skill) {
+  if (!requested.empty()) return requested;
+  if (skill != nullptr) {
+    for (const auto& t : skill->evaluated_tasks) {
+      if (fs::is_regular_file(ws.scenes_dir() / embodiment / t / "task.yaml")) return t;
+    }
+  }
+  for (const auto& entry : sim::BuiltinTasks()) {
+    if (entry.embodiment == embodiment) return std::string(entry.name);
+  }
+  Fail("--task", "embodiment '" + embodiment + "' has no task yet", "an embodiment with a task");
+}
+
+std::string FormatReport(const manifest::CompatibilityReport& report) {
+  std::string text = report.skill + " does not fit " + report.robot + ":";
+  for (const manifest::Check* c : report.failures()) {
+    text += "\n  FAIL " + c->subject + ": " + c->what + "; expected " + c->expected + "; found " +
+            c->found;
+  }
+  return text;
+}
+
+}  // namespace
+
+MismatchError::MismatchError(manifest::CompatibilityReport report)
+    : Error(FormatReport(report)), report_(std::move(report)) {}
+
+sim::RendererChoice ParseRendererChoice(const std::string& name) {
+  if (name == "gpu") return sim::RendererChoice::kGpu;
+  if (name == "cpu") return sim::RendererChoice::kCpu;
+  return sim::RendererChoice::kAuto;
+}
+
+std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions& options) {
+  std::unique_ptr<Session> s(new Session());
+  s->renderer_ = options.renderer;
+  // The skill, if any, and its embodiment.
+  std::string embodiment = options.embodiment;
+  if (!options.skill.empty()) {
+    manifest::ManifestContext context;
+    context.suite_ids = manifest::SuiteIds(ws.suites_dir());
+    s->skill_ = manifest::LoadManifest(ws.ResolveSkill(options.skill), context);
+    if (embodiment.empty()) {
+      for (const auto& tag : s->skill_->manifest.embodiment_tags) {
+        if (fs::is_regular_file(ws.scenes_dir() / tag / "robot.yaml")) {
+          embodiment = tag;
+          break;
+        }
+      }
+    }
+  }
+  if (embodiment.empty()) {
+    Fail("--embodiment", "no embodiment to run on",
+         "--skill S with an rsim embodiment, or --embodiment E (one of " +
+             manifest::JoinChoices(manifest::CanonicalEmbodiments()) + ")");
+  }
+  s->embodiment_ = embodiment;
+  const manifest::Manifest* m = s->skill_ ? &s->skill_->manifest : nullptr;
+  const std::string task_name = ChooseTask(ws, embodiment, options.task, m);
+  const sim::TaskEntry& task_entry = sim::FindTask(embodiment, task_name);
+  (void)task_entry;
+  s->spec_ = sim::LoadTaskSpec(ws.scenes_dir() / embodiment / task_name / "task.yaml");
+  s->robot_ = manifest::LoadRobot(s->spec_.robot_file);
+
+  // The scene, checked against the skill before any control is applied.
+  s->model_ = sim::LoadModel(s->spec_.scene_xml, ws.scenes_dir() / embodiment);
+  const manifest::SceneSurface surface =
+      sim::ExtractSurface(*s->model_, s->spec_.scene_xml.string());
+  if (m != nullptr) {
+    s->report_ =
+        manifest::CheckCompatibility(*m, s->robot_.robot, surface, {options.width, options.height});
+    if (!s->report_->ok()) throw MismatchError(*s->report_);
+    s->actions_ = sim::ActionMap::Build(*s->model_, s->robot_.robot, s->report_->actuators);
+  } else {
+    manifest::CompatibilityReport verify;
+    verify.skill = "(no skill)";
+    verify.robot = s->robot_.robot.name;
+    verify.checks = manifest::VerifyRobotAgainstScene(s->robot_.robot, surface);
+    if (!verify.ok()) throw MismatchError(verify);
+    s->actions_ = sim::ActionMap::BuildAll(*s->model_, s->robot_.robot);
+  }
+
+  // The policy: a registered one, or the skill's own. rsim runs a skill's own policy when the
+  // manifest names a registered one (policy_extras.rsim_policy: rsim's scripted skills);
+  // learned policies need the in-process ONNX runtime.
+  std::string policy_name = options.policy;
+  if (policy_name.empty()) {
+    if (m == nullptr) Fail("--policy", "a run without a skill needs a policy", "--policy NAME");
+    if (m->policy_extras.contains("rsim_policy") && m->policy_extras["rsim_policy"].is_string()) {
+      policy_name = m->policy_extras["rsim_policy"].get<std::string>();
+      s->own_policy_ = true;
+      s->weights_ = s->skill_->local_weights;
+    } else {
+      throw PolicyUnavailable(
+          "cannot run " + m->name + "'s own policy: its weights (" +
+          m->weights_uri.value_or("none") + ", runtime " + m->runtime +
+          ") are not something rsim runs in-process (rsim runs its registered policies and, "
+          "once the ONNX runtime lands, ONNX exports: runtime onnx, weights_uri local://...).\n"
+          "  Run a registered policy instead, e.g. --policy scripted (or hold, random, zero).");
+    }
+  }
+  s->policy_ = &policies::FindPolicy(policy_name, task_name);
+
+  // Cameras: the skill's required ones, rendered at the run's size (at least the manifest's).
+  int width = options.width.value_or(0), height = options.height.value_or(0);
+  if (s->report_) {
+    for (const auto& binding : s->report_->sensors) {
+      const manifest::CameraDescription* cam = s->robot_.robot.FindCamera(binding.camera);
+      s->cameras_.push_back({mj_name2id(s->model_.get(), mjOBJ_CAMERA, cam->mjcf_name().c_str()),
+                             binding.vla_feature_key});
+      width = std::max<int>(width, static_cast<int>(binding.width));
+      height = std::max<int>(height, static_cast<int>(binding.height));
+    }
+  }
+  if (width == 0 && !s->robot_.robot.cameras.empty()) {
+    width = static_cast<int>(s->robot_.robot.cameras.front().width);
+    height = static_cast<int>(s->robot_.robot.cameras.front().height);
+  }
+  s->render_ = {width, height, options.shadows, options.msaa_samples};
+
+  ChunkExecution chunks;
+  if (m != nullptr) {
+    chunks.chunk_size = static_cast<int>(m->chunk_size);
+    chunks.n_action_steps = static_cast<int>(m->n_action_steps.value_or(0));
+  }
+  s->rollout_ = {.max_steps = options.max_steps.value_or(static_cast<int>(s->spec_.episode_steps)),
+                 .substeps = s->spec_.Substeps(*s->model_),
+                 .chunks = chunks};
+  return s;
+}
+
+std::vector<fs::path> Session::scene_files() const {
+  std::vector<fs::path> files = {spec_.file, spec_.scene_xml, robot_.file, robot_.mjcf_path};
+  std::sort(files.begin(), files.end());
+  files.erase(std::unique(files.begin(), files.end()), files.end());
+  return files;
+}
+
+CameraFrames::CameraFrames(const mjModel& model, sim::RendererChoice choice,
+                           const sim::RenderOptions& options, std::vector<Camera> cameras)
+    : context_(sim::EglContext::Create(choice)),
+      renderer_(model, options),
+      cameras_(std::move(cameras)) {
+  buffers_.resize(cameras_.size(), std::vector<std::uint8_t>(renderer_.frame_bytes()));
+  for (std::size_t i = 0; i < cameras_.size(); ++i) {
+    views_.push_back({cameras_[i].feature_key, options.width, options.height, buffers_[i]});
+  }
+}
+
+bool CameraFrames::Render(const mjData& data, std::string* error) {
+  try {
+    for (std::size_t i = 0; i < cameras_.size(); ++i) {
+      renderer_.Render(data, cameras_[i].id, buffers_[i]);
+      if (sim::AnalyzeFrame(buffers_[i]).constant) {
+        *error = "the camera for " + cameras_[i].feature_key + " rendered a constant frame";
+        return false;
+      }
+    }
+  } catch (const Error& e) {
+    *error = e.what();
+    return false;
+  }
+  return true;
+}
+
+Worker::Worker(const Session& session, bool need_renderer) {
+  if (!session.cameras().empty() || need_renderer) {
+    frames_ = std::make_unique<CameraFrames>(session.model(),
+                                             ParseRendererChoice(session.renderer_choice()),
+                                             session.render(), session.cameras());
+  }
+  task_ = sim::FindTask(session.embodiment(), session.spec().name)
+              .create(session.spec(), session.model());
+  policy_ = session.policy().create({session.model(), session.spec(), session.actions()});
+  runner_ = std::make_unique<EpisodeRunner>(session.model(), *task_, session.actions(), *policy_,
+                                            session.cameras().empty() ? nullptr : frames_.get(),
+                                            session.rollout());
+}
+
+}  // namespace rsim::eval

@@ -1,0 +1,141 @@
+#pragma once
+
+// Everything an evaluation of one (skill, task) shares across its workers, built once: the
+// compiled model (const, shared), the robot and task files, the compatibility report and the
+// action bindings, the policy entry, the cameras to render. Each worker then owns its EGL
+// context, renderer, mjData, task and policy instance (Worker).
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "eval/rollout.h"
+#include "eval/workspace.h"
+#include "manifest/compatibility.h"
+#include "manifest/manifest.h"
+#include "manifest/robot_description.h"
+#include "policies/policy.h"
+#include "sim/egl_context.h"
+#include "sim/renderer.h"
+#include "sim/scene.h"
+#include "sim/task.h"
+
+namespace rsim::eval {
+
+struct SessionOptions {
+  std::string skill;       // empty: a run without a skill (needs embodiment and policy)
+  std::string embodiment;  // default: the skill's first embodiment with a scene
+  std::string task;        // default: the skill's evaluated task, else the embodiment's first
+  std::string policy;      // default: the skill's own
+  std::optional<int> width, height;  // render size (default: the cameras' own)
+  bool shadows = false;
+  int msaa_samples = 0;
+  std::string renderer = "auto";  // auto | gpu | cpu
+  std::optional<int> max_steps;   // default: the task's episode length
+};
+
+// Raised when the skill does not fit the scene: the report says why (exit code 3).
+class MismatchError : public Error {
+ public:
+  explicit MismatchError(manifest::CompatibilityReport report);
+  const manifest::CompatibilityReport& report() const { return report_; }
+
+ private:
+  manifest::CompatibilityReport report_;
+};
+
+// Raised when the skill's own policy cannot run here (exit code 2), with the reason.
+class PolicyUnavailable : public Error {
+ public:
+  using Error::Error;
+};
+
+struct Camera {
+  int id = -1;
+  std::string feature_key;
+};
+
+class Session {
+ public:
+  // Loads and checks everything. Throws InputError (bad input), MismatchError, PolicyUnavailable,
+  // sim::SceneError.
+  static std::unique_ptr<Session> Open(const Workspace& ws, const SessionOptions& options);
+
+  const mjModel& model() const { return *model_; }
+  const sim::TaskSpec& spec() const { return spec_; }
+  const manifest::LoadedRobot& robot() const { return robot_; }
+  const std::optional<manifest::LoadedManifest>& skill() const { return skill_; }
+  const std::optional<manifest::CompatibilityReport>& report() const { return report_; }
+  const sim::ActionMap& actions() const { return actions_; }
+  const policies::PolicyEntry& policy() const { return *policy_; }
+  // True when the policy is the skill's own (not a --policy override): required for --record.
+  bool policy_is_skills_own() const { return own_policy_; }
+  // The file that identifies the policy's parameters (local weights), if any.
+  const std::filesystem::path& policy_weights() const { return weights_; }
+  const std::vector<Camera>& cameras() const { return cameras_; }
+  const sim::RenderOptions& render() const { return render_; }
+  const std::string& embodiment() const { return embodiment_; }
+  const std::string& renderer_choice() const { return renderer_; }
+  RolloutConfig rollout() const { return rollout_; }
+  // The files whose content decides the result: the scene MJCF files, task.yaml, robot.yaml.
+  std::vector<std::filesystem::path> scene_files() const;
+
+ private:
+  Session() = default;
+  sim::ModelPtr model_;
+  sim::TaskSpec spec_;
+  manifest::LoadedRobot robot_;
+  std::optional<manifest::LoadedManifest> skill_;
+  std::optional<manifest::CompatibilityReport> report_;
+  sim::ActionMap actions_;
+  const policies::PolicyEntry* policy_ = nullptr;
+  bool own_policy_ = false;
+  std::filesystem::path weights_;
+  std::vector<Camera> cameras_;
+  sim::RenderOptions render_;
+  std::string embodiment_;
+  std::string renderer_;
+  RolloutConfig rollout_;
+};
+
+// The cameras a policy observes, rendered every control step on this worker's EGL context.
+class CameraFrames : public FrameSource {
+ public:
+  // Throws sim::RenderError.
+  CameraFrames(const mjModel& model, sim::RendererChoice choice, const sim::RenderOptions& options,
+               std::vector<Camera> cameras);
+  bool Render(const mjData& data, std::string* error) override;
+  std::span<const policies::ImageView> images() const override { return views_; }
+  sim::Renderer& renderer() { return renderer_; }
+  const sim::EglContext& context() const { return *context_; }
+
+ private:
+  std::unique_ptr<sim::EglContext> context_;
+  sim::Renderer renderer_;
+  std::vector<Camera> cameras_;
+  std::vector<std::vector<std::uint8_t>> buffers_;
+  std::vector<policies::ImageView> views_;
+};
+
+// One worker's private state. Build it on the thread that uses it (EGL contexts are per thread).
+class Worker {
+ public:
+  // `with_frames`: render the observed cameras (and keep a renderer for videos) even if the
+  // policy observes none, when `need_renderer` is set. Throws sim::RenderError or rsim::Error.
+  Worker(const Session& session, bool need_renderer = false);
+  EpisodeResult Run(std::uint64_t seed, StepObserver* observer = nullptr) {
+    return runner_->Run(seed, observer);
+  }
+  CameraFrames* frames() { return frames_.get(); }
+
+ private:
+  std::unique_ptr<CameraFrames> frames_;
+  std::unique_ptr<sim::Task> task_;
+  std::unique_ptr<policies::Policy> policy_;
+  std::unique_ptr<EpisodeRunner> runner_;
+};
+
+sim::RendererChoice ParseRendererChoice(const std::string& name);
+
+}  // namespace rsim::eval

@@ -1,0 +1,186 @@
+// rsim eval end to end on the scripted ALOHA skill (physics only, so it is fast): results do not
+// depend on --jobs, shards merge into the single run, --record edits only the benchmarks block
+// and refuses anything but a full-protocol run of the skill's own policy.
+
+#include "eval/eval_command.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "eval/results.h"
+#include "eval/writeback.h"
+#include "manifest/error.h"
+
+namespace rsim::eval {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const fs::path kRoot = RSIM_SOURCE_DIR;
+
+// A private workspace: the real scenes, the real suites plus a short one, and a copy of the
+// scripted transfer-cube skill whose manifest the test may rewrite.
+class EvalTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("rsim_eval_test_" +
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(root_);
+    fs::create_directories(root_ / "eval" / "suites");
+    fs::create_directories(root_ / "rskills");
+    fs::create_directory_symlink(kRoot / "scenes", root_ / "scenes");
+    for (const auto& e : fs::directory_iterator(kRoot / "eval" / "suites")) {
+      fs::copy_file(e.path(), root_ / "eval" / "suites" / e.path().filename());
+    }
+    std::ofstream(root_ / "eval" / "suites" / "rsim_test_transfer.yaml")
+        << "id: rsim_test_transfer\ndescription: Short transfer-cube suite for tests.\n"
+           "embodiment: aloha\ntasks: [transfer_cube]\nepisodes: 6\nbase_seed: 2000\nmax_steps: "
+           "300\n";
+    fs::copy(kRoot / "rskills" / "scripted-aloha-transfer-cube", root_ / "rskills" / "skill",
+             fs::copy_options::recursive);
+    // Start from a skill with no records: drop the in-tree eval files and scores.
+    fs::remove_all(root_ / "rskills" / "skill" / "eval");
+    const fs::path manifest = root_ / "rskills" / "skill" / "rskill.yaml";
+    std::string text = ReadFile(manifest);
+    const std::size_t at = text.find("benchmarks:");
+    ASSERT_NE(at, std::string::npos);
+    text = text.substr(0, at) + "benchmarks: {}\n";
+    std::ofstream(manifest) << text;
+    ws_.root = root_;
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  nlohmann::json Eval(EvalOptions o) {
+    o.skill = "skill";
+    if (o.suite.empty()) o.suite = "rsim_test_transfer";
+    o.progress_bar = false;
+    std::ostringstream out, err;
+    return RunEvaluation(ws_, o, out, err);
+  }
+
+  static nlohmann::json WithoutTimings(nlohmann::json j) {
+    for (auto& e : j["episodes"]) e.erase("timings_ms");
+    j.erase("provenance");
+    j["summary"].erase("step_ms");
+    for (auto& [task, agg] : j["summary"]["per_task"].items()) agg.erase("step_ms");
+    j["summary"].erase("wall_s");
+    j["summary"].erase("episodes_per_s");
+    j["protocol"].erase("jobs");
+    j["protocol"].erase("shard");
+    j["protocol"].erase("merged_from_shards");
+    return j;
+  }
+
+  fs::path root_;
+  Workspace ws_;
+};
+
+TEST_F(EvalTest, SameResultsForOneAndTwoWorkers) {
+  const nlohmann::json one = Eval({.jobs = 1, .out = (root_ / "one").string()});
+  const nlohmann::json two = Eval({.jobs = 2, .out = (root_ / "two").string()});
+  ASSERT_EQ(one["episodes"].size(), 6u);
+  EXPECT_EQ(WithoutTimings(one), WithoutTimings(two));
+  EXPECT_EQ(one["episodes"][0]["seed"], 2000);
+  EXPECT_EQ(one["episodes"][5]["seed"], 2005);
+  EXPECT_EQ(one["summary"]["score"], 1.0);
+  EXPECT_TRUE(fs::is_regular_file(root_ / "one" / "result.json"));
+  EXPECT_EQ(one["provenance"]["scene_sha256"].size(), 4u);  // task.yaml, scene.xml, robot.yaml/xml
+  EXPECT_TRUE(one["provenance"].contains("policy_weights_sha256"));
+}
+
+TEST_F(EvalTest, ThreeShardsMergeIntoTheSingleRun) {
+  const nlohmann::json single = Eval({.jobs = 1, .out = (root_ / "single").string()});
+  std::vector<nlohmann::json> shards;
+  for (int k = 0; k < 3; ++k) {
+    shards.push_back(Eval(
+        {.out = (root_ / ("s" + std::to_string(k))).string(), .shard = std::to_string(k) + "/3"}));
+    EXPECT_EQ(shards.back()["episodes"].size(), 2u);
+  }
+  std::swap(shards[0], shards[2]);  // any order
+  const nlohmann::json merged = MergeShards(shards);
+  EXPECT_EQ(WithoutTimings(merged), WithoutTimings(single));
+  EXPECT_THROW(MergeShards({shards[0], shards[1]}), InputError);  // a shard missing
+}
+
+TEST_F(EvalTest, ShardFromSlurmAndKubernetes) {
+  setenv("SLURM_ARRAY_TASK_ID", "7", 1);
+  setenv("SLURM_ARRAY_TASK_MIN", "5", 1);
+  setenv("SLURM_ARRAY_TASK_COUNT", "4", 1);
+  Shard s = ResolveShard("");
+  EXPECT_EQ(s.index, 2);
+  EXPECT_EQ(s.count, 4);
+  unsetenv("SLURM_ARRAY_TASK_ID");
+  setenv("JOB_COMPLETION_INDEX", "1", 1);
+  setenv("RSIM_SHARD_COUNT", "3", 1);
+  s = ResolveShard("");
+  EXPECT_EQ(s.index, 1);
+  EXPECT_EQ(s.count, 3);
+  unsetenv("JOB_COMPLETION_INDEX");
+  EXPECT_EQ(ResolveShard("2/5").index, 2);
+  EXPECT_THROW(ResolveShard("5/5"), InputError);
+  EXPECT_THROW(ResolveShard("a/b"), InputError);
+}
+
+TEST_F(EvalTest, RecordEditsOnlyTheBenchmarksBlock) {
+  const fs::path manifest = root_ / "rskills" / "skill" / "rskill.yaml";
+  const std::string before = ReadFile(manifest);
+  Eval({.record = true});
+  const std::string after = ReadFile(manifest);
+  EXPECT_TRUE(
+      fs::is_regular_file(root_ / "rskills" / "skill" / "eval" / "rsim_test_transfer.json"));
+  // Every byte outside the benchmarks block is unchanged, comments included.
+  const auto strip = [](const std::string& text) {
+    const std::size_t begin = text.find("benchmarks:");
+    std::size_t end = text.find('\n', begin);
+    while (end != std::string::npos && end + 1 < text.size() &&
+           (text[end + 1] == ' ' || text[end + 1] == '\t')) {
+      end = text.find('\n', end + 1);
+    }
+    return text.substr(0, begin) + (end == std::string::npos ? "" : text.substr(end + 1));
+  };
+  EXPECT_EQ(strip(before), strip(after));
+  EXPECT_THAT(after, HasSubstr("benchmarks:\n  rsim_test_transfer: 1.0\n"));
+  EXPECT_THAT(after, HasSubstr("# rsim's scripted ALOHA transfer-cube expert"));
+}
+
+TEST_F(EvalTest, RecordRefusesSmokeRunsAndPolicyOverrides) {
+  const fs::path manifest = root_ / "rskills" / "skill" / "rskill.yaml";
+  const std::string before = ReadFile(manifest);
+  try {
+    Eval({.episodes = 2, .record = true});
+    ADD_FAILURE() << "a smoke run was recorded";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(),
+                HasSubstr("only a full-protocol run of the skill's own policy is recorded"));
+    EXPECT_THAT(e.what(), HasSubstr("a smoke run (--episodes 2 of 6)"));
+  }
+  try {
+    Eval({.policy = "hold", .record = true});
+    ADD_FAILURE() << "a --policy override was recorded";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("a --policy override (hold)"));
+  }
+  EXPECT_THROW(Eval({.record = true, .shard = "0/2"}), InputError);
+  EXPECT_EQ(ReadFile(manifest), before);
+  EXPECT_FALSE(fs::exists(root_ / "rskills" / "skill" / "eval"));
+}
+
+TEST(WritebackTest, BlockFormsAndAbsentBlock) {
+  EXPECT_EQ(WithBenchmark("a: 1\nbenchmarks: {}\nb: 2\n", "rsim_x", 0.5),
+            "a: 1\nbenchmarks:\n  rsim_x: 0.5\nb: 2\n");
+  EXPECT_EQ(
+      WithBenchmark("a: 1\nbenchmarks:\n  pusht: 0.6  # theirs\n\n# tail\nb: 2\n", "rsim_x", 1),
+      "a: 1\nbenchmarks:\n  pusht: 0.6\n  rsim_x: 1.0\n\n# tail\nb: 2\n");
+  EXPECT_EQ(WithBenchmark("a: 1\n# end\n", "rsim_x", 0.25),
+            "a: 1\n# end\nbenchmarks:\n  rsim_x: 0.25\n");
+  EXPECT_EQ(WithBenchmark("a: 1", "rsim_x", 0.25), "a: 1\nbenchmarks:\n  rsim_x: 0.25\n");
+}
+
+}  // namespace
+}  // namespace rsim::eval

@@ -1,0 +1,193 @@
+#include "eval/gate.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "eval/eval_command.h"
+#include "eval/gate_command.h"
+
+namespace rsim::eval {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+
+TEST(GateStatisticsTest, McNemarExactValues) {
+  EXPECT_DOUBLE_EQ(McNemarOneSidedP(0, 0), 1.0);
+  EXPECT_NEAR(McNemarOneSidedP(5, 0), 1.0 / 32, 1e-12);
+  EXPECT_NEAR(McNemarOneSidedP(3, 1), 5.0 / 16, 1e-12);  // P(X >= 3), X ~ Bin(4, 1/2)
+  EXPECT_NEAR(McNemarOneSidedP(0, 4), 1.0, 1e-12);
+}
+
+// Simulated paired outcomes: per episode, a latent difficulty shared by both runs (the same
+// seed), then each run succeeds with its own rate. `correlation` is the probability that the
+// fresh run repeats the recorded outcome.
+std::pair<std::vector<bool>, std::vector<bool>> Simulate(std::mt19937_64& rng, int n, double p_old,
+                                                         double p_new, double correlation) {
+  std::bernoulli_distribution old_run(p_old), new_run(p_new), repeat(correlation);
+  std::vector<bool> a(n), b(n);
+  for (int i = 0; i < n; ++i) {
+    a[i] = old_run(rng);
+    // Repeating is only allowed where it keeps the fresh rate unchanged in expectation.
+    b[i] = (p_new == p_old && repeat(rng)) ? a[i] : new_run(rng);
+  }
+  return {a, b};
+}
+
+TEST(GateStatisticsTest, FalseAlarmRateOnUnchangedPoliciesIsAtMostAlpha) {
+  std::mt19937_64 rng(12345);
+  for (double p : {0.5, 0.8, 0.9}) {
+    for (double correlation : {0.0, 0.5}) {
+      int alarms = 0;
+      const int runs = 2000;
+      for (int r = 0; r < runs; ++r) {
+        auto [a, b] = Simulate(rng, 50, p, p, correlation);
+        alarms += ComparePaired(a, b).regression;
+      }
+      const double rate = static_cast<double>(alarms) / runs;
+      EXPECT_LE(rate, kGateAlpha) << "p " << p << " correlation " << correlation;
+      std::cout << "false alarms, p=" << p << " correlation=" << correlation << ": " << rate
+                << '\n';
+    }
+  }
+}
+
+TEST(GateStatisticsTest, PowerAgainstATwentyFivePointDropAtFiftyPairedEpisodes) {
+  // A policy that loses 25 points: each recorded success fails with probability 0.25 / 0.8.
+  std::mt19937_64 rng(777);
+  const int runs = 2000;
+  int detected = 0;
+  for (int r = 0; r < runs; ++r) {
+    std::bernoulli_distribution old_run(0.8), lose(0.25 / 0.8);
+    std::vector<bool> a(50), b(50);
+    for (int i = 0; i < 50; ++i) {
+      a[i] = old_run(rng);
+      b[i] = a[i] && !lose(rng);
+    }
+    detected += ComparePaired(a, b).regression;
+  }
+  const double power = static_cast<double>(detected) / runs;
+  std::cout << "power against 0.80 -> 0.55 at 50 paired episodes: " << power << '\n';
+  EXPECT_GE(power, 0.99);
+}
+
+TEST(GateTest, JunitXmlListsCasesAndFailures) {
+  const std::string xml = JunitXml({{"a", "static: manifest valid", true, false, ""},
+                                    {"a", "dynamic: s", false, false, "drop <50%>"}});
+  EXPECT_THAT(xml, AllOf(HasSubstr("tests=\"2\" failures=\"1\""),
+                         HasSubstr("<testcase classname=\"a\" name=\"static: manifest valid\"/>"),
+                         HasSubstr("<failure message=\"drop &lt;50%&gt;\">")));
+}
+
+// End to end on a private workspace: a recorded baseline of the scripted expert, then the
+// unchanged policy (passes), an expert weakened by about 25 points (fails), and a manifest
+// whose action shape does not fit (fails statically).
+class GateEndToEndTest : public ::testing::Test {
+ protected:
+  // The recorded baseline is made once per process (in SetUp, so that a failure fails the test
+  // rather than skipping it); a test that changes the skill restores it in TearDown.
+  void SetUp() override {
+    if (root_.empty()) MakeWorkspace();
+  }
+  static void MakeWorkspace() {
+    const fs::path src = RSIM_SOURCE_DIR;
+    root_ = fs::temp_directory_path() / ("rsim_gate_test_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_ / "eval" / "suites");
+    fs::create_directories(root_ / "rskills");
+    fs::create_directory_symlink(src / "scenes", root_ / "scenes");
+    std::ofstream(root_ / "eval" / "suites" / "rsim_gate_transfer.yaml")
+        << "id: rsim_gate_transfer\ndescription: Gate test suite.\nembodiment: aloha\n"
+           "tasks: [transfer_cube]\nepisodes: 40\nbase_seed: 3000\nmax_steps: 300\n";
+    fs::copy(src / "rskills" / "scripted-aloha-transfer-cube", root_ / "rskills" / "skill",
+             fs::copy_options::recursive);
+    // Start from a skill with no records: drop the in-tree eval files and scores.
+    fs::remove_all(root_ / "rskills" / "skill" / "eval");
+    const fs::path manifest = root_ / "rskills" / "skill" / "rskill.yaml";
+    std::ifstream in(manifest);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string yaml = text.str();
+    std::ofstream(manifest) << yaml.substr(0, yaml.find("benchmarks:")) << "benchmarks: {}\n";
+    ws_.root = root_;
+    EvalOptions record{.skill = "skill",
+                       .suite = "rsim_gate_transfer",
+                       .jobs = 2,
+                       .record = true,
+                       .progress_bar = false};
+    std::ostringstream out, err;
+    RunEvaluation(ws_, record, out, err);
+    fs::copy(root_ / "rskills" / "skill", root_ / "pristine", fs::copy_options::recursive);
+  }
+  static void TearDownTestSuite() { fs::remove_all(root_); }
+  void TearDown() override {
+    fs::remove_all(root_ / "rskills" / "skill");
+    fs::copy(root_ / "pristine", root_ / "rskills" / "skill", fs::copy_options::recursive);
+  }
+
+  std::pair<int, std::string> Gate(GateOptions o) {
+    o.skill = "skill";
+    o.jobs = 2;
+    o.junit = (root_ / "junit.xml").string();
+    std::ostringstream out, err;
+    const int code = GateCommand(ws_, o, out, err);
+    return {code, out.str()};
+  }
+
+  static fs::path root_;
+  static Workspace ws_;
+};
+fs::path GateEndToEndTest::root_;
+Workspace GateEndToEndTest::ws_;
+
+TEST_F(GateEndToEndTest, PassesUnchangedFailsWeakenedAndWrongShape) {
+  auto [unchanged, report] = Gate({.dynamic = true});
+  EXPECT_EQ(unchanged, 0) << report;
+  EXPECT_THAT(
+      report,
+      HasSubstr(
+          "PASS skill  dynamic: rsim_gate_transfer  (no real drop: recorded 40/40, fresh 40/40"));
+  EXPECT_TRUE(fs::is_regular_file(root_ / "junit.xml"));
+
+  auto [weakened, why] = Gate({.dynamic = true, .policy = "scripted_weakened"});
+  EXPECT_EQ(weakened, 1) << why;
+  EXPECT_THAT(why, AllOf(HasSubstr("FAIL skill  dynamic: rsim_gate_transfer"),
+                         HasSubstr("statistically real drop")));
+  std::ifstream junit(root_ / "junit.xml");
+  std::stringstream xml;
+  xml << junit.rdbuf();
+  EXPECT_THAT(xml.str(), HasSubstr("failures=\"1\""));
+
+  // An action-shape mismatch: the manifest now asks for 7 joint-position DoFs on ALOHA's 14.
+  const fs::path manifest = root_ / "rskills" / "skill" / "rskill.yaml";
+  std::ifstream in(manifest);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  yaml.replace(yaml.find("  - kind: joint_position"), 24, "  - kind: joint_position\n    n_dof: 7");
+  std::ofstream(manifest) << yaml;
+  auto [shape, mismatch] = Gate({});
+  EXPECT_EQ(shape, 1);
+  EXPECT_THAT(mismatch,
+              HasSubstr("FAIL skill  static: compatibility on aloha  (actuators_required[0] "
+                        "joint_position: n_dof; expected 7; found 14"));
+}
+
+TEST_F(GateEndToEndTest, StaleBaselineIsFlaggedNotCompared) {
+  std::ofstream(root_ / "rskills" / "skill" / "expert.yaml", std::ios::app) << "# changed\n";
+  auto [code, report] = Gate({.dynamic = true, .episodes = 4});
+  EXPECT_EQ(code, 1);
+  EXPECT_THAT(report,
+              HasSubstr("baseline not comparable: the policy weights changed since the recording"));
+}
+
+}  // namespace
+}  // namespace rsim::eval
