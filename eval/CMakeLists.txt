@@ -12,6 +12,7 @@ add_library(rsim_eval
   eval_command.cc
   gate.cc
   gate_command.cc
+  matrix.cc
   nightly_command.cc
   render_command.cc
   session.cc

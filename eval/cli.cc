@@ -9,6 +9,7 @@
 #include "eval/check_command.h"
 #include "eval/eval_command.h"
 #include "eval/gate_command.h"
+#include "eval/matrix.h"
 #include "eval/nightly_command.h"
 #include "eval/render_command.h"
 #include "eval/results.h"
@@ -181,8 +182,15 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
       "check",
       "Check a skill against an embodiment's scene: sensors onto cameras, actuators onto "
       "actuator groups; every mismatch at once (exit 3 on any)");
-  check_cmd->add_option("--skill", check.skill, "Skill name under rskills/, folder or rskill.yaml")
-      ->required();
+  bool check_all = false;
+  std::string check_expected =
+      std::string(RSIM_SOURCE_DIR) + "/tests/testdata/compatibility_matrix.yaml";
+  check_cmd->add_option("--skill", check.skill, "Skill name under rskills/, folder or rskill.yaml");
+  check_cmd->add_flag(
+      "--all", check_all,
+      "Every in-tree skill on every embodiment, against the expected matrix (exit 1 "
+      "on any difference)");
+  check_cmd->add_option("--expected", check_expected, "The expected matrix for --all");
   check_cmd->add_option("--embodiment", check.embodiment,
                         "Embodiment to check against (default: the skill's first with a scene)");
   check_cmd->add_option("--scene", check.scene, "A custom rig's MJCF (with --robot)");
@@ -290,7 +298,14 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (validate_cmd->parsed()) return Validate(ws, validate, out, err);
     if (list_cmd->parsed()) return List(ws, list_what, out);
     if (schema_cmd->parsed()) return Schema(ws, schema_what, out);
-    if (check_cmd->parsed()) return CheckCommand(ws, check, out);
+    if (check_cmd->parsed()) {
+      if (check_all) return CheckAllCommand(ws, check_expected, out);
+      if (check.skill.empty()) {
+        err << "rsim check: give --skill S or --all\n";
+        return kExitBadInput;
+      }
+      return CheckCommand(ws, check, out);
+    }
     if (render_cmd->parsed()) return RenderStillCommand(ws, still, out);
     if (eval_cmd->parsed()) {
       for (const auto& a : args) eval.command_line += (eval.command_line.empty() ? "" : " ") + a;

@@ -4,6 +4,7 @@ rsim_add_test(check_command_test SRCS check_command_test.cc LIBS rsim::eval)
 rsim_add_test(aloha_rollout_test SRCS aloha_rollout_test.cc LIBS rsim::eval)
 rsim_add_test(eval_test SRCS eval_test.cc LIBS rsim::eval)
 rsim_add_test(gate_test SRCS gate_test.cc LIBS rsim::eval)
+rsim_add_test(matrix_test SRCS matrix_test.cc LIBS rsim::eval)
 rsim_add_test(video_writer_test SRCS video_writer_test.cc LIBS rsim::eval)
 
 # The exported JSON Schemas, proven by an independent validator (ajv, from npm): every in-tree
@@ -48,3 +49,7 @@ add_test(NAME gate_dynamic_scripted_insertion
                  --junit ${CMAKE_BINARY_DIR}/gate_dynamic_insertion.xml)
 set_tests_properties(gate_static_all gate_dynamic_scripted_transfer_cube
                      gate_dynamic_scripted_insertion PROPERTIES LABELS "gate" TIMEOUT 300)
+
+# The compatibility matrix as users run it: exit 1 if any verdict differs from the expectation.
+add_test(NAME check_all_matrix COMMAND rsim check --all)
+set_tests_properties(check_all_matrix PROPERTIES LABELS "gate" TIMEOUT 300)
