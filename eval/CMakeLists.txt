@@ -7,6 +7,7 @@ if(NOT RSIM_GIT_REVISION)
 endif()
 
 add_library(rsim_eval
+  bench_command.cc
   check_command.cc
   cli.cc
   eval_command.cc

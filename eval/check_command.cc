@@ -11,26 +11,16 @@
 namespace rsim::eval {
 namespace {
 
-[[noreturn]] void Fail(std::string where, std::string what, std::string expected,
-                       std::string hint = {}) {
-  Diagnostic d;
-  d.file = std::move(where);
-  d.what = std::move(what);
-  d.expected = std::move(expected);
-  d.hint = std::move(hint);
-  throw InputError({d});
-}
-
 std::string ChooseEmbodiment(const Workspace& ws, const manifest::Manifest& m,
                              const std::string& requested) {
   const auto& canonical = manifest::CanonicalEmbodiments();
   if (!requested.empty()) {
     if (std::find(canonical.begin(), canonical.end(), requested) == canonical.end()) {
-      Fail("--embodiment", "unknown embodiment '" + requested + "'",
-           "one of " + manifest::JoinChoices(canonical),
-           manifest::ClosestMatch(requested, canonical).empty()
-               ? ""
-               : "did you mean '" + manifest::ClosestMatch(requested, canonical) + "'?");
+      ThrowInputError("--embodiment", "unknown embodiment '" + requested + "'",
+                      "one of " + manifest::JoinChoices(canonical),
+                      manifest::ClosestMatch(requested, canonical).empty()
+                          ? ""
+                          : "did you mean '" + manifest::ClosestMatch(requested, canonical) + "'?");
     }
     return requested;
   }
@@ -40,9 +30,9 @@ std::string ChooseEmbodiment(const Workspace& ws, const manifest::Manifest& m,
       return tag;
     }
   }
-  Fail("--embodiment", "the skill names no embodiment with an rsim scene",
-       "--embodiment E (one of " + manifest::JoinChoices(canonical) +
-           "), or --scene and --robot for a custom rig");
+  ThrowInputError("--embodiment", "the skill names no embodiment with an rsim scene",
+                  "--embodiment E (one of " + manifest::JoinChoices(canonical) +
+                      "), or --scene and --robot for a custom rig");
 }
 
 }  // namespace
@@ -57,8 +47,8 @@ manifest::CompatibilityReport RunCheck(const Workspace& ws, const CheckOptions& 
   std::filesystem::path scene_file;
   if (!options.scene.empty() || !options.robot.empty()) {
     if (options.scene.empty() || options.robot.empty()) {
-      Fail("--scene/--robot", "a custom rig needs both files",
-           "--scene USER.xml --robot USER_robot.yaml");
+      ThrowInputError("--scene/--robot", "a custom rig needs both files",
+                      "--scene USER.xml --robot USER_robot.yaml");
     }
     robot_file = options.robot;
     scene_file = options.scene;
@@ -66,8 +56,8 @@ manifest::CompatibilityReport RunCheck(const Workspace& ws, const CheckOptions& 
     const std::string embodiment = ChooseEmbodiment(ws, skill.manifest, options.embodiment);
     robot_file = ws.scenes_dir() / embodiment / "robot.yaml";
     if (!std::filesystem::is_regular_file(robot_file)) {
-      Fail("--embodiment", "rsim has no scene for '" + embodiment + "' yet",
-           "an embodiment with a folder under " + ws.scenes_dir().string());
+      ThrowInputError("--embodiment", "rsim has no scene for '" + embodiment + "' yet",
+                      "an embodiment with a folder under " + ws.scenes_dir().string());
     }
   }
   const manifest::LoadedRobot robot = manifest::LoadRobot(robot_file);

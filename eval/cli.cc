@@ -6,6 +6,7 @@
 #include <functional>
 #include <iomanip>
 
+#include "eval/bench_command.h"
 #include "eval/check_command.h"
 #include "eval/eval_command.h"
 #include "eval/gate_command.h"
@@ -21,13 +22,6 @@
 #include "manifest/suite.h"
 #include "manifest/vocabulary.h"
 #include "sim/scene.h"
-
-#ifndef RSIM_VERSION
-#define RSIM_VERSION "0.0.0"
-#endif
-#ifndef RSIM_GIT_REVISION
-#define RSIM_GIT_REVISION "unknown"
-#endif
 
 namespace rsim::eval {
 namespace {
@@ -281,6 +275,12 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   merge_cmd->add_option("--out", merge_out, "Merged result.json to write")->required();
   merge_cmd->add_option("shards", merge_inputs, "Shard result.json files")->required();
 
+  BenchOptions bench;
+  CLI::App* bench_cmd = app.add_subcommand(
+      "bench", "Measure rsim's overheads against bare MuJoCo (physics, rendering, 2 workers)");
+  bench_cmd->add_flag("--quick", bench.quick, "Fewer repeats and episodes (minutes on 2 cores)");
+  bench_cmd->add_option("--json", bench.json, "Write the report as JSON");
+
   std::vector<const char*> argv;
   for (const auto& a : args) argv.push_back(a.c_str());
   try {
@@ -312,6 +312,10 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
       return EvalCommand(ws, eval, out, err);
     }
     if (gate_cmd->parsed()) return GateCommand(ws, gate, out, err);
+    if (bench_cmd->parsed()) {
+      for (const auto& a : args) bench.command_line += (bench.command_line.empty() ? "" : " ") + a;
+      return BenchCommand(ws, bench, out, err);
+    }
     if (nightly_cmd->parsed()) {
       for (const auto& a : args)
         nightly.command_line += (nightly.command_line.empty() ? "" : " ") + a;

@@ -27,13 +27,9 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+// Bad input found here: where, what, the offending value, the rule.
 [[noreturn]] void Fail(std::string where, std::string what, std::string got, std::string expected) {
-  Diagnostic d;
-  d.file = std::move(where);
-  d.what = std::move(what);
-  d.got = std::move(got);
-  d.expected = std::move(expected);
-  throw InputError({d});
+  ThrowInputError(std::move(where), std::move(what), std::move(expected), {}, std::move(got));
 }
 
 int EnvInt(const char* name, int fallback) {

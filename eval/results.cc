@@ -19,13 +19,6 @@
 #include "manifest/error.h"
 #include "sim/mujoco_errors.h"
 
-#ifndef RSIM_VERSION
-#define RSIM_VERSION "0.0.0"
-#endif
-#ifndef RSIM_GIT_REVISION
-#define RSIM_GIT_REVISION "unknown"
-#endif
-
 namespace rsim::eval {
 namespace {
 

@@ -11,16 +11,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-[[noreturn]] void Fail(std::string where, std::string what, std::string expected,
-                       std::string hint = {}) {
-  Diagnostic d;
-  d.file = std::move(where);
-  d.what = std::move(what);
-  d.expected = std::move(expected);
-  d.hint = std::move(hint);
-  throw InputError({d});
-}
-
 std::string ChooseTask(const Workspace& ws, const std::string& embodiment,
                        const std::string& requested, const manifest::Manifest* skill) {
   if (!requested.empty()) return requested;
@@ -32,7 +22,8 @@ std::string ChooseTask(const Workspace& ws, const std::string& embodiment,
   for (const auto& entry : sim::BuiltinTasks()) {
     if (entry.embodiment == embodiment) return std::string(entry.name);
   }
-  Fail("--task", "embodiment '" + embodiment + "' has no task yet", "an embodiment with a task");
+  ThrowInputError("--task", "embodiment '" + embodiment + "' has no task yet",
+                  "an embodiment with a task");
 }
 
 std::string FormatReport(const manifest::CompatibilityReport& report) {
@@ -74,9 +65,9 @@ std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions
     }
   }
   if (embodiment.empty()) {
-    Fail("--embodiment", "no embodiment to run on",
-         "--skill S with an rsim embodiment, or --embodiment E (one of " +
-             manifest::JoinChoices(manifest::CanonicalEmbodiments()) + ")");
+    ThrowInputError("--embodiment", "no embodiment to run on",
+                    "--skill S with an rsim embodiment, or --embodiment E (one of " +
+                        manifest::JoinChoices(manifest::CanonicalEmbodiments()) + ")");
   }
   s->embodiment_ = embodiment;
   const manifest::Manifest* m = s->skill_ ? &s->skill_->manifest : nullptr;
@@ -109,7 +100,8 @@ std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions
   // learned policies need the in-process ONNX runtime.
   std::string policy_name = options.policy;
   if (policy_name.empty()) {
-    if (m == nullptr) Fail("--policy", "a run without a skill needs a policy", "--policy NAME");
+    if (m == nullptr)
+      ThrowInputError("--policy", "a run without a skill needs a policy", "--policy NAME");
     if (m->policy_extras.contains("rsim_policy") && m->policy_extras["rsim_policy"].is_string()) {
       policy_name = m->policy_extras["rsim_policy"].get<std::string>();
       s->own_policy_ = true;

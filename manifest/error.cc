@@ -29,6 +29,17 @@ std::string Diagnostic::Format() const {
   return out.str();
 }
 
+void ThrowInputError(std::string where, std::string what, std::string expected, std::string hint,
+                     std::string got) {
+  Diagnostic d;
+  d.file = std::move(where);
+  d.what = std::move(what);
+  d.expected = std::move(expected);
+  d.hint = std::move(hint);
+  d.got = std::move(got);
+  throw InputError({std::move(d)});
+}
+
 InputError::InputError(std::vector<Diagnostic> diagnostics)
     : Error(JoinFormatted(diagnostics)), diagnostics_(std::move(diagnostics)) {}
 

@@ -38,4 +38,9 @@ class InputError : public Error {
   std::vector<Diagnostic> diagnostics_;
 };
 
+// Throws an InputError with one diagnostic that has no file position (command-line arguments,
+// lookups): `where` names the flag or file, e.g. "--embodiment".
+[[noreturn]] void ThrowInputError(std::string where, std::string what, std::string expected,
+                                  std::string hint = {}, std::string got = {});
+
 }  // namespace rsim

@@ -8,4 +8,4 @@ if [ ! -f "$build_dir/CMakeCache.txt" ]; then
   cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRSIM_WERROR=ON >/dev/null
 fi
 cmake --build "$build_dir" -j "$(nproc)"
-ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" "$@"
+ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" -LE benchmark "$@"

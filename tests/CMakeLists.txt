@@ -2,6 +2,9 @@ add_subdirectory(manifest)
 add_subdirectory(sim)
 add_subdirectory(policies)
 add_subdirectory(eval)
+if(RSIM_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()
 
 # Formatting is part of the suite: clang-format (Debian 12's, v14) over every C++ file.
 find_program(CLANG_FORMAT_EXECUTABLE NAMES clang-format clang-format-14)

@@ -1,0 +1,417 @@
+#include "eval/bench_command.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+#include <nlohmann/json.hpp>
+
+#include "eval/results.h"
+#include "eval/session.h"
+#include "sim/egl_context.h"
+#include "sim/mujoco_errors.h"
+#include "sim/mujoco_ptr.h"
+#include "sim/renderer.h"
+
+#ifndef RSIM_VERSION
+#define RSIM_VERSION "0.0.0"
+#endif
+#ifndef RSIM_GIT_REVISION
+#define RSIM_GIT_REVISION "unknown"
+#endif
+
+namespace rsim::eval {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double Median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// Sizes of one run: --quick fits in well under 5 minutes on a 2-core machine.
+struct Plan {
+  int repeats = 0;
+  int episodes = 0;  // per repeat, per worker
+  int frames = 0;    // per repeat, per renderer
+};
+
+// The first line of a command's output, or "" (git revision, dirty state).
+std::string FirstLine(const std::string& command) {
+  std::string line;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    std::array<char, 256> buffer{};
+    if (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
+      line = buffer.data();
+    }
+    pclose(pipe);
+  }
+  while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+  return line;
+}
+
+json Machine() {
+  json machine;
+  std::string cpu = "unknown";
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) cpu = line.substr(line.find_first_not_of(" \t", colon + 1));
+      break;
+    }
+  }
+  machine["cpu_model"] = cpu;
+  machine["logical_cores"] = std::thread::hardware_concurrency();
+  std::ifstream loadavg("/proc/loadavg");
+  std::string load;
+  std::getline(loadavg, load);
+  machine["loadavg_at_start"] = load;
+  return machine;
+}
+
+json Revision(const Workspace& ws) {
+  const std::string git = "git -C '" + ws.root.string() + "' ";
+  std::string head = FirstLine(git + "rev-parse --short=12 HEAD 2>/dev/null");
+  if (head.empty()) head = RSIM_GIT_REVISION;
+  const bool dirty =
+      !FirstLine(git + "status --porcelain --untracked-files=no 2>/dev/null").empty();
+  return {{"git_revision", head}, {"dirty", dirty}, {"built_from", RSIM_GIT_REVISION}};
+}
+
+// --- Physics -------------------------------------------------------------------------------
+
+// A bare MuJoCo episode loop on the shared model: the task's reset (same initial state as rsim's
+// episode with that seed), then steps x substeps mj_step with ctrl left at the reset's value.
+class BareStepper {
+ public:
+  BareStepper(const Session& session)
+      : model_(session.model()),
+        task_(sim::FindTask(session.embodiment(), session.spec().name)
+                  .create(session.spec(), session.model())),
+        data_(mj_makeData(&model_)),
+        steps_(session.rollout().max_steps),
+        substeps_(session.rollout().substeps) {}
+
+  // Returns the physics steps taken.
+  std::int64_t Run(std::uint64_t seed) {
+    mjData* d = data_.get();
+    task_->Reset(model_, *d, seed);
+    for (int step = 0; step < steps_; ++step) {
+      for (int s = 0; s < substeps_; ++s) mj_step(&model_, d);
+    }
+    return static_cast<std::int64_t>(steps_) * substeps_;
+  }
+
+ private:
+  const mjModel& model_;
+  std::unique_ptr<sim::Task> task_;
+  sim::DataPtr data_;
+  int steps_;
+  int substeps_;
+};
+
+// Physics steps of rsim episodes (the runner's control steps times substeps).
+std::int64_t RunRsim(Worker& worker, std::uint64_t seed, int substeps, std::string* fault) {
+  const EpisodeResult r = worker.Run(seed);
+  if (r.outcome != Outcome::kCompleted && fault->empty()) {
+    *fault = std::string(OutcomeName(r.outcome)) + ": " + r.detail;
+  }
+  return static_cast<std::int64_t>(r.steps) * substeps;
+}
+
+// Physics steps per second of `threads` loops in parallel, each running `episodes` episodes
+// through `run(thread, seed)`.
+double Throughput(int threads, int episodes,
+                  const std::function<std::int64_t(int, std::uint64_t)>& run) {
+  std::vector<std::int64_t> steps(static_cast<std::size_t>(threads), 0);
+  auto loop = [&](int t) {
+    for (int e = 0; e < episodes; ++e) {
+      steps[static_cast<std::size_t>(t)] += run(t, static_cast<std::uint64_t>(e));
+    }
+  };
+  const auto start = Clock::now();
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(loop, t);
+  loop(0);
+  for (auto& th : pool) th.join();
+  const double seconds = SecondsSince(start);
+  std::int64_t total = 0;
+  for (const auto s : steps) total += s;
+  return static_cast<double>(total) / seconds;
+}
+
+// --- Rendering -----------------------------------------------------------------------------
+
+// The bare mjr loop: its own scene and GL context on the current EGL context, MSAA, shadows and
+// reflections off, mjv_updateScene + mjr_render + mjr_readPixels per frame.
+class BareRenderer {
+ public:
+  BareRenderer(const mjModel& model, int width, int height)
+      : model_(model), viewport_{0, 0, width, height} {
+    mjv_defaultScene(&scene_);
+    mjv_defaultCamera(&camera_);
+    mjv_defaultOption(&option_);
+    mjr_defaultContext(&context_);
+    const sim::ModelPtr copy(mj_copyModel(nullptr, &model));
+    if (copy == nullptr) throw Error("bench: could not copy the model");
+    copy->vis.quality.offsamples = 0;
+    mjv_makeScene(copy.get(), &scene_, 2000);
+    mjr_makeContext(copy.get(), &context_, mjFONTSCALE_100);
+    scene_.flags[mjRND_SHADOW] = 0;
+    scene_.flags[mjRND_REFLECTION] = 0;
+    rgb_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3);
+  }
+  ~BareRenderer() {
+    mjr_freeContext(&context_);
+    mjv_freeScene(&scene_);
+  }
+  BareRenderer(const BareRenderer&) = delete;
+  BareRenderer& operator=(const BareRenderer&) = delete;
+
+  void Bind(int camera_id) {
+    mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+    camera_.type = mjCAMERA_FIXED;
+    camera_.fixedcamid = camera_id;
+  }
+  void Frame(mjData& data) {
+    mjv_updateScene(&model_, &data, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+    mjr_render(viewport_, &scene_, &context_);
+    mjr_readPixels(rgb_.data(), nullptr, viewport_, &context_);
+  }
+
+ private:
+  const mjModel& model_;
+  mjrRect viewport_;
+  mjvScene scene_;
+  mjvCamera camera_;
+  mjvOption option_;
+  mjrContext context_;
+  std::vector<std::uint8_t> rgb_;
+};
+
+constexpr int kRenderWidth = 640;
+constexpr int kRenderHeight = 480;
+
+}  // namespace
+
+int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream& out,
+                 std::ostream& err) {
+  const Plan plan = options.quick ? Plan{.repeats = 5, .episodes = 2, .frames = 20}
+                                  : Plan{.repeats = 11, .episodes = 5, .frames = 60};
+  SessionOptions so;
+  so.embodiment = "aloha";
+  so.task = "transfer_cube";
+  so.policy = "hold";
+  const std::unique_ptr<Session> session = Session::Open(ws, so);
+  const mjModel& model = session->model();
+  const int substeps = session->rollout().substeps;
+  const std::uint64_t seed0 = 0;
+  out << "rsim bench" << (options.quick ? " --quick" : "") << ": aloha/transfer_cube, "
+      << session->rollout().max_steps << " control steps x " << substeps << " substeps, "
+      << plan.repeats << " repeats\n";
+
+  json report;
+  report["schema"] = "rsim-bench/1";
+  {
+    const std::time_t now = std::time(nullptr);
+    char stamp[32];
+    std::strftime(stamp, sizeof(stamp), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    report["date"] = stamp;
+  }
+  report["command"] = options.command_line;
+  report["quick"] = options.quick;
+  report["rsim_version"] = RSIM_VERSION;
+  report["revision"] = Revision(ws);
+  report["mujoco_version"] = sim::MujocoVersion();
+  report["machine"] = Machine();
+  report["setup"] = {{"embodiment", "aloha"},
+                     {"task", "transfer_cube"},
+                     {"policy", "hold"},
+                     {"timestep", model.opt.timestep},
+                     {"substeps", substeps},
+                     {"control_steps_per_episode", session->rollout().max_steps},
+                     {"repeats", plan.repeats},
+                     {"episodes_per_repeat_per_worker", plan.episodes},
+                     {"frames_per_repeat", plan.frames},
+                     {"render",
+                      {{"camera", "top"},
+                       {"width", kRenderWidth},
+                       {"height", kRenderHeight},
+                       {"shadows", false},
+                       {"msaa_samples", 0}}}};
+
+  std::string fault;
+  // 1 and 2 workers of each kind, built up front (physics only: no EGL context needed).
+  std::vector<std::unique_ptr<Worker>> workers;
+  std::vector<std::unique_ptr<BareStepper>> bares;
+  for (int t = 0; t < 2; ++t) {
+    workers.push_back(std::make_unique<Worker>(*session));
+    bares.push_back(std::make_unique<BareStepper>(*session));
+  }
+  auto rsim_run = [&](int t, std::uint64_t e) {
+    return RunRsim(*workers[static_cast<std::size_t>(t)], seed0 + e, substeps, &fault);
+  };
+  auto bare_run = [&](int t, std::uint64_t e) {
+    return bares[static_cast<std::size_t>(t)]->Run(seed0 + e);
+  };
+  // Warm-up: page in the model, the caches and the runners' buffers.
+  Throughput(1, 1, rsim_run);
+  Throughput(1, 1, bare_run);
+
+  // Rollout vs bare, one thread, interleaved (alternating which goes first).
+  std::vector<double> rsim1, bare1, rsim2, bare2, step_ratio, scaling, bare_scaling;
+  for (int r = 0; r < plan.repeats; ++r) {
+    double a = 0, b = 0;
+    if (r % 2 == 0) {
+      a = Throughput(1, plan.episodes, rsim_run);
+      b = Throughput(1, plan.episodes, bare_run);
+    } else {
+      b = Throughput(1, plan.episodes, bare_run);
+      a = Throughput(1, plan.episodes, rsim_run);
+    }
+    const double a2 = Throughput(2, plan.episodes, rsim_run);
+    const double b2 = Throughput(2, plan.episodes, bare_run);
+    rsim1.push_back(a);
+    bare1.push_back(b);
+    rsim2.push_back(a2);
+    bare2.push_back(b2);
+    step_ratio.push_back(a / b);
+    scaling.push_back(a2 / a);
+    bare_scaling.push_back(b2 / b);
+    out << "  physics repeat " << r + 1 << "/" << plan.repeats << ": rsim " << a
+        << " steps/s, bare " << b << " (1 thread); rsim " << a2 << ", bare " << b2
+        << " (2 threads)\n";
+  }
+  if (!fault.empty()) throw Error("bench: an rsim episode did not complete: " + fault);
+
+  // Rendering: both renderers on one EGL context, same state, same camera.
+  std::vector<double> rsim_ms, bare_ms, render_ratio;
+  json gl;
+  {
+    const auto context = sim::EglContext::Create(ParseRendererChoice("auto"));
+    gl = {{"renderer", context->gl_renderer()},
+          {"vendor", context->gl_vendor()},
+          {"version", context->gl_version()},
+          {"platform", context->platform()},
+          {"is_gpu", context->is_gpu()}};
+    const int camera = mj_name2id(&model, mjOBJ_CAMERA, "top");
+    if (camera < 0) throw Error("bench: the aloha scene has no camera 'top'");
+    sim::Renderer renderer(
+        model,
+        {.width = kRenderWidth, .height = kRenderHeight, .shadows = false, .msaa_samples = 0});
+    BareRenderer bare(model, kRenderWidth, kRenderHeight);
+    std::vector<std::uint8_t> rgb(renderer.frame_bytes());
+    const sim::DataPtr data(mj_makeData(&model));
+    const auto task = sim::FindTask("aloha", "transfer_cube").create(session->spec(), model);
+    task->Reset(model, *data, seed0);
+    for (int s = 0; s < 50; ++s) mj_step(&model, data.get());
+    auto time_rsim = [&] {
+      const auto start = Clock::now();
+      for (int f = 0; f < plan.frames; ++f) renderer.Render(*data, camera, rgb);
+      return 1000.0 * SecondsSince(start) / plan.frames;
+    };
+    auto time_bare = [&] {
+      bare.Bind(camera);
+      const auto start = Clock::now();
+      for (int f = 0; f < plan.frames; ++f) bare.Frame(*data);
+      return 1000.0 * SecondsSince(start) / plan.frames;
+    };
+    for (int f = 0; f < 3; ++f) renderer.Render(*data, camera, rgb);  // warm-up
+    bare.Bind(camera);
+    for (int f = 0; f < 3; ++f) bare.Frame(*data);
+    for (int r = 0; r < plan.repeats; ++r) {
+      double a = 0, b = 0;
+      if (r % 2 == 0) {
+        a = time_rsim();
+        b = time_bare();
+      } else {
+        b = time_bare();
+        a = time_rsim();
+      }
+      rsim_ms.push_back(a);
+      bare_ms.push_back(b);
+      render_ratio.push_back(a / b);
+      out << "  render repeat " << r + 1 << "/" << plan.repeats << ": rsim " << a
+          << " ms/frame, bare " << b << " ms/frame\n";
+    }
+  }
+  report["gl"] = gl;
+
+  const double scaling_median = Median(scaling);
+  const double bare_scaling_median = Median(bare_scaling);
+  report["ratios"] = {
+      {"rollout_vs_bare_step", Median(step_ratio)},
+      {"render_vs_bare_render", Median(render_ratio)},
+      {"scaling_2_workers", scaling_median},
+      {"bare_scaling_2_threads", bare_scaling_median},
+      {"scaling_vs_bare_scaling", scaling_median / bare_scaling_median},
+      {"speedup_vs_gym_aloha", nullptr},
+      {"onnx_vs_onnxruntime", nullptr},
+  };
+  report["ratio_notes"] = {
+      {"method",
+       "each ratio is the median over repeats of the per-repeat (paired) ratio; rsim and bare "
+       "alternate which runs first in each repeat"},
+      {"rollout_vs_bare_step",
+       "physics steps/s of rsim EpisodeRunner episodes (hold policy, no cameras) over a bare "
+       "mj_step loop with the same task reset, model and substeps; higher is better"},
+      {"render_vs_bare_render",
+       "ms/frame of sim::Renderer::Render over a bare mjv_updateScene + mjr_render + "
+       "mjr_readPixels loop; lower is better"},
+      {"scaling_2_workers",
+       "physics-only evaluation throughput of 2 EpisodeRunner workers in 2 threads sharing one "
+       "mjModel over 1 worker"},
+      {"bare_scaling_2_threads", "the same for two bare mj_step loops over one"},
+      {"speedup_vs_gym_aloha",
+       "gym-aloha not installed: not measured (python3 -m venv /tmp/peers && /tmp/peers/bin/pip "
+       "install gym-aloha; see README Performance)"},
+      {"onnx_vs_onnxruntime",
+       "rsim has no ONNX policy runtime yet (the ONNX issue) and onnxruntime is not installed: "
+       "not measured"},
+  };
+  report["targets"] = {{"rollout_vs_bare_step", ">= 0.95"},
+                       {"render_vs_bare_render", "<= 1.10"},
+                       {"scaling_2_workers", ">= 0.95 * bare_scaling_2_threads"}};
+  report["raw"] = {
+      {"rollout_steps_per_s", {{"rsim_1_thread", rsim1}, {"bare_1_thread", bare1}}},
+      {"scaling_steps_per_s", {{"rsim_2_threads", rsim2}, {"bare_2_threads", bare2}}},
+      {"render_ms_per_frame", {{"rsim", rsim_ms}, {"bare", bare_ms}}},
+      {"medians",
+       {{"rsim_1_thread_steps_per_s", Median(rsim1)},
+        {"bare_1_thread_steps_per_s", Median(bare1)},
+        {"rsim_2_threads_steps_per_s", Median(rsim2)},
+        {"bare_2_threads_steps_per_s", Median(bare2)},
+        {"rsim_render_ms_per_frame", Median(rsim_ms)},
+        {"bare_render_ms_per_frame", Median(bare_ms)}}},
+  };
+
+  out << "ratios (median of " << plan.repeats << "): " << report["ratios"].dump() << '\n';
+  if (!options.json.empty()) {
+    WriteJsonAtomically(options.json, report);
+    out << "wrote " << options.json << '\n';
+  } else {
+    err << "rsim bench: no --json FILE given; the report was printed only\n";
+    out << report.dump(2) << '\n';
+  }
+  return 0;
+}
+
+}  // namespace rsim::eval
