@@ -7,6 +7,7 @@ rsim_add_test(gate_test SRCS gate_test.cc LIBS rsim::eval)
 rsim_add_test(matrix_test SRCS matrix_test.cc LIBS rsim::eval)
 rsim_add_test(video_writer_test SRCS video_writer_test.cc LIBS rsim::eval)
 # Soak: 200 episodes with rendering in one process (RSS and fd growth). Select it with -R SoakTest.
+rsim_add_test(soak_test SRCS soak_test.cc LIBS rsim::eval)
 rsim_add_test(zero_alloc_test SRCS zero_alloc_test.cc LIBS rsim::eval)
 
 # The exported JSON Schemas, proven by an independent validator (ajv, from npm): every in-tree

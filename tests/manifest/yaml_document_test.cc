@@ -21,7 +21,15 @@ using testing::InputErrorFrom;
 class AddressSpaceCap : public ::testing::Environment {
  public:
   void SetUp() override {
-#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+// Sanitizers reserve terabytes of shadow memory: no cap under them (gcc defines
+// __SANITIZE_*__, clang answers __has_feature).
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define RSIM_UNDER_SANITIZER 1
+#endif
+#endif
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__) && \
+    !defined(RSIM_UNDER_SANITIZER)
     rlimit cap{1ull << 30, 1ull << 30};
     ASSERT_EQ(setrlimit(RLIMIT_AS, &cap), 0);
 #endif
@@ -101,6 +109,13 @@ TEST(YamlDocumentTest, HugeFileIsRefusedBeforeReading) {
   EXPECT_THAT(error, AllOf(HasSubstr(file.string() + ": error: file too large"),
                            HasSubstr("at most 1048576 bytes")));
   std::filesystem::remove(file);
+}
+
+TEST(YamlDocumentTest, InvalidUtf8IsRefusedWithItsPosition) {
+  EXPECT_THAT(LoadError("a: ok\nkey: \"\xF6\"\n"),
+              AllOf(HasSubstr("doc.yaml:2:"), HasSubstr("UTF-8")));
+  EXPECT_THAT(LoadError("key: \"\\uD800\"\n"),
+              HasSubstr("doc.yaml:1:"));  // yaml-cpp: invalid unicode
 }
 
 TEST(YamlDocumentTest, MissingFile) {

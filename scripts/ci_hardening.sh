@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# Reliability checks CI runs after the normal tests (docs/reliability.md):
+#   1. libFuzzer over the manifest layer: manifest_fuzzer, robot_fuzzer, suite_fuzzer, each for
+#      RSIM_FUZZ_SECONDS (default 45) from the committed seeds (tests/fuzz/corpus/<target>);
+#   2. the manifest unit tests under ASan+UBSan (same clang tree as the fuzzers), and with
+#      RSIM_HARDENING_FULL=1 (nightly) the eval tests too: they need the whole project built
+#      with ASan, too slow for every commit on a 2-core runner;
+#   3. the parallel evaluator tests (EvalTest.*, 2 workers) under TSan.
+# Only the targets these checks need are built. Any sanitizer report, crash or failing test
+# fails the script. Findings land in build-asan/fuzz-artifacts/.
+# Nightly: RSIM_FUZZ_SECONDS=3600 RSIM_HARDENING_FULL=1 scripts/ci_hardening.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${RSIM_FUZZ_SECONDS:-45}
+cc=${RSIM_CLANG:-clang-14}
+cxx=${RSIM_CLANGXX:-clang++-14}
+jobs=$(nproc)
+asan=${RSIM_ASAN_DIR:-build-asan}
+tsan=${RSIM_TSAN_DIR:-build-tsan}
+start=$SECONDS
+step() { echo "== ci_hardening [$((SECONDS - start)) s]: $*"; }
+
+# -O1 and line tables only: sanitizer builds compile about twice as fast, reports keep file:line.
+common=(-G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRSIM_WERROR=ON -DRSIM_BUILD_BENCHMARKS=OFF
+        -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx"
+        "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only"
+        "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only")
+
+# Not yaml_document_test: it caps its address space at 1 GiB unless __SANITIZE_ADDRESS__ is
+# defined, which clang 14 does not define, and ASan's shadow memory needs more. The fuzzers
+# cover LoadYamlString instead.
+manifest_tests=(manifest/manifest_test manifest/robot_description_test manifest/suite_test
+                manifest/compatibility_test)
+# Physics-only eval tests plus the ALOHA rollouts (their AlohaRenderTest renders through EGL).
+eval_tests=(eval/eval_test eval/rollout_test eval/check_command_test eval/matrix_test
+            eval/cli_test eval/aloha_rollout_test)
+fuzzers=(manifest robot suite)
+if [ "${RSIM_HARDENING_FULL:-0}" = 1 ]; then
+  asan_tests=("${manifest_tests[@]}" "${eval_tests[@]}")
+else
+  asan_tests=("${manifest_tests[@]}")
+fi
+
+step "configure + build the ASan+UBSan tree ($asan: fuzzers and ${#asan_tests[@]} unit tests)"
+cmake -S . -B "$asan" "${common[@]}" -DRSIM_FUZZ=ON >/dev/null
+targets=()
+for f in "${fuzzers[@]}"; do targets+=("${f}_fuzzer"); done
+for t in "${asan_tests[@]}"; do targets+=("$(basename "$t")"); done
+cmake --build "$asan" -j "$jobs" --target "${targets[@]}"
+
+export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0}
+
+step "fuzz: ${seconds} s per target"
+artifacts=$asan/fuzz-artifacts
+mkdir -p "$artifacts"
+for f in "${fuzzers[@]}"; do
+  work=$asan/fuzz-corpus/$f  # grows here; the committed seeds stay as they are
+  mkdir -p "$work"
+  "$asan/tests/fuzz/${f}_fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$artifacts/${f}-" "$work" "tests/fuzz/corpus/$f" \
+    >"$artifacts/${f}.log" 2>&1 || {
+    tail -n 60 "$artifacts/${f}.log"
+    echo "ci_hardening: ${f}_fuzzer found a problem; reproduce with" \
+         "$asan/tests/fuzz/${f}_fuzzer $artifacts/${f}-<crash file>" >&2
+    exit 1
+  }
+  grep -E '^stat::number_of_executed_units|^Done' "$artifacts/${f}.log" | sed "s/^/  ${f}: /"
+done
+
+step "ASan+UBSan unit tests"
+for t in "${asan_tests[@]}"; do
+  echo "  $t"
+  "$asan/tests/$t" --gtest_brief=1 >"$asan/$(basename "$t").log" 2>&1 || {
+    tail -n 80 "$asan/$(basename "$t").log"
+    echo "ci_hardening: $t failed under ASan+UBSan" >&2
+    exit 1
+  }
+done
+
+step "configure + build the TSan tree ($tsan: eval_test)"
+cmake -S . -B "$tsan" "${common[@]}" -DRSIM_SANITIZE=thread >/dev/null
+cmake --build "$tsan" -j "$jobs" --target eval_test
+
+step "TSan: EvalTest.* (2 workers)"
+TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1} \
+  "$tsan/tests/eval/eval_test" --gtest_filter='EvalTest.*' --gtest_brief=1
+
+step "all hardening checks passed"

@@ -1,0 +1,4 @@
+name: a
+name: b
+version: "1"
+version: "2"

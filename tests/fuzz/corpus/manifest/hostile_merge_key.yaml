@@ -1,0 +1,3 @@
+base: &b {name: x}
+<<: *b
+name: y

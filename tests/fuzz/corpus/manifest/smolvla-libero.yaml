@@ -1,0 +1,53 @@
+# SmolVLA fine-tuned on LIBERO for the Franka Panda, two 224x224 cameras. The checkpoint is
+# LeRobot's PyTorch release; rsim lists it as a pointer and does not run it in-process.
+schema_version: "0.1"
+name: OpenRAL/rskill-smolvla-libero
+version: 0.1.0
+license: apache-2.0
+role: s1
+kind: vla
+model_family: smolvla
+embodiment_tags: [franka_panda]
+sensors_required:
+  - modality: rgb
+    vla_feature_key: observation.images.camera1
+    min_width: 224
+    min_height: 224
+  - modality: rgb
+    vla_feature_key: observation.images.camera2
+    min_width: 224
+    min_height: 224
+# Declared as joint_position to match ADR-0013's table, although action_contract below emits
+# end-effector deltas plus a gripper command; aligning the two is the ADR-0036 follow-up.
+actuators_required:
+  - kind: joint_position
+    control_mode_semantics:
+      mode: absolute
+runtime: pytorch
+quantization:
+  dtype: fp32
+  backend: pytorch
+weights_uri: hf://lerobot/smolvla_libero
+source_repo: hf://lerobot/smolvla_libero
+# Optional for rsim (ADR-0013 §5); the reference requires them for smolvla, so they are kept.
+processors:
+  preprocessor_uri: hf://lerobot/smolvla_libero/policy_preprocessor.json
+  postprocessor_uri: hf://lerobot/smolvla_libero/policy_postprocessor.json
+# The reference declares chunk_size 16 with n_action_steps 25, which cannot both hold: a call that
+# returns 16 actions cannot have 25 of them executed, and rsim refuses n_action_steps > chunk_size.
+# rsim keeps the 25 executed steps the reference runs and takes SmolVLA's default 50-step chunk.
+chunk_size: 50
+n_action_steps: 25
+# A budget, not a measurement.
+latency_budget:
+  per_chunk_ms: 100
+paper_url: https://arxiv.org/abs/2506.01844
+description: >-
+  SmolVLA fine-tuned on LIBERO for the Franka Panda, two 224x224 cameras; emits a 6-D end-effector
+  delta plus gripper per step. rsim points at LeRobot's upstream PyTorch weights and does not run
+  them in-process.
+actions: [pick_and_place, open, close, push, generalist]
+scenes: [tabletop, kitchen]
+action_contract:
+  dim: 7
+  representation: delta_ee_6d_plus_gripper

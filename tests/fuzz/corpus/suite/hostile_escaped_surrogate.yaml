@@ -1,0 +1,3 @@
+name: "\uD800"
+id: "\udfff"
+description: "\U00110000"
