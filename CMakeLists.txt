@@ -23,6 +23,7 @@ include(RsimDependencies)
 
 # Layers, in dependency order: each folder is one library and may only use the ones above it.
 add_subdirectory(manifest)
+add_subdirectory(nn)
 add_subdirectory(sim)
 add_subdirectory(policies)
 add_subdirectory(eval)

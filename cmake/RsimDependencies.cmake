@@ -43,3 +43,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # sha256 of scene, suite and weight files in results' provenance.
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+# `rsim collect` writes demonstrations as HDF5 episodes (the layout the ACT codebase reads).
+find_package(HDF5 1.10 REQUIRED COMPONENTS C)
+# rsim's own ONNX executor (nn/): models parsed with the ONNX project's library and protobuf.
+find_package(Protobuf 3 REQUIRED)
+find_package(ONNX 1.12 REQUIRED CONFIG)

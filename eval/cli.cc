@@ -8,10 +8,12 @@
 
 #include "eval/bench_command.h"
 #include "eval/check_command.h"
+#include "eval/collect_command.h"
 #include "eval/eval_command.h"
 #include "eval/gate_command.h"
 #include "eval/matrix.h"
 #include "eval/nightly_command.h"
+#include "eval/policy_command.h"
 #include "eval/render_command.h"
 #include "eval/results.h"
 #include "eval/run_command.h"
@@ -244,6 +246,13 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
                        "Indexed Job variables, else 0/1)");
   eval_cmd->add_option("--renderer", eval.renderer, "auto | gpu | cpu")
       ->check(CLI::IsMember({"auto", "gpu", "cpu"}));
+  std::string resume_dir;
+  CLI::Option* resume_opt =
+      eval_cmd
+          ->add_option("--resume", resume_dir,
+                       "Continue the interrupted run in OUT_DIR (or in --out) from its journal; "
+                       "the result equals an uninterrupted run's")
+          ->expected(0, 1);
 
   GateOptions gate;
   CLI::App* gate_cmd = app.add_subcommand(
@@ -281,6 +290,29 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   bench_cmd->add_flag("--quick", bench.quick, "Fewer repeats and episodes (minutes on 2 cores)");
   bench_cmd->add_option("--json", bench.json, "Write the report as JSON");
 
+  CollectOptions collect;
+  CLI::App* collect_cmd = app.add_subcommand(
+      "collect", "Record demonstrations (HDF5 episodes, docs/datasets.md) from a scripted expert");
+  collect_cmd
+      ->add_option("--skill", collect.skill, "Skill whose cameras and actions the data serves")
+      ->required();
+  collect_cmd->add_option("--policy", collect.policy, "Demonstrating policy (default: scripted)");
+  collect_cmd->add_option("--task", collect.task, "Task (default: the skill's evaluated task)");
+  collect_cmd->add_option("--episodes", collect.episodes, "Episodes")->capture_default_str();
+  collect_cmd->add_option("--seed", collect.seed, "Seed of the first episode (training seeds)")
+      ->capture_default_str();
+  collect_cmd->add_option("--width", collect.width, "Render width (default: the cameras' own)");
+  collect_cmd->add_option("--height", collect.height, "Render height (default: the cameras' own)");
+  collect_cmd->add_option("--max-steps", collect.max_steps, "Steps per episode (default: task's)");
+  collect_cmd->add_option("--out", collect.out, "Dataset folder to create")->required();
+  collect_cmd->add_flag("--only-successes", collect.only_successes,
+                        "Keep successful episodes only");
+  collect_cmd->add_option("--renderer", collect.renderer, "auto | gpu | cpu")
+      ->check(CLI::IsMember({"auto", "gpu", "cpu"}));
+
+  PolicyOptions policy;
+  CLI::App* policy_cmd = AddPolicyCommand(app, policy);
+
   std::vector<const char*> argv;
   for (const auto& a : args) argv.push_back(a.c_str());
   try {
@@ -309,9 +341,26 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (render_cmd->parsed()) return RenderStillCommand(ws, still, out);
     if (eval_cmd->parsed()) {
       for (const auto& a : args) eval.command_line += (eval.command_line.empty() ? "" : " ") + a;
+      if (resume_opt->count() > 0) {
+        eval.resume = true;
+        if (!resume_dir.empty()) {
+          if (!eval.out.empty() && fs::path(eval.out) != fs::path(resume_dir)) {
+            err << "rsim eval: --resume " << resume_dir << " and --out " << eval.out
+                << " name different folders; expected one run folder\n";
+            return kExitBadInput;
+          }
+          eval.out = resume_dir;
+        }
+      }
       return EvalCommand(ws, eval, out, err);
     }
     if (gate_cmd->parsed()) return GateCommand(ws, gate, out, err);
+    if (policy_cmd->parsed()) return PolicyCommand(policy, out, err);
+    if (collect_cmd->parsed()) {
+      for (const auto& a : args)
+        collect.command_line += (collect.command_line.empty() ? "" : " ") + a;
+      return CollectCommand(ws, collect, out, err);
+    }
     if (bench_cmd->parsed()) {
       for (const auto& a : args) bench.command_line += (bench.command_line.empty() ? "" : " ") + a;
       return BenchCommand(ws, bench, out, err);

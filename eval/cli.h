@@ -14,6 +14,8 @@ enum ExitCode : int {
   kExitMismatch = 3,    // compatibility mismatch
   kExitRuntime = 4,     // runtime failure
 };
+// Two more, owned by the code that exits with them: kExitWatchdog (5, eval/watchdog.h) and
+// kExitInterrupted (130, eval/interrupt.h).
 
 // Runs the rsim command line `args` (args[0] is the program name), writing to `out` and `err`.
 // Never throws: every error is printed and mapped to an exit code.

@@ -14,8 +14,11 @@
 #include <thread>
 
 #include "eval/cli.h"
+#include "eval/interrupt.h"
+#include "eval/journal.h"
 #include "eval/results.h"
 #include "eval/session.h"
+#include "eval/watchdog.h"
 #include "eval/writeback.h"
 #include "manifest/field_reader.h"
 #include "manifest/manifest.h"
@@ -159,6 +162,50 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
     }
   }
 
+  // Where this run writes: its result, its journal.
+  const std::string skill_dir =
+      first.skill() ? first.skill()->file.parent_path().filename().string() : first.embodiment();
+  if (options.resume && options.out.empty()) {
+    Fail("--resume", "a resume needs the interrupted run's folder", "no folder",
+         "--resume OUT_DIR, or --out OUT_DIR --resume");
+  }
+  const fs::path out_dir =
+      options.out.empty()
+          ? ws.root / "results" / "runs" / (suite.id + "__" + skill_dir + "__" + UtcStamp())
+          : fs::path(options.out);
+
+  // What decides the results, hashed: a resume must continue the same run.
+  nlohmann::json hashes = nlohmann::json::object();
+  for (const auto& s : sessions) {
+    for (const auto& f : s->scene_files())
+      hashes[fs::relative(f, ws.root).string()] = Sha256File(f);
+  }
+  const std::string suite_sha = Sha256File(suite_file);
+  std::string weights_sha;
+  if (!first.policy_weights().empty() && fs::is_regular_file(first.policy_weights())) {
+    weights_sha = Sha256File(first.policy_weights());
+  }
+  const nlohmann::json render = {{"width", suite.render.width},
+                                 {"height", suite.render.height},
+                                 {"shadows", suite.render.shadows},
+                                 {"msaa_samples", suite.render.msaa_samples}};
+  const nlohmann::json latency = LatencyToJson(first.rollout().latency);
+  const nlohmann::json identity = {
+      {"journal", 1},
+      {"suite", suite.id},
+      {"skill", first.skill() ? nlohmann::json(first.skill()->manifest.name) : nullptr},
+      {"policy", first.policy().name},
+      {"tasks", suite.tasks},
+      {"episodes_per_task", episodes},
+      {"base_seed", suite.base_seed},
+      {"max_steps", first.rollout().max_steps},
+      {"shard", {{"index", shard.index}, {"count", shard.count}}},
+      {"render", render},
+      {"latency", latency},
+      {"scene_sha256", hashes},
+      {"suite_sha256", suite_sha},
+      {"policy_weights_sha256", weights_sha}};
+
   // Work items: (task, episode index) of this shard, in a fixed order.
   struct Item {
     std::size_t task;
@@ -171,43 +218,119 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
     }
   }
   std::vector<EpisodeRecord> records(items.size());
+  std::vector<char> finished(items.size(), 0);
+
+  // The journal: finished episodes of an earlier attempt are not run again.
+  std::vector<EpisodeRecord> journaled;
+  std::unique_ptr<Journal> journal = options.resume ? Journal::Resume(out_dir, identity, &journaled)
+                                                    : Journal::Start(out_dir, identity);
+  for (EpisodeRecord& rec : journaled) {
+    std::size_t k = 0;
+    while (k < items.size() &&
+           (suite.tasks[items[k].task] != rec.task || items[k].index != rec.index)) {
+      ++k;
+    }
+    if (k == items.size() || finished[k]) {
+      Fail(journal->file().string(), "a journaled episode is not one of this run's",
+           rec.task + " #" + std::to_string(rec.index), "each episode of this shard once");
+    }
+    records[k] = std::move(rec);
+    finished[k] = 1;
+  }
+  std::vector<std::size_t> pending;
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    if (!finished[k]) pending.push_back(k);
+  }
+  if (options.resume) {
+    out << "resuming " << out_dir.string() << ": " << items.size() - pending.size() << " of "
+        << items.size() << " episodes journaled, " << pending.size() << " to run\n";
+  }
+
   std::atomic<std::size_t> next{0};
   std::mutex error_mutex;
   std::string worker_error;
   std::string gl_renderer = "none (no camera rendered)";
-  Progress progress(err, static_cast<int>(items.size()), options.progress_bar);
+  Progress progress(err, static_cast<int>(pending.size()), options.progress_bar);
+  const int jobs = std::min<int>(options.jobs, std::max<int>(1, static_cast<int>(pending.size())));
+  const auto stopped = [&] {
+    return options.interrupt != nullptr && options.interrupt->load(std::memory_order_relaxed);
+  };
+
+  // A call that never returns cannot be cancelled: the watchdog ends the process, after the
+  // journal holds every finished episode.
+  std::unique_ptr<Watchdog> watchdog;
+  if (options.watchdog_margin_ms > 0) {
+    std::string resume_hint =
+        options.command_line.empty() ? std::string("rsim eval ...") : options.command_line;
+    if (!options.resume) resume_hint += " --resume " + out_dir.string();
+    watchdog = std::make_unique<Watchdog>(
+        jobs, std::chrono::milliseconds(options.watchdog_margin_ms),
+        [&, resume_hint](int slot, std::chrono::milliseconds running) {
+          journal->Quiesce();
+          const long k = watchdog->slot(slot)->tag.load();
+          std::ostringstream message;
+          message << "rsim eval: watchdog: a policy call has not returned after " << running.count()
+                  << " ms (hard limit " << first.rollout().latency.HardLimitMs(false)
+                  << " ms + margin " << options.watchdog_margin_ms << " ms)";
+          if (k >= 0 && static_cast<std::size_t>(k) < items.size()) {
+            const Item& item = items[static_cast<std::size_t>(k)];
+            message << " in " << suite.tasks[item.task] << " episode #" << item.index << " (seed "
+                    << suite.base_seed + item.index << ")";
+          }
+          message << "; stopping with exit code " << kExitWatchdog << ". The finished episodes "
+                  << "are in " << journal->file().string() << "; continue with: " << resume_hint
+                  << '\n';
+          err << message.str() << std::flush;
+          std::_Exit(kExitWatchdog);
+        });
+  }
+
   const auto start = Clock::now();
   auto work = [&](int worker_index) {
     try {
       // Each worker owns its EGL context, renderer, mjData, task and policy per task.
       std::map<std::size_t, std::unique_ptr<Worker>> workers;
-      for (std::size_t k; (k = next.fetch_add(1)) < items.size();) {
+      CallWatch* watch = watchdog ? watchdog->slot(worker_index) : nullptr;
+      for (std::size_t p; !stopped() && (p = next.fetch_add(1)) < pending.size();) {
+        const std::size_t k = pending[p];
         const Item& item = items[k];
         auto& w = workers[item.task];
         if (!w) {
           w = std::make_unique<Worker>(*sessions[item.task]);
+          w->runner().set_stop(options.interrupt);
+          w->runner().set_watch(watch);
           if (w->frames() && worker_index == 0) {
             std::lock_guard<std::mutex> lock(error_mutex);
             gl_renderer = w->frames()->context().gl_renderer();
           }
         }
+        if (watch != nullptr) watch->tag.store(static_cast<long>(k));
         const std::uint64_t seed = static_cast<std::uint64_t>(suite.base_seed + item.index);
-        records[k] = {suite.tasks[item.task], item.index, w->Run(seed)};
+        EpisodeRecord rec{suite.tasks[item.task], item.index, w->Run(seed)};
+        if (rec.result.interrupted) break;  // not finished: neither journaled nor reported
+        journal->Append(rec);
+        records[k] = std::move(rec);
+        finished[k] = 1;
         progress.Done(records[k]);
       }
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(error_mutex);
       worker_error = e.what();
-      next = items.size();  // stop the others
+      next = pending.size();  // stop the others
     }
   };
   std::vector<std::thread> threads;
-  const int jobs = std::min<int>(options.jobs, std::max<int>(1, static_cast<int>(items.size())));
   for (int j = 1; j < jobs; ++j) threads.emplace_back(work, j);
   work(0);
   for (auto& t : threads) t.join();
+  watchdog.reset();
   if (!worker_error.empty()) throw Error("evaluation worker failed: " + worker_error);
   const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  std::vector<EpisodeRecord> done;
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    if (finished[k]) done.push_back(records[k]);
+  }
+  const bool partial = done.size() < items.size();
 
   // The results file.
   nlohmann::json j;
@@ -218,45 +341,31 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
   j["tasks"] = suite.tasks;
   j["policy"] = first.policy().name;
   j["policy_is_skills_own"] = own_policy;
+  if (partial) j["partial"] = true;
   j["protocol"] = {{"episodes_per_task", episodes},
                    {"suite_episodes_per_task", suite.episodes},
                    {"base_seed", suite.base_seed},
                    {"max_steps", first.rollout().max_steps},
                    {"full_protocol", full_protocol && shard.count == 1},
                    {"shard", {{"index", shard.index}, {"count", shard.count}}},
-                   {"render",
-                    {{"width", suite.render.width},
-                     {"height", suite.render.height},
-                     {"shadows", suite.render.shadows},
-                     {"msaa_samples", suite.render.msaa_samples}}},
+                   {"render", render},
                    {"jobs", jobs}};
+  j["latency"] = latency;
   nlohmann::json prov = BaseProvenance(options.command_line);
   prov["gl_renderer"] = gl_renderer;
-  nlohmann::json hashes = nlohmann::json::object();
-  for (const auto& s : sessions) {
-    for (const auto& f : s->scene_files())
-      hashes[fs::relative(f, ws.root).string()] = Sha256File(f);
-  }
   prov["scene_sha256"] = hashes;
-  prov["suite_sha256"] = Sha256File(suite_file);
-  if (!first.policy_weights().empty() && fs::is_regular_file(first.policy_weights())) {
-    prov["policy_weights_sha256"] = Sha256File(first.policy_weights());
-  }
+  prov["suite_sha256"] = suite_sha;
+  if (!weights_sha.empty()) prov["policy_weights_sha256"] = weights_sha;
   if (first.skill()) prov["manifest_sha256"] = Sha256File(first.skill()->file);
+  if (options.resume) prov["resumed_episodes"] = items.size() - pending.size();
   j["provenance"] = prov;
   j["episodes"] = nlohmann::json::array();
-  for (const auto& rec : records) j["episodes"].push_back(EpisodeToJson(rec));
-  j["summary"] = SuiteAggregates(records, suite.tasks, wall_s);
+  for (const auto& rec : done) j["episodes"].push_back(EpisodeToJson(rec));
+  j["summary"] = SuiteAggregates(done, suite.tasks, wall_s);
 
-  const std::string skill_dir =
-      first.skill() ? first.skill()->file.parent_path().filename().string() : first.embodiment();
-  const fs::path out_dir =
-      options.out.empty()
-          ? ws.root / "results" / "runs" / (suite.id + "__" + skill_dir + "__" + UtcStamp())
-          : fs::path(options.out);
   WriteJsonAtomically(out_dir / "result.json", j);
   out << "suite " << suite.id << ": " << (first.skill() ? first.skill()->manifest.name : "-")
-      << " with " << first.policy().name << ", " << records.size() << " episodes on " << jobs
+      << " with " << first.policy().name << ", " << done.size() << " episodes on " << jobs
       << " worker(s) in " << std::fixed << std::setprecision(1) << wall_s << " s\n";
   for (const auto& [task, agg] : j["summary"]["per_task"].items()) {
     out << "  " << task << ": " << agg["successes"].get<int>() << "/" << agg["episodes"].get<int>()
@@ -266,22 +375,17 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
   }
   out << "  score " << std::setprecision(4) << j["summary"]["score"].get<double>()
       << std::defaultfloat << "  ->  " << (out_dir / "result.json").string() << '\n';
+  if (partial) {
+    out << "  interrupted: " << done.size() << " of " << items.size()
+        << " episodes finished (partial results, nothing recorded); continue with --resume "
+        << out_dir.string() << '\n';
+    return j;
+  }
 
   if (options.record) {
-    // The eval JSON first, then the manifest: a crash in between leaves an old manifest next to
-    // a new, complete eval file, never a score without its record.
-    const fs::path skill_folder = first.skill()->file.parent_path();
-    WriteJsonAtomically(skill_folder / "eval" / (suite.id + ".json"), j);
-    const std::string before = ReadFile(first.skill()->file);
-    const std::string after = WithBenchmark(before, suite.id, j["summary"]["score"].get<double>());
-    manifest::ManifestContext context;
-    context.suite_ids = manifest::SuiteIds(ws.suites_dir());
-    context.skill_dir = skill_folder;
-    manifest::ParseManifest(manifest::LoadYamlString(after, first.skill()->file.string()), context);
-    WriteFileAtomically(first.skill()->file, after);
+    const fs::path record = RecordResult(first.skill()->file, ws.suites_dir(), suite.id, j);
     out << "  recorded " << suite.id << " = " << j["summary"]["score"].get<double>() << " in "
-        << first.skill()->file.string()
-        << " (record: " << (skill_folder / "eval" / (suite.id + ".json")).string() << ")\n";
+        << first.skill()->file.string() << " (record: " << record.string() << ")\n";
   }
   return j;
 }
@@ -289,7 +393,12 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
 int EvalCommand(const Workspace& ws, const EvalOptions& options, std::ostream& out,
                 std::ostream& err) {
   try {
-    RunEvaluation(ws, options, out, err);
+    // SIGINT: finish nothing more, write the partial results, exit 130.
+    InterruptScope interrupt;
+    EvalOptions with_interrupt = options;
+    with_interrupt.interrupt = &InterruptScope::flag();
+    const nlohmann::json result = RunEvaluation(ws, with_interrupt, out, err);
+    if (result.value("partial", false)) return kExitInterrupted;
   } catch (const MismatchError& e) {
     err << "rsim eval: " << e.what() << '\n';
     return kExitMismatch;
@@ -308,6 +417,11 @@ nlohmann::json MergeShards(const std::vector<nlohmann::json>& shards) {
   std::vector<EpisodeRecord> records;
   double wall_s = 0;
   for (const auto& s : shards) {
+    if (s.value("partial", false)) {
+      Fail("rsim merge", "a shard was interrupted (partial results)",
+           "shard " + s["protocol"]["shard"]["index"].dump(),
+           "complete shards; finish it with rsim eval ... --resume OUT_DIR");
+    }
     for (const char* key : {"suite", "skill", "policy", "embodiment"}) {
       if (s[key] != first[key]) {
         Fail("rsim merge", std::string("shards disagree on ") + key, s[key].dump(),

@@ -2,6 +2,7 @@
 
 // `rsim eval`: a benchmark suite over N worker threads, results identical for any N.
 
+#include <atomic>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -34,15 +35,28 @@ struct EvalOptions {
   std::string renderer = "auto";
   bool progress_bar = true;  // a bar with ETA when stderr is a terminal
   std::string command_line;
+  // Continue the run journaled in `out` (OUT/journal.jsonl): its finished episodes are not run
+  // again, and the result equals an uninterrupted run's (timings aside).
+  bool resume = false;
+  // When set (SIGINT), episodes in flight stop, nothing more starts, and the result has
+  // "partial": true; a partial run is never recorded.
+  const std::atomic<bool>* interrupt = nullptr;
+  // A policy call still running this long after its hard limit ends the process with
+  // kExitWatchdog (eval/watchdog.h), the journal flushed. 0: no watchdog.
+  int watchdog_margin_ms = 2000;  // kWatchdogMarginMs
 };
 
-// Runs the suite; returns the results JSON (also written to out/result.json). With --record,
-// writes rskills/<skill>/eval/<suite>.json, then the manifest's benchmarks block, each
-// atomically. Throws InputError (bad input, or --record of a run that is not full protocol),
-// MismatchError, PolicyUnavailable.
+// Runs the suite; returns the results JSON (also written to out/result.json), journaling each
+// finished episode in out/journal.jsonl. With --record, writes rskills/<skill>/eval/<suite>.json,
+// then the manifest's benchmarks block, each atomically (RecordResult). Throws InputError (bad
+// input, --record of a run that is not full protocol, a --resume of another run's journal),
+// MismatchError, PolicyUnavailable, rsim::Error (I/O). A policy call that never returns ends the
+// process (see watchdog_margin_ms).
 nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, std::ostream& out,
                              std::ostream& err);
 
+// RunEvaluation with SIGINT handled: returns kExitInterrupted (130) after writing the partial
+// results, kExitMismatch, kExitBadInput (the skill's policy cannot run), else kExitOk.
 int EvalCommand(const Workspace& ws, const EvalOptions& options, std::ostream& out,
                 std::ostream& err);
 

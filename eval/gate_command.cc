@@ -8,6 +8,7 @@
 #include "eval/cli.h"
 #include "eval/eval_command.h"
 #include "eval/results.h"
+#include "eval/session.h"
 #include "manifest/manifest.h"
 #include "manifest/suite.h"
 #include "manifest/vocabulary.h"
@@ -76,6 +77,28 @@ void StaticCases(const Workspace& ws, const fs::path& file, std::vector<GateCase
                        f->found + "\n";
         }
       }
+    } catch (const Error& err) {
+      c.passed = false;
+      c.message = err.what();
+    }
+    cases.push_back(c);
+  }
+  if (loaded.manifest.runtime != "onnx") return;
+  // The model against the manifest and the scene bindings (feature-keyed inputs, the action
+  // chunk's shape), then compiled: any op rsim's executor lacks is named here, not mid-run.
+  for (const auto& e : embodiments) {
+    GateCase c{skill, "static: ONNX I/O contract on " + e, true, false, ""};
+    try {
+      SessionOptions so;
+      so.skill = file.string();
+      so.embodiment = e;
+      const std::unique_ptr<Session> session = Session::Open(ws, so);
+      session->policy().create({session->model(), session->spec(), session->actions(),
+                                session->onnx_model(), &session->onnx_contract(),
+                                session->onnx_encoder()});
+      c.message = loaded.local_weights.filename().string() + " fits; renders " +
+                  std::to_string(session->render().width) + "x" +
+                  std::to_string(session->render().height);
     } catch (const Error& err) {
       c.passed = false;
       c.message = err.what();

@@ -33,14 +33,14 @@ double Percentile(std::vector<double> v, double q) {
 
 Outcome OutcomeFromName(const std::string& name, const std::string& file) {
   for (Outcome o : {Outcome::kCompleted, Outcome::kDiverged, Outcome::kPolicyError,
-                    Outcome::kActionInvalid, Outcome::kSimError}) {
+                    Outcome::kActionInvalid, Outcome::kSimError, Outcome::kPolicyTimeout}) {
     if (OutcomeName(o) == name) return o;
   }
   Diagnostic d;
   d.file = file;
   d.what = "unknown episode outcome";
   d.got = name;
-  d.expected = "completed, diverged, policy_error, action_invalid or sim_error";
+  d.expected = "completed, diverged, policy_error, action_invalid, sim_error or policy_timeout";
   throw InputError({d});
 }
 
@@ -69,6 +69,7 @@ nlohmann::json EpisodeToJson(const EpisodeRecord& rec) {
       {"steps", r.steps},
       {"policy_calls", r.policy_calls},
       {"clamped_values", r.clamped_values},
+      {"budget_violations", r.budget_violations},
       {"detail", r.detail},
       {"timings_ms",
        {{"physics", r.total.physics_ms},
@@ -93,6 +94,7 @@ EpisodeRecord EpisodeFromJson(const nlohmann::json& j, const std::string& file) 
     r.steps = j.at("steps").get<int>();
     r.policy_calls = j.value("policy_calls", 0);
     r.clamped_values = j.value("clamped_values", std::int64_t{0});
+    r.budget_violations = j.value("budget_violations", 0);  // absent from records before it
     r.detail = j.value("detail", "");
     if (j.contains("timings_ms")) {
       r.total.physics_ms = j["timings_ms"].value("physics", 0.0);
@@ -109,10 +111,26 @@ EpisodeRecord EpisodeFromJson(const nlohmann::json& j, const std::string& file) 
   }
 }
 
+nlohmann::json LatencyToJson(const LatencyLimits& l) {
+  const auto finite_or_null = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  };
+  return {{"per_chunk_ms", l.budget_ms > 0 ? nlohmann::json(l.budget_ms) : nlohmann::json(nullptr)},
+          {"warmup_ms", l.warmup_ms ? nlohmann::json(*l.warmup_ms) : nlohmann::json(nullptr)},
+          {"violation_factor", l.violation_factor},
+          {"hard_factor", l.hard_factor},
+          {"hard_floor_ms", l.hard_floor_ms},
+          {"violation_ms", finite_or_null(l.ViolationMs(false))},
+          {"first_call_violation_ms", finite_or_null(l.ViolationMs(true))},
+          {"hard_limit_ms", l.HardLimitMs(false)},
+          {"first_call_hard_limit_ms", l.HardLimitMs(true)}};
+}
+
 nlohmann::json Aggregate(const std::vector<EpisodeRecord>& episodes, double wall_s) {
   int successes = 0, at_end = 0;
   double max_reward = 0, sum_reward = 0, physics = 0, render = 0, policy = 0;
   std::int64_t steps = 0;
+  std::int64_t violations = 0;
   std::vector<double> step_ms;
   nlohmann::json outcomes = nlohmann::json::object();
   for (const auto& e : episodes) {
@@ -125,6 +143,7 @@ nlohmann::json Aggregate(const std::vector<EpisodeRecord>& episodes, double wall
     render += r.total.render_ms;
     policy += r.total.policy_ms;
     steps += r.steps;
+    violations += r.budget_violations;
     if (r.steps > 0) {
       step_ms.push_back((r.total.physics_ms + r.total.render_ms + r.total.policy_ms) / r.steps);
     }
@@ -144,6 +163,7 @@ nlohmann::json Aggregate(const std::vector<EpisodeRecord>& episodes, double wall
           {"avg_max_reward", n > 0 ? max_reward / n : 0.0},
           {"avg_sum_reward", n > 0 ? sum_reward / n : 0.0},
           {"outcomes", outcomes},
+          {"budget_violations", violations},
           {"step_ms",
            {{"physics", physics * per_step},
             {"render", render * per_step},

@@ -26,6 +26,10 @@ nlohmann::json EpisodeToJson(const EpisodeRecord& record);
 // Throws rsim::InputError naming `file` and the field when a record is malformed.
 EpisodeRecord EpisodeFromJson(const nlohmann::json& j, const std::string& file);
 
+// The latency limits a run applied (recorded in every result): the budget, the factors, the
+// resulting violation and hard limits for a first and a later call.
+nlohmann::json LatencyToJson(const LatencyLimits& limits);
+
 // Success rate, Wilson interval, rewards, latencies over `episodes` (one task or all).
 nlohmann::json Aggregate(const std::vector<EpisodeRecord>& episodes, double wall_s);
 

@@ -1,7 +1,10 @@
 #include "eval/rollout.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <exception>
+#include <limits>
 
 #include "sim/mujoco_errors.h"
 
@@ -37,8 +40,24 @@ std::string_view OutcomeName(Outcome outcome) {
       return "action_invalid";
     case Outcome::kSimError:
       return "sim_error";
+    case Outcome::kPolicyTimeout:
+      return "policy_timeout";
   }
   return "?";
+}
+
+double LatencyLimits::ViolationMs(bool first_call) const {
+  const double budget = BudgetMs(first_call);
+  return budget > 0 ? budget * violation_factor : std::numeric_limits<double>::infinity();
+}
+
+double LatencyLimits::HardLimitMs(bool first_call) const {
+  return std::max(BudgetMs(first_call) * hard_factor, hard_floor_ms);
+}
+
+std::int64_t SteadyNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
+      .count();
 }
 
 Interval WilsonInterval(int successes, int trials, double z) {
@@ -107,6 +126,11 @@ EpisodeResult EpisodeRunner::Run(std::uint64_t seed, StepObserver* observer) {
   const std::size_t dim = actions_.dim();
 
   for (int step = 0; step < config_.max_steps; ++step) {
+    if (config_.stop != nullptr && config_.stop->load(std::memory_order_relaxed)) {
+      result.interrupted = true;
+      result.detail = "interrupted at step " + std::to_string(step);
+      break;
+    }
     // Observe.
     std::span<const policies::ImageView> images;
     if (frames_ != nullptr) {
@@ -126,22 +150,48 @@ EpisodeResult EpisodeRunner::Run(std::uint64_t seed, StepObserver* observer) {
     // Decide.
     if (!NextAction(step, action_)) {
       policies::Observation obs{step, state_, images, &d};
+      const bool first_call = result.policy_calls == 0;
+      const double hard_ms = config_.latency.HardLimitMs(first_call);
       const auto start = Clock::now();
+      if (config_.watch != nullptr) {
+        const std::int64_t start_ns =
+            std::chrono::duration_cast<std::chrono::nanoseconds>(start.time_since_epoch()).count();
+        config_.watch->started_ns.store(start_ns, std::memory_order_relaxed);
+        config_.watch->deadline_ns.store(start_ns + static_cast<std::int64_t>(hard_ms * 1e6),
+                                         std::memory_order_release);
+      }
+      bool thrown = false;
       try {
         policy_.Act(obs, chunk_);
       } catch (const std::exception& e) {
-        result.outcome = Outcome::kPolicyError;
+        thrown = true;
         result.detail = std::string("policy: ") + e.what();
-        break;
       } catch (...) {
-        result.outcome = Outcome::kPolicyError;
+        thrown = true;
         result.detail = "policy: unknown exception";
+      }
+      if (config_.watch != nullptr) config_.watch->deadline_ns.store(0, std::memory_order_release);
+      if (thrown) {
+        result.outcome = Outcome::kPolicyError;
         break;
       }
       const double ms = MillisecondsSince(start);
       result.total.policy_ms += ms;
       result.policy_call_ms.push_back(ms);
       ++result.policy_calls;
+      if (ms > hard_ms) {
+        // Its answer comes too late to be used: nothing of it is applied.
+        result.outcome = Outcome::kPolicyTimeout;
+        char text[200];
+        std::snprintf(text, sizeof(text),
+                      "policy call %d at step %d took %.1f ms; hard limit %.1f ms (max(%g x "
+                      "budget %g ms, floor %g ms))",
+                      result.policy_calls, step, ms, hard_ms, config_.latency.hard_factor,
+                      config_.latency.BudgetMs(first_call), config_.latency.hard_floor_ms);
+        result.detail = text;
+        break;
+      }
+      if (ms > config_.latency.ViolationMs(first_call)) ++result.budget_violations;
       if (chunk_.rows < 1 || chunk_.dim != static_cast<int>(dim) ||
           chunk_.values.size() != static_cast<std::size_t>(chunk_.rows) * dim) {
         result.outcome = Outcome::kActionInvalid;

@@ -5,6 +5,7 @@
 // bound groups, step the physics, score. Nothing throws inside the loop: a fault ends the episode
 // with an outcome and the evaluation goes on.
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -21,7 +22,15 @@
 
 namespace rsim::eval {
 
-enum class Outcome { kCompleted, kDiverged, kPolicyError, kActionInvalid, kSimError };
+// policy_timeout: one policy call took longer than the hard limit (LatencyLimits).
+enum class Outcome {
+  kCompleted,
+  kDiverged,
+  kPolicyError,
+  kActionInvalid,
+  kSimError,
+  kPolicyTimeout
+};
 std::string_view OutcomeName(Outcome outcome);
 
 struct StepTimings {
@@ -40,6 +49,8 @@ struct EpisodeResult {
   int steps = 0;
   int policy_calls = 0;
   std::int64_t clamped_values = 0;     // action values outside ctrlrange, clamped before applying
+  int budget_violations = 0;           // policy calls over the latency budget x violation_factor
+  bool interrupted = false;            // stopped by RolloutConfig::stop: not a finished episode
   std::string detail;                  // why the episode ended early, if it did
   StepTimings total;                   // summed over the episode
   std::vector<double> policy_call_ms;  // one entry per policy call
@@ -75,10 +86,47 @@ class StepObserver {
   virtual void OnStep(int step, const mjData& data, double reward) = 0;
 };
 
+// Time limits of one policy call, from the manifest's latency_budget. A call slower than
+// budget x violation_factor is counted (EpisodeResult::budget_violations); a call slower than the
+// hard limit ends the episode as policy_timeout. An episode's first call is held to warmup_ms
+// instead of the budget when the manifest gives one (models warm up: caches, lazy allocation).
+struct LatencyLimits {
+  double budget_ms = 0;  // per_chunk_ms; 0: no budget, nothing counted, only the floor applies
+  std::optional<double> warmup_ms;
+  double violation_factor = 2.0;
+  double hard_factor = 10.0;
+  // The hard limit never goes below this: a fast policy's budget x 10 is a few ms, which a
+  // scheduler hiccup on a loaded 2-core CI machine can exceed without any fault in the policy.
+  double hard_floor_ms = 1000.0;
+
+  double BudgetMs(bool first_call) const {
+    return first_call && warmup_ms ? *warmup_ms : budget_ms;
+  }
+  // A call slower than this is a violation (infinite without a budget).
+  double ViolationMs(bool first_call) const;
+  // max(budget x hard_factor, hard_floor_ms).
+  double HardLimitMs(bool first_call) const;
+};
+
+// Where a runner announces its policy call in flight, for a watchdog on another thread: the
+// steady-clock time (ns) by which the call must have returned, 0 while none is in flight.
+struct CallWatch {
+  std::atomic<std::int64_t> deadline_ns{0};
+  std::atomic<std::int64_t> started_ns{0};
+  std::atomic<long> tag{-1};  // what the caller runs (e.g. its work item), for the message
+};
+
+// Steady-clock nanoseconds, the clock of CallWatch.
+std::int64_t SteadyNowNs();
+
 struct RolloutConfig {
   int max_steps = 0;
   int substeps = 1;
   ChunkExecution chunks;
+  LatencyLimits latency;
+  // Checked every control step: when set, the episode stops and comes back `interrupted`.
+  const std::atomic<bool>* stop = nullptr;
+  CallWatch* watch = nullptr;  // announced policy calls (may be null)
 };
 
 class EpisodeRunner {
@@ -89,10 +137,13 @@ class EpisodeRunner {
                 policies::Policy& policy, FrameSource* frames, RolloutConfig config);
 
   // Runs one episode. Never throws for faults inside the episode (policy exceptions, NaN
-  // actions, MuJoCo errors, divergence): they become the outcome.
+  // actions, calls over the hard limit, MuJoCo errors, divergence): they become the outcome.
   EpisodeResult Run(std::uint64_t seed, StepObserver* observer = nullptr);
 
   const mjData& data() const { return *data_; }
+  // Hooks set after construction by whoever owns the runner (see RolloutConfig).
+  void set_stop(const std::atomic<bool>* stop) { config_.stop = stop; }
+  void set_watch(CallWatch* watch) { config_.watch = watch; }
 
  private:
   // The action to apply at `step`, from the queued chunk or the ensemble; false when the

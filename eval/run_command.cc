@@ -2,16 +2,19 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <iomanip>
 #include <memory>
 
 #include <nlohmann/json.hpp>
 
 #include "eval/cli.h"
+#include "eval/interrupt.h"
 #include "eval/results.h"
 #include "eval/rollout.h"
 #include "eval/session.h"
 #include "eval/video_writer.h"
+#include "eval/watchdog.h"
 #include "manifest/suite.h"
 
 namespace rsim::eval {
@@ -130,11 +133,27 @@ int RunCommand(const Workspace& ws, const RunOptions& options, std::ostream& out
   if (worker.frames()) out << ", renderer " << worker.frames()->context().gl_renderer();
   out << '\n';
 
+  // SIGINT: the episode in flight stops; the finished ones are reported, marked partial.
+  InterruptScope interrupt;
+  worker.runner().set_stop(&InterruptScope::flag());
+  // A policy call that never returns ends the process, as in `rsim eval` (nothing to journal).
+  const double hard_ms = session->rollout().latency.HardLimitMs(false);
+  Watchdog watchdog(1, std::chrono::milliseconds(kWatchdogMarginMs),
+                    [&err, hard_ms](int, std::chrono::milliseconds running) {
+                      err << "rsim run: watchdog: a policy call has not returned after "
+                          << running.count() << " ms (hard limit " << hard_ms << " ms + margin "
+                          << kWatchdogMarginMs << " ms); stopping with exit code " << kExitWatchdog
+                          << '\n'
+                          << std::flush;
+                      std::_Exit(kExitWatchdog);
+                    });
+  worker.runner().set_watch(watchdog.slot(0));
   std::vector<EpisodeRecord> records;
   const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < options.episodes; ++i) {
+  for (int i = 0; i < options.episodes && !InterruptScope::flag(); ++i) {
     const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(i);
     EpisodeRecord rec{spec.name, i, worker.Run(seed, recorder.get())};
+    if (rec.result.interrupted) break;
     const EpisodeResult& r = rec.result;
     const double steps = std::max(1, r.steps);
     out << "episode " << std::setw(3) << i + 1 << "/" << options.episodes << "  seed " << seed
@@ -152,12 +171,17 @@ int RunCommand(const Workspace& ws, const RunOptions& options, std::ostream& out
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (video) video->Close();
 
+  const bool partial = static_cast<int>(records.size()) < options.episodes;
+  if (partial) {
+    out << "interrupted: " << records.size() << " of " << options.episodes
+        << " episodes finished\n";
+  }
   const nlohmann::json summary = Aggregate(records, wall_s);
   const auto& w = summary["success_rate_wilson95"];
   out << std::fixed << std::setprecision(1) << "success " << summary["successes"].get<int>() << "/"
-      << options.episodes << " = " << 100 * summary["success_rate"].get<double>()
-      << "% (95% Wilson " << 100 * w[0].get<double>() << "-" << 100 * w[1].get<double>()
-      << "%), avg max reward " << std::setprecision(2) << summary["avg_max_reward"].get<double>()
+      << records.size() << " = " << 100 * summary["success_rate"].get<double>() << "% (95% Wilson "
+      << 100 * w[0].get<double>() << "-" << 100 * w[1].get<double>() << "%), avg max reward "
+      << std::setprecision(2) << summary["avg_max_reward"].get<double>()
       << ", ms per control step: physics " << summary["step_ms"]["physics"].get<double>()
       << ", render " << summary["step_ms"]["render"].get<double>() << ", policy "
       << summary["step_ms"]["policy"].get<double>() << std::defaultfloat << '\n';
@@ -171,6 +195,7 @@ int RunCommand(const Workspace& ws, const RunOptions& options, std::ostream& out
   if (!options.json.empty()) {
     nlohmann::json j;
     j["kind"] = "run";
+    if (partial) j["partial"] = true;
     j["provenance"] = BaseProvenance(options.command_line);
     j["provenance"]["gl_renderer"] =
         worker.frames() ? worker.frames()->context().gl_renderer() : "none (no camera rendered)";
@@ -180,12 +205,13 @@ int RunCommand(const Workspace& ws, const RunOptions& options, std::ostream& out
     j["policy"] = session->policy().name;
     j["control_hz"] = spec.control_hz;
     j["max_steps"] = session->rollout().max_steps;
+    j["latency"] = LatencyToJson(session->rollout().latency);
     j["episodes"] = nlohmann::json::array();
     for (const auto& rec : records) j["episodes"].push_back(EpisodeToJson(rec));
     j["summary"] = summary;
     WriteJsonAtomically(options.json, j);
   }
-  return kExitOk;
+  return partial ? kExitInterrupted : kExitOk;
 }
 
 }  // namespace rsim::eval

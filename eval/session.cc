@@ -46,6 +46,33 @@ sim::RendererChoice ParseRendererChoice(const std::string& name) {
   return sim::RendererChoice::kAuto;
 }
 
+namespace {
+
+// A diffusion skill's observation encoder: policy_extras.observation_encoder, a file inside the
+// skill folder (the same confinement as local:// weights).
+nn::Model LoadEncoder(const manifest::LoadedManifest& skill) {
+  const auto& extras = skill.manifest.policy_extras;
+  const std::string where = skill.file.string() + ": policy_extras.observation_encoder";
+  const std::string expected = "a relative path to an .onnx file inside the skill folder";
+  if (!extras.contains("observation_encoder") || !extras["observation_encoder"].is_string()) {
+    ThrowInputError(
+        where, "a diffusion policy needs its observation encoder", expected, {},
+        extras.contains("observation_encoder") ? extras["observation_encoder"].dump() : "nothing");
+  }
+  const fs::path relative = extras["observation_encoder"].get<std::string>();
+  const fs::path folder = skill.file.parent_path();
+  const fs::path resolved = fs::weakly_canonical(folder / relative);
+  const std::string inside = fs::weakly_canonical(folder).string() + "/";
+  if (relative.is_absolute() || relative.extension() != ".onnx" ||
+      !resolved.string().starts_with(inside)) {
+    ThrowInputError(where, "not a model inside the skill folder", expected, {},
+                    "'" + relative.string() + "'");
+  }
+  return nn::Model::Load(resolved);
+}
+
+}  // namespace
+
 std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions& options) {
   std::unique_ptr<Session> s(new Session());
   s->renderer_ = options.renderer;
@@ -81,9 +108,31 @@ std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions
   s->model_ = sim::LoadModel(s->spec_.scene_xml, ws.scenes_dir() / embodiment);
   const manifest::SceneSurface surface =
       sim::ExtractSurface(*s->model_, s->spec_.scene_xml.string());
+  // A skill whose own policy is an ONNX export: the model is loaded first because its image
+  // inputs decide the render size (unless --width/--height say otherwise).
+  std::optional<int> render_width = options.width, render_height = options.height;
+  const bool onnx_policy = m != nullptr && m->runtime == "onnx" &&
+                           (options.policy.empty() || options.policy.starts_with("onnx"));
+  const bool diffusion = onnx_policy && m->model_family == "diffusion";
+  if (onnx_policy) {
+    if (s->skill_->local_weights.empty() || s->skill_->local_weights.extension() != ".onnx") {
+      ThrowInputError(s->skill_->file.string() + ": weights_uri",
+                      "runtime onnx needs the model inside the skill folder",
+                      "weights_uri: local://MODEL.onnx", {}, m->weights_uri.value_or("none"));
+    }
+    s->onnx_model_ = std::make_shared<const nn::Model>(nn::Model::Load(s->skill_->local_weights));
+    const std::string state_key =
+        s->robot_.robot.state ? s->robot_.robot.state->vla_feature_key : "observation.state";
+    s->onnx_contract_ = policies::ContractFor(*m, state_key, 0);
+    if (diffusion) s->onnx_encoder_ = std::make_shared<const nn::Model>(LoadEncoder(*s->skill_));
+    const policies::ImageSize size =
+        policies::OnnxImageSize(diffusion ? *s->onnx_encoder_ : *s->onnx_model_, s->onnx_contract_);
+    if (size.width > 0 && !render_width) render_width = size.width;
+    if (size.height > 0 && !render_height) render_height = size.height;
+  }
   if (m != nullptr) {
     s->report_ =
-        manifest::CheckCompatibility(*m, s->robot_.robot, surface, {options.width, options.height});
+        manifest::CheckCompatibility(*m, s->robot_.robot, surface, {render_width, render_height});
     if (!s->report_->ok()) throw MismatchError(*s->report_);
     s->actions_ = sim::ActionMap::Build(*s->model_, s->robot_.robot, s->report_->actuators);
   } else {
@@ -102,7 +151,12 @@ std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions
   if (policy_name.empty()) {
     if (m == nullptr)
       ThrowInputError("--policy", "a run without a skill needs a policy", "--policy NAME");
-    if (m->policy_extras.contains("rsim_policy") && m->policy_extras["rsim_policy"].is_string()) {
+    if (onnx_policy) {
+      policy_name = diffusion ? "onnx_diffusion" : "onnx";
+      s->own_policy_ = true;
+      s->weights_ = s->skill_->local_weights;
+    } else if (m->policy_extras.contains("rsim_policy") &&
+               m->policy_extras["rsim_policy"].is_string()) {
       policy_name = m->policy_extras["rsim_policy"].get<std::string>();
       s->own_policy_ = true;
       s->weights_ = s->skill_->local_weights;
@@ -110,15 +164,29 @@ std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions
       throw PolicyUnavailable(
           "cannot run " + m->name + "'s own policy: its weights (" +
           m->weights_uri.value_or("none") + ", runtime " + m->runtime +
-          ") are not something rsim runs in-process (rsim runs its registered policies and, "
-          "once the ONNX runtime lands, ONNX exports: runtime onnx, weights_uri local://...).\n"
+          ") are not something rsim runs in-process (rsim runs its registered policies and "
+          "ONNX exports: runtime onnx, weights_uri local://MODEL.onnx; see docs/onnx.md).\n"
           "  Run a registered policy instead, e.g. --policy scripted (or hold, random, zero).");
     }
   }
   s->policy_ = &policies::FindPolicy(policy_name, task_name);
+  if (s->onnx_model_) {
+    // Checked here, before any worker starts, so a mismatch is reported once, as a mismatch.
+    s->onnx_contract_.n_dof = static_cast<int>(s->actions_.dim());
+    const auto problems = s->onnx_encoder_
+                              ? policies::CheckDiffusionContract(*s->onnx_encoder_, *s->onnx_model_,
+                                                                 s->onnx_contract_)
+                              : policies::CheckOnnxContract(*s->onnx_model_, s->onnx_contract_);
+    if (!problems.empty()) {
+      std::string what = "the model does not follow rsim's ONNX I/O contract for " + m->name + ":";
+      for (const auto& p : problems) what += "\n  - " + p;
+      throw PolicyUnavailable(s->onnx_model_->origin() + ": " + what +
+                              "\n  (docs/onnx.md: inputs named by the manifest's feature keys)");
+    }
+  }
 
   // Cameras: the skill's required ones, rendered at the run's size (at least the manifest's).
-  int width = options.width.value_or(0), height = options.height.value_or(0);
+  int width = render_width.value_or(0), height = render_height.value_or(0);
   if (s->report_) {
     for (const auto& binding : s->report_->sensors) {
       const manifest::CameraDescription* cam = s->robot_.robot.FindCamera(binding.camera);
@@ -135,13 +203,28 @@ std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions
   s->render_ = {width, height, options.shadows, options.msaa_samples};
 
   ChunkExecution chunks;
+  LatencyLimits latency;
   if (m != nullptr) {
     chunks.chunk_size = static_cast<int>(m->chunk_size);
     chunks.n_action_steps = static_cast<int>(m->n_action_steps.value_or(0));
+    // ACT's temporal ensembling, under LeRobot's name for its coefficient.
+    if (m->policy_extras.contains("temporal_ensemble_coeff")) {
+      const auto& coeff = m->policy_extras["temporal_ensemble_coeff"];
+      if (!coeff.is_number() || coeff.get<double>() < 0) {
+        ThrowInputError(s->skill_->file.string() + ": policy_extras.temporal_ensemble_coeff",
+                        "must be a number >= 0",
+                        "e.g. 0.01 (ACT's value: weights exp(-0.01 i), oldest chunk first)", {},
+                        coeff.dump());
+      }
+      chunks.temporal_ensemble_coefficient = coeff.get<double>();
+    }
+    latency.budget_ms = m->latency_budget.per_chunk_ms;
+    latency.warmup_ms = m->latency_budget.warmup_ms;
   }
   s->rollout_ = {.max_steps = options.max_steps.value_or(static_cast<int>(s->spec_.episode_steps)),
                  .substeps = s->spec_.Substeps(*s->model_),
-                 .chunks = chunks};
+                 .chunks = chunks,
+                 .latency = latency};
   return s;
 }
 
@@ -187,7 +270,9 @@ Worker::Worker(const Session& session, bool need_renderer) {
   }
   task_ = sim::FindTask(session.embodiment(), session.spec().name)
               .create(session.spec(), session.model());
-  policy_ = session.policy().create({session.model(), session.spec(), session.actions()});
+  policy_ = session.policy().create({session.model(), session.spec(), session.actions(),
+                                     session.onnx_model(), &session.onnx_contract(),
+                                     session.onnx_encoder()});
   runner_ = std::make_unique<EpisodeRunner>(session.model(), *task_, session.actions(), *policy_,
                                             session.cameras().empty() ? nullptr : frames_.get(),
                                             session.rollout());

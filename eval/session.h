@@ -15,6 +15,8 @@
 #include "manifest/compatibility.h"
 #include "manifest/manifest.h"
 #include "manifest/robot_description.h"
+#include "nn/model.h"
+#include "policies/onnx_policy.h"
 #include "policies/policy.h"
 #include "sim/egl_context.h"
 #include "sim/renderer.h"
@@ -74,6 +76,12 @@ class Session {
   // The file that identifies the policy's parameters (local weights), if any.
   const std::filesystem::path& policy_weights() const { return weights_; }
   const std::vector<Camera>& cameras() const { return cameras_; }
+  // The skill's own ONNX export when that is the policy (runtime: onnx), else null; shared by
+  // every worker (each builds its own executor on it).
+  const nn::Model* onnx_model() const { return onnx_model_.get(); }
+  const policies::OnnxContract& onnx_contract() const { return onnx_contract_; }
+  // A diffusion skill's observation encoder (onnx_model() is then its denoiser), else null.
+  const nn::Model* onnx_encoder() const { return onnx_encoder_.get(); }
   const sim::RenderOptions& render() const { return render_; }
   const std::string& embodiment() const { return embodiment_; }
   const std::string& renderer_choice() const { return renderer_; }
@@ -93,6 +101,8 @@ class Session {
   bool own_policy_ = false;
   std::filesystem::path weights_;
   std::vector<Camera> cameras_;
+  std::shared_ptr<const nn::Model> onnx_model_, onnx_encoder_;
+  policies::OnnxContract onnx_contract_;
   sim::RenderOptions render_;
   std::string embodiment_;
   std::string renderer_;
@@ -128,6 +138,7 @@ class Worker {
     return runner_->Run(seed, observer);
   }
   CameraFrames* frames() { return frames_.get(); }
+  EpisodeRunner& runner() { return *runner_; }
 
  private:
   std::unique_ptr<CameraFrames> frames_;

@@ -3,7 +3,10 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -12,7 +15,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "eval/fault_injection.h"
+#include "eval/results.h"
 #include "manifest/error.h"
+#include "manifest/manifest.h"
+#include "manifest/suite.h"
+#include "manifest/yaml_document.h"
 
 namespace rsim::eval {
 namespace {
@@ -104,25 +112,45 @@ std::string WithBenchmark(const std::string& text, const std::string& suite_id, 
 
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& content) {
   const std::filesystem::path temp = path.string() + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw Error("cannot create " + temp.string());
-  std::size_t written = 0;
-  while (written < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
-    if (n <= 0) {
-      ::close(fd);
-      std::error_code ec;
-      std::filesystem::remove(temp, ec);
-      throw Error("cannot write " + temp.string());
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  ::fsync(fd);
-  ::close(fd);
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+  const auto fail = [&](const std::string& what, int fd) {
+    const int saved = errno;
+    if (fd >= 0) ::close(fd);
     std::error_code ec;
     std::filesystem::remove(temp, ec);
-    throw Error("cannot rename " + temp.string() + " to " + path.string());
+    throw Error("cannot " + what + " " + temp.string() + ": " + std::strerror(saved));
+  };
+  WriteStep("create " + temp.string());
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail("create", -1);
+  const std::size_t chunk = WriteChunkBytes();
+  std::size_t written = 0;
+  while (written < content.size()) {
+    const std::size_t want = std::min(chunk, content.size() - written);
+    WriteStep("write " + temp.string() + " at " + std::to_string(written));
+    const ssize_t n = ::write(fd, content.data() + written, want);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) fail("write", fd);
+    written += static_cast<std::size_t>(n);
+  }
+  WriteStep("fsync " + temp.string());
+  if (::fsync(fd) != 0) fail("fsync", fd);
+  WriteStep("close " + temp.string());
+  if (::close(fd) != 0) fail("close", -1);
+  WriteStep("rename " + temp.string() + " to " + path.string());
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    const int saved = errno;
+    std::error_code ec;
+    std::filesystem::remove(temp, ec);
+    throw Error("cannot rename " + temp.string() + " to " + path.string() + ": " +
+                std::strerror(saved));
+  }
+  // The rename is durable only once the directory entry is on disk.
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  WriteStep("fsync directory " + dir.string());
+  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir_fd >= 0) {
+    ::fsync(dir_fd);
+    ::close(dir_fd);
   }
 }
 
@@ -132,6 +160,24 @@ std::string ReadFile(const std::filesystem::path& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+std::filesystem::path RecordResult(const std::filesystem::path& manifest_file,
+                                   const std::filesystem::path& suites_dir,
+                                   const std::string& suite_id, const nlohmann::json& result) {
+  const std::filesystem::path skill_folder = manifest_file.parent_path();
+  const double score = result.at("summary").at("score").get<double>();
+  // Everything that can refuse runs before the first byte is written.
+  const std::string before = ReadFile(manifest_file);
+  const std::string after = WithBenchmark(before, suite_id, score);
+  manifest::ManifestContext context;
+  context.suite_ids = manifest::SuiteIds(suites_dir);
+  context.skill_dir = skill_folder;
+  manifest::ParseManifest(manifest::LoadYamlString(after, manifest_file.string()), context);
+  const std::filesystem::path record = skill_folder / "eval" / (suite_id + ".json");
+  WriteJsonAtomically(record, result);
+  WriteFileAtomically(manifest_file, after);
+  return record;
 }
 
 }  // namespace rsim::eval

@@ -16,7 +16,13 @@
 #include "sim/action_map.h"
 #include "sim/task.h"
 
+namespace rsim::nn {
+class Model;
+}
+
 namespace rsim::policies {
+
+struct OnnxContract;
 
 // An image in row-major HWC uint8 RGB, row 0 at the top.
 struct ImageView {
@@ -64,6 +70,11 @@ struct PolicyContext {
   const mjModel& model;
   const sim::TaskSpec& task;
   const sim::ActionMap& actions;
+  // A skill's own ONNX weights and the I/O contract its manifest implies (policies/onnx_policy.h);
+  // null for every other policy. Both outlive the policy.
+  const nn::Model* onnx_model = nullptr;
+  const OnnxContract* onnx_contract = nullptr;
+  const nn::Model* onnx_encoder = nullptr;  // a diffusion policy's observation encoder
 };
 
 struct PolicyEntry {

@@ -5,6 +5,7 @@
 #include "manifest/field_reader.h"
 #include "policies/baselines.h"
 #include "policies/fault_policies.h"
+#include "policies/onnx_policy.h"
 #include "policies/policy.h"
 #include "policies/scripted/aloha_experts.h"
 #include "policies/scripted/franka_panda_expert.h"
@@ -29,8 +30,14 @@ bool Serves(const PolicyEntry& entry, std::string_view task) {
 // To add a policy: write it under policies/, then add ONE line below (sorted by name).
 const std::vector<PolicyEntry>& BuiltinPolicies() {
   static const std::vector<PolicyEntry> kPolicies = {
+      {"hang", "fault injection: a call that never returns (for the watchdog)", "",
+       &CreateHangPolicy},
       {"hold", "hold the reset pose (first observed state)", "", &CreateHoldPolicy},
       {"nan", "fault injection: NaN actions (recorded as action_invalid)", "", &CreateNanPolicy},
+      {"onnx", "the skill's own ONNX export, on rsim's executor (runtime: onnx)", "",
+       &CreateOnnxPolicy},
+      {"onnx_diffusion", "the skill's own ONNX denoiser + encoder, sampled by rsim (DDPM/DDIM)", "",
+       &CreateDiffusionPolicy},
       {"random", "uniform in each DoF's ctrlrange, seeded per episode", "", &CreateRandomPolicy},
       {"scripted_insertion", "privileged IK expert: peg into socket", "insertion",
        &scripted::CreateInsertionExpert},
@@ -52,6 +59,8 @@ const std::vector<PolicyEntry>& BuiltinPolicies() {
        &scripted::CreateTransferCubeExpert},
       {"scripted_weakened", "fault injection: the task's expert, frozen in ~25% of episodes", "",
        &CreateWeakenedExpert},
+      {"slow", "fault injection: holds, but sleeps RSIM_FAULT_SLOW_MS (25) ms per call", "",
+       &CreateSlowPolicy},
       {"zero", "the all-zero action", "", &CreateZeroPolicy},
   };
   return kPolicies;

@@ -5,7 +5,8 @@
 #   2. the manifest unit tests under ASan+UBSan (same clang tree as the fuzzers), and with
 #      RSIM_HARDENING_FULL=1 (nightly) the eval tests too: they need the whole project built
 #      with ASan, too slow for every commit on a 2-core runner;
-#   3. the parallel evaluator tests (EvalTest.*, 2 workers) under TSan.
+#   3. the parallel evaluator tests (EvalTest.*, 2 workers, journal and resume) and the
+#      latency/watchdog tests (LatencyTest.*, a watchdog thread beside the rollout) under TSan.
 # Only the targets these checks need are built. Any sanitizer report, crash or failing test
 # fails the script. Findings land in build-asan/fuzz-artifacts/.
 # Nightly: RSIM_FUZZ_SECONDS=3600 RSIM_HARDENING_FULL=1 scripts/ci_hardening.sh
@@ -33,7 +34,8 @@ manifest_tests=(manifest/manifest_test manifest/robot_description_test manifest/
                 manifest/compatibility_test)
 # Physics-only eval tests plus the ALOHA rollouts (their AlohaRenderTest renders through EGL).
 eval_tests=(eval/eval_test eval/rollout_test eval/check_command_test eval/matrix_test
-            eval/cli_test eval/aloha_rollout_test)
+            eval/cli_test eval/aloha_rollout_test eval/latency_test eval/divergence_test
+            eval/crash_safety_test)
 fuzzers=(manifest robot suite)
 if [ "${RSIM_HARDENING_FULL:-0}" = 1 ]; then
   asan_tests=("${manifest_tests[@]}" "${eval_tests[@]}")
@@ -79,12 +81,13 @@ for t in "${asan_tests[@]}"; do
   }
 done
 
-step "configure + build the TSan tree ($tsan: eval_test)"
+step "configure + build the TSan tree ($tsan: eval_test, latency_test)"
 cmake -S . -B "$tsan" "${common[@]}" -DRSIM_SANITIZE=thread >/dev/null
-cmake --build "$tsan" -j "$jobs" --target eval_test
+cmake --build "$tsan" -j "$jobs" --target eval_test latency_test
 
-step "TSan: EvalTest.* (2 workers)"
-TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1} \
-  "$tsan/tests/eval/eval_test" --gtest_filter='EvalTest.*' --gtest_brief=1
+step "TSan: EvalTest.* (2 workers), LatencyTest.* (watchdog thread)"
+export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
+"$tsan/tests/eval/eval_test" --gtest_filter='EvalTest.*' --gtest_brief=1
+"$tsan/tests/eval/latency_test" --gtest_filter='LatencyTest.*' --gtest_brief=1
 
 step "all hardening checks passed"

@@ -1,4 +1,5 @@
 add_subdirectory(manifest)
+add_subdirectory(nn)
 add_subdirectory(sim)
 add_subdirectory(policies)
 add_subdirectory(eval)

@@ -1,5 +1,7 @@
 rsim_add_test(cli_test SRCS cli_test.cc LIBS rsim::eval)
+rsim_add_test(policy_command_test SRCS policy_command_test.cc LIBS rsim::eval)
 rsim_add_test(rollout_test SRCS rollout_test.cc LIBS rsim::eval)
+rsim_add_test(onnx_skill_test SRCS onnx_skill_test.cc LIBS rsim::eval)
 rsim_add_test(check_command_test SRCS check_command_test.cc LIBS rsim::eval)
 rsim_add_test(aloha_rollout_test SRCS aloha_rollout_test.cc LIBS rsim::eval)
 rsim_add_test(eval_test SRCS eval_test.cc LIBS rsim::eval)
@@ -9,6 +11,14 @@ rsim_add_test(video_writer_test SRCS video_writer_test.cc LIBS rsim::eval)
 # Soak: 200 episodes with rendering in one process (RSS and fd growth). Select it with -R SoakTest.
 rsim_add_test(soak_test SRCS soak_test.cc LIBS rsim::eval)
 rsim_add_test(zero_alloc_test SRCS zero_alloc_test.cc LIBS rsim::eval)
+# Reliability: latency budget and watchdog, divergence, journal and write-path kill points, and
+# child processes of the built rsim (hang + watchdog + --resume, SIGKILL, SIGINT).
+rsim_add_test(latency_test SRCS latency_test.cc LIBS rsim::eval)
+rsim_add_test(divergence_test SRCS divergence_test.cc LIBS rsim::eval)
+rsim_add_test(crash_safety_test SRCS crash_safety_test.cc LIBS rsim::eval)
+rsim_add_test(child_process_test SRCS child_process_test.cc LIBS rsim::eval)
+target_compile_definitions(child_process_test PRIVATE RSIM_BINARY="$<TARGET_FILE:rsim>")
+add_dependencies(child_process_test rsim)
 
 # The exported JSON Schemas, proven by an independent validator (ajv, from npm): every in-tree
 # file passes, a known-bad one fails.
@@ -34,6 +44,11 @@ if(NODE_EXECUTABLE)
   add_test(NAME schema_ajv_eval_records COMMAND ${NODE_EXECUTABLE} ${_check}
            ${PROJECT_SOURCE_DIR}/eval/schema/run_result.schema.json ${_records})
   set_tests_properties(schema_ajv_eval_records PROPERTIES LABELS "schema" TIMEOUT 60)
+  # SIGINT partial results (rsim run --json, rsim eval) validate too.
+  add_test(NAME schema_ajv_partial_results
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/partial_schema_check.sh $<TARGET_FILE:rsim>
+                   ${NODE_EXECUTABLE} ${_check} ${PROJECT_SOURCE_DIR}/eval/schema/run_result.schema.json)
+  set_tests_properties(schema_ajv_partial_results PROPERTIES LABELS "schema" TIMEOUT 120)
   set_tests_properties(schema_ajv_manifests schema_ajv_robots schema_ajv_suites
                        schema_ajv_refuses_bad_manifest PROPERTIES LABELS "schema" TIMEOUT 60)
 else()

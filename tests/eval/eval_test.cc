@@ -7,6 +7,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -64,11 +66,19 @@ class EvalTest : public ::testing::Test {
     return RunEvaluation(ws_, o, out, err);
   }
 
+  // Budget violations count calls over a time limit: timings too.
   static nlohmann::json WithoutTimings(nlohmann::json j) {
-    for (auto& e : j["episodes"]) e.erase("timings_ms");
+    for (auto& e : j["episodes"]) {
+      e.erase("timings_ms");
+      e.erase("budget_violations");
+    }
     j.erase("provenance");
     j["summary"].erase("step_ms");
-    for (auto& [task, agg] : j["summary"]["per_task"].items()) agg.erase("step_ms");
+    j["summary"].erase("budget_violations");
+    for (auto& [task, agg] : j["summary"]["per_task"].items()) {
+      agg.erase("step_ms");
+      agg.erase("budget_violations");
+    }
     j["summary"].erase("wall_s");
     j["summary"].erase("episodes_per_s");
     j["protocol"].erase("jobs");
@@ -106,6 +116,8 @@ TEST_F(EvalTest, ThreeShardsMergeIntoTheSingleRun) {
   const nlohmann::json merged = MergeShards(shards);
   EXPECT_EQ(WithoutTimings(merged), WithoutTimings(single));
   EXPECT_THROW(MergeShards({shards[0], shards[1]}), InputError);  // a shard missing
+  shards[1]["partial"] = true;
+  EXPECT_THROW(MergeShards(shards), InputError);  // an interrupted shard
 }
 
 TEST_F(EvalTest, ShardFromSlurmAndKubernetes) {
@@ -169,6 +181,66 @@ TEST_F(EvalTest, RecordRefusesSmokeRunsAndPolicyOverrides) {
   EXPECT_THROW(Eval({.record = true, .shard = "0/2"}), InputError);
   EXPECT_EQ(ReadFile(manifest), before);
   EXPECT_FALSE(fs::exists(root_ / "rskills" / "skill" / "eval"));
+}
+
+TEST_F(EvalTest, ResumeFromATornJournalEqualsTheFullRun) {
+  const nlohmann::json full = Eval({.jobs = 2, .out = (root_ / "full").string()});
+  EXPECT_FALSE(full.contains("partial"));
+  EXPECT_EQ(full["latency"]["per_chunk_ms"], 5.0);  // the skill's latency_budget
+  EXPECT_EQ(full["latency"]["hard_limit_ms"], 1000.0);
+  // A crash after two episodes, in the middle of appending the third.
+  const std::string journal = ReadFile(root_ / "full" / "journal.jsonl");
+  std::size_t cut = 0;
+  for (int line = 0; line < 3; ++line) cut = journal.find('\n', cut) + 1;
+  const std::size_t third_end = journal.find('\n', cut);
+  fs::create_directories(root_ / "crashed");
+  std::ofstream(root_ / "crashed" / "journal.jsonl", std::ios::binary)
+      << journal.substr(0, cut + (third_end - cut) / 2);
+  const nlohmann::json resumed =
+      Eval({.jobs = 2, .out = (root_ / "crashed").string(), .resume = true});
+  EXPECT_EQ(WithoutTimings(resumed), WithoutTimings(full));
+  EXPECT_EQ(resumed["provenance"]["resumed_episodes"], 2);
+  // The torn line was cut off before appending: the journal reads back whole, 6 episodes.
+  const std::string after = ReadFile(root_ / "crashed" / "journal.jsonl");
+  EXPECT_EQ(std::count(after.begin(), after.end(), '\n'), 7);
+  EXPECT_EQ(after.back(), '\n');
+}
+
+TEST_F(EvalTest, ResumeRefusesAnotherRunsJournal) {
+  Eval({.episodes = 2, .out = (root_ / "a").string()});
+  try {
+    Eval({.episodes = 3, .out = (root_ / "a").string(), .resume = true});
+    ADD_FAILURE() << "resumed a journal of 2 episodes as a run of 3";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("journal.jsonl:1:1: error: the journal is of another run: "
+                                    "'episodes_per_task' differs; got 2; expected 3"));
+  }
+  try {
+    Eval({.out = (root_ / "nothing").string(), .resume = true});
+    ADD_FAILURE() << "resumed a folder without a journal";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("no journal to resume"));
+  }
+  EXPECT_THROW(Eval({.resume = true}), InputError);  // no folder named
+}
+
+TEST_F(EvalTest, InterruptedRunIsPartialNeverRecordedAndResumes) {
+  const fs::path manifest = root_ / "rskills" / "skill" / "rskill.yaml";
+  const std::string before = ReadFile(manifest);
+  std::atomic<bool> interrupt{true};  // SIGINT before the first step
+  const nlohmann::json partial =
+      Eval({.jobs = 2, .out = (root_ / "run").string(), .record = true, .interrupt = &interrupt});
+  EXPECT_EQ(partial["partial"], true);
+  EXPECT_EQ(partial["episodes"].size(), 0u);
+  EXPECT_EQ(ReadJsonFile(root_ / "run" / "result.json")["partial"], true);
+  EXPECT_EQ(ReadFile(manifest), before);
+  EXPECT_FALSE(fs::exists(root_ / "rskills" / "skill" / "eval"));
+  // The interrupted run continues to the full result, and is recorded then.
+  const nlohmann::json resumed =
+      Eval({.jobs = 2, .out = (root_ / "run").string(), .record = true, .resume = true});
+  EXPECT_FALSE(resumed.contains("partial"));
+  EXPECT_EQ(resumed["episodes"].size(), 6u);
+  EXPECT_THAT(ReadFile(manifest), HasSubstr("rsim_test_transfer: 1.0"));
 }
 
 TEST(WritebackTest, BlockFormsAndAbsentBlock) {

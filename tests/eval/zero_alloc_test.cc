@@ -98,17 +98,25 @@ class AllocationProbe : public StepObserver {
   long at_reset_ = 0;
 };
 
-// Runs `warmup` episodes, then one probed episode; returns the steps that allocated.
+// Runs `warmup` episodes, then one probed episode; returns the steps that allocated. `watched`:
+// with a latency budget, a CallWatch slot and a stop flag, as `rsim eval` runs it.
 std::vector<std::pair<int, long>> AllocatingSteps(const char* policy_name, int steps, int warmup,
-                                                  std::size_t* probed_steps) {
+                                                  std::size_t* probed_steps, bool watched = false) {
   const sim::TaskSpec spec = sim::LoadTaskSpec(kRoot / "scenes/aloha/transfer_cube/task.yaml");
   const sim::ModelPtr model = sim::LoadModel(spec.scene_xml);
   const manifest::LoadedRobot robot = manifest::LoadRobot(spec.robot_file);
   const sim::ActionMap actions = sim::ActionMap::BuildAll(*model, robot.robot);
   const auto task = sim::FindTask("aloha", "transfer_cube").create(spec, *model);
   auto policy = policies::FindPolicy(policy_name, "transfer_cube").create({*model, spec, actions});
-  EpisodeRunner runner(*model, *task, actions, *policy, nullptr,
-                       {.max_steps = steps, .substeps = spec.Substeps(*model), .chunks = {}});
+  RolloutConfig config{.max_steps = steps, .substeps = spec.Substeps(*model), .chunks = {}};
+  CallWatch watch;
+  const std::atomic<bool> stop{false};
+  if (watched) {
+    config.latency = {.budget_ms = 5, .warmup_ms = 50};
+    config.watch = &watch;
+    config.stop = &stop;
+  }
+  EpisodeRunner runner(*model, *task, actions, *policy, nullptr, config);
   for (int e = 0; e < warmup; ++e) {
     const EpisodeResult r = runner.Run(static_cast<std::uint64_t>(e));
     EXPECT_EQ(r.outcome, Outcome::kCompleted) << r.detail;
@@ -138,6 +146,14 @@ TEST(ZeroAlloc, CountingOperatorNewIsInstalled) {
 TEST(ZeroAlloc, HoldPolicyControlStepAllocatesNothing) {
   std::size_t probed = 0;
   const auto allocating = AllocatingSteps("hold", 60, 2, &probed);
+  EXPECT_EQ(probed, 60u);
+  EXPECT_TRUE(allocating.empty()) << allocating.size()
+                                  << " allocating steps:" << Describe(allocating);
+}
+
+TEST(ZeroAlloc, WatchedControlStepWithALatencyBudgetAllocatesNothing) {
+  std::size_t probed = 0;
+  const auto allocating = AllocatingSteps("hold", 60, 2, &probed, /*watched=*/true);
   EXPECT_EQ(probed, 60u);
   EXPECT_TRUE(allocating.empty()) << allocating.size()
                                   << " allocating steps:" << Describe(allocating);

@@ -1,4 +1,5 @@
 rsim_add_test(policies_test SRCS policies_test.cc LIBS rsim::policies)
+rsim_add_test(diffusion_sampler_test SRCS diffusion_sampler_test.cc LIBS rsim::policies)
 rsim_add_test(franka_panda_expert_test SRCS franka_panda_expert_test.cc LIBS rsim::policies)
 rsim_add_test(sawyer_expert_test SRCS sawyer_expert_test.cc LIBS rsim::policies)
 rsim_add_test(pusht_expert_test SRCS pusht_expert_test.cc LIBS rsim::policies)

@@ -1,0 +1,39 @@
+#pragma once
+
+// `rsim policy`: ONNX models on rsim's own executor (nn/).
+//   inspect MODEL.onnx                       IR/opset, producer, inputs/outputs, metadata, op
+//                                            histogram, the nodes rsim cannot run
+//   run MODEL.onnx --input NAME=F.npy ...    runs the model once (or --repeat N times, timed) and
+//       [--output [NAME=]F.npy ...]          writes or prints its outputs
+//   conformance [--markdown F.md]            the ONNX node conformance cases against the skip list
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace rsim::eval {
+
+struct PolicyOptions {
+  std::string action;                // "inspect", "run" or "conformance" (set by the parser)
+  std::string model;                 // MODEL.onnx
+  std::vector<std::string> inputs;   // NAME=FILE.npy, or FILE.npy for a one-input model
+  std::vector<std::string> outputs;  // NAME=FILE.npy, or FILE.npy for a one-output model
+  int repeat = 1;                    // run: calls to time (the first is the warm-up)
+  std::string markdown;              // conformance: where to write the table
+  std::string data_dir;              // conformance: the ONNX node cases
+  std::string skips;                 // conformance: the skip list
+};
+
+// Adds the `policy` command and its subcommands to `app`; they fill `options`.
+CLI::App* AddPolicyCommand(CLI::App& app, PolicyOptions& options);
+
+// Runs the parsed subcommand. Returns 0; 3 when inspect finds nodes rsim cannot run; 1 when
+// conformance finds a case that fails without a skip entry. Throws InputError for a bad model or
+// .npy file or a wrong input (the CLI exits 2) and rsim::Error for a failure while running (4).
+int PolicyCommand(const PolicyOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace rsim::eval

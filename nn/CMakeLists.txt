@@ -1,0 +1,30 @@
+# rsim::nn — rsim's own CPU executor for ONNX models: tensors, .npy files, model loading (the ONNX
+# project's library and protobuf), the op registry and its Eigen kernels. Depends on rsim::manifest
+# (for the error types) only; sim does not use it, policies and eval do.
+add_library(rsim_nn
+  conformance.cc
+  executor.cc
+  kernel.cc
+  model.cc
+  npy.cc
+  proto_tensor.cc
+  tensor.cc
+  ops/batch_norm.cc
+  ops/common.cc
+  ops/conv.cc
+  ops/elementwise.cc
+  ops/linalg.cc
+  ops/normalization.cc
+  ops/pool.cc
+  ops/reduce.cc
+  ops/registry.cc
+  ops/resize.cc
+  ops/sgemm.cc
+  ops/shape.cc
+  ops/spatial.cc
+  ops/window.cc
+)
+add_library(rsim::nn ALIAS rsim_nn)
+rsim_target_defaults(rsim_nn)
+target_link_libraries(rsim_nn PUBLIC rsim::manifest PRIVATE Eigen3::Eigen onnx onnx_proto
+                                     protobuf::libprotobuf)

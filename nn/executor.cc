@@ -1,0 +1,418 @@
+#include "nn/executor.h"
+
+#include <onnx/onnx_pb.h>
+
+#include <algorithm>
+#include <unordered_map>
+
+#include "nn/proto_tensor.h"
+
+namespace rsim::nn {
+namespace {
+
+bool IsDefaultDomain(const std::string& domain) { return domain.empty() || domain == "ai.onnx"; }
+
+// The slot name of a node output the model leaves unnamed; no ONNX name starts with '\x01'.
+std::string UnusedOutputName(int node, int output) {
+  return "\x01unused_" + std::to_string(node) + "_" + std::to_string(output);
+}
+
+// Reads a node's attributes. Throws rsim::Error for a tensor attribute rsim cannot hold.
+Attributes ReadAttributes(const onnx::NodeProto& node, const std::string& node_name) {
+  Attributes attributes;
+  for (const onnx::AttributeProto& a : node.attribute()) {
+    Attribute value;
+    switch (a.type()) {
+      case onnx::AttributeProto::INT:
+        value.kind = Attribute::Kind::kInt;
+        value.i = a.i();
+        break;
+      case onnx::AttributeProto::FLOAT:
+        value.kind = Attribute::Kind::kFloat;
+        value.f = a.f();
+        break;
+      case onnx::AttributeProto::STRING:
+        value.kind = Attribute::Kind::kString;
+        value.s = a.s();
+        break;
+      case onnx::AttributeProto::INTS:
+        value.kind = Attribute::Kind::kInts;
+        value.ints.assign(a.ints().begin(), a.ints().end());
+        break;
+      case onnx::AttributeProto::FLOATS:
+        value.kind = Attribute::Kind::kFloats;
+        value.floats.assign(a.floats().begin(), a.floats().end());
+        break;
+      case onnx::AttributeProto::TENSOR:
+        value.kind = Attribute::Kind::kTensor;
+        value.t = TensorFromProto(a.t(), "node '" + node_name + "' attribute '" + a.name() + "'");
+        break;
+      default:
+        value.kind = Attribute::Kind::kOther;  // graphs, sparse tensors, strings lists
+        break;
+    }
+    attributes.Set(a.name(), std::move(value));
+  }
+  return attributes;
+}
+
+}  // namespace
+
+Executor::~Executor() = default;
+
+Executor::Executor(const Model& model)
+    : origin_(model.origin()), inputs_(model.inputs()), outputs_(model.outputs()) {
+  const onnx::GraphProto& graph = model.proto().graph();
+  std::vector<Diagnostic> problems;
+  auto problem = [&](std::string path, std::string what, std::string expected = {},
+                     std::string hint = {}) {
+    Diagnostic d;
+    d.file = origin_;
+    d.path = std::move(path);
+    d.what = std::move(what);
+    d.expected = std::move(expected);
+    d.hint = std::move(hint);
+    problems.push_back(std::move(d));
+  };
+
+  // every value name gets a slot: inputs, initializers, node outputs
+  std::unordered_map<std::string, int> slot_of;
+  auto new_slot = [&](const std::string& name) -> int {
+    const int slot = static_cast<int>(slot_of.size());
+    slot_of.emplace(name, slot);
+    return slot;
+  };
+  for (const ValueInfo& input : inputs_) {
+    if (slot_of.count(input.name) != 0) {
+      problem("graph.input '" + input.name + "'", "the input name is used twice");
+      continue;
+    }
+    new_slot(input.name);
+  }
+  for (const onnx::TensorProto& init : graph.initializer()) {
+    if (slot_of.count(init.name()) == 0) new_slot(init.name());
+  }
+  std::vector<std::string> node_names;
+  for (int n = 0; n < graph.node_size(); ++n) {
+    const onnx::NodeProto& node = graph.node(n);
+    node_names.push_back(node.name().empty() ? node.op_type() + "_" + std::to_string(n)
+                                             : node.name());
+    for (int o = 0; o < node.output_size(); ++o) {
+      const std::string& out = node.output(o);
+      if (out.empty()) {
+        // an output the graph does not use still gets a buffer, so kernels may always write it
+        new_slot(UnusedOutputName(n, o));
+        continue;
+      }
+      if (slot_of.count(out) != 0) {
+        problem("node '" + node_names.back() + "'",
+                "output '" + out + "' is already produced elsewhere in the graph",
+                "each value produced once (SSA form)");
+        continue;
+      }
+      new_slot(out);
+    }
+  }
+  values_.resize(slot_of.size());
+  current_.assign(slot_of.size(), nullptr);
+  std::vector<bool> known(slot_of.size(), false);  // value available at load time
+  std::vector<bool> produced(slot_of.size(), false);
+  for (std::size_t i = 0; i < inputs_.size(); ++i) {
+    const auto it = slot_of.find(inputs_[i].name);
+    InputBinding binding;
+    binding.slot = it->second;
+    produced[it->second] = true;
+    if (inputs_[i].shape) {
+      for (const Dim& d : *inputs_[i].shape) {
+        int symbol = -1;
+        if (!d.known() && !d.symbol.empty()) {
+          const auto found = std::find(symbols_.begin(), symbols_.end(), d.symbol);
+          symbol = static_cast<int>(found - symbols_.begin());
+          if (found == symbols_.end()) symbols_.push_back(d.symbol);
+        }
+        binding.dim_symbols.push_back(symbol);
+      }
+    }
+    if (!inputs_[i].dtype) {
+      problem("graph.input '" + inputs_[i].name + "'",
+              "input type " + inputs_[i].TypeString() + " is not supported",
+              "one of float32, float64, int32, int64, uint8, bool");
+    }
+    input_bindings_.push_back(std::move(binding));
+  }
+  symbol_values_.assign(symbols_.size(), -1);
+  for (const onnx::TensorProto& init : graph.initializer()) {
+    const int slot = slot_of.at(init.name());
+    if (produced[slot] && !known[slot]) continue;  // a graph input with a default: the input wins
+    try {
+      values_[slot] = TensorFromProto(init, "initializer '" + init.name() + "'");
+      current_[slot] = &values_[slot];
+      known[slot] = produced[slot] = true;
+    } catch (const Error& e) {
+      problem("initializer '" + init.name() + "'", e.what());
+      produced[slot] = true;  // reported; do not cascade
+    }
+  }
+
+  // topological order (Kahn): a node is ready when all its inputs are produced
+  const int node_count = graph.node_size();
+  std::vector<int> pending(node_count, 0);
+  std::unordered_map<int, std::vector<int>> consumers;  // slot -> nodes waiting for it
+  std::vector<int> ready;
+  for (int n = 0; n < node_count; ++n) {
+    const onnx::NodeProto& node = graph.node(n);
+    for (const std::string& in : node.input()) {
+      if (in.empty()) continue;
+      const auto it = slot_of.find(in);
+      if (it == slot_of.end()) {
+        problem("node '" + node_names[n] + "'",
+                "input '" + in + "' is not a graph input, an initializer or any node's output",
+                "every value defined before use");
+        pending[n] = -1;  // never runs
+        break;
+      }
+      if (!produced[it->second]) {
+        ++pending[n];
+        consumers[it->second].push_back(n);
+      }
+    }
+    if (pending[n] == 0) ready.push_back(n);
+  }
+  std::vector<int> order;
+  for (std::size_t head = 0; head < ready.size(); ++head) {
+    const int n = ready[head];
+    order.push_back(n);
+    for (const std::string& out : graph.node(n).output()) {
+      if (out.empty()) continue;
+      const int slot = slot_of.at(out);
+      for (int c : consumers[slot]) {
+        if (pending[c] > 0 && --pending[c] == 0) ready.push_back(c);
+      }
+    }
+  }
+  if (order.size() != static_cast<std::size_t>(node_count) && problems.empty()) {
+    std::string stuck;
+    for (int n = 0; n < node_count; ++n) {
+      if (pending[n] > 0) stuck += (stuck.empty() ? "" : ", ") + node_names[n];
+    }
+    problem("graph", "the graph has a cycle through nodes " + stuck, "an acyclic graph");
+  }
+
+  // resolve each node's kernel; fold nodes whose inputs are all known at load
+  for (int n : order) {
+    const onnx::NodeProto& node = graph.node(n);
+    const std::string& name = node_names[n];
+    const std::string where = "node '" + name + "'";
+    if (!IsDefaultDomain(node.domain())) {
+      problem(where,
+              "unsupported op " + node.domain() + "." + node.op_type() + " (domain '" +
+                  node.domain() + "')",
+              "ops of the default ONNX domain, opset " + std::to_string(kMinOpset) + " to " +
+                  std::to_string(kMaxOpset));
+      continue;
+    }
+    const OpEntry* entry = FindOp(node.op_type());
+    const int version = OpSchemaVersion(node.op_type(), model.opset());
+    if (entry == nullptr) {
+      problem(where,
+              "unsupported op " + node.op_type() +
+                  (version > 0 ? "-" + std::to_string(version) : std::string(" (not an ONNX op)")),
+              "an op in rsim's registry (the table in nn/ops/registry.cc)");
+      continue;
+    }
+    if (version < entry->first_version || version > entry->last_version) {
+      problem(where,
+              "unsupported version " + std::to_string(version) + " of op " + node.op_type() +
+                  " (opset " + std::to_string(model.opset()) + ")",
+              "versions " + std::to_string(entry->first_version) + " to " +
+                  std::to_string(entry->last_version));
+      continue;
+    }
+    NodeInfo info;
+    info.name = name;
+    info.op = node.op_type();
+    info.version = version;
+    bool inputs_known = true;
+    bool inputs_present = true;
+    for (const std::string& in : node.input()) {
+      info.inputs.push_back(in);
+      if (in.empty()) {
+        info.constant_inputs.push_back(nullptr);
+        continue;
+      }
+      const int slot = slot_of.at(in);
+      info.constant_inputs.push_back(known[slot] ? current_[slot] : nullptr);
+      if (!known[slot]) inputs_known = false;
+      if (current_[slot] == nullptr && !known[slot] && !produced[slot]) inputs_present = false;
+    }
+    for (const std::string& out : node.output()) info.outputs.push_back(out);
+    Step step;
+    step.name = name;
+    step.op = node.op_type();
+    try {
+      info.attributes = ReadAttributes(node, name);
+      step.kernel = entry->create(info);
+    } catch (const UnsupportedError& e) {
+      problem(where, std::string("unsupported ") + node.op_type() + "-" + std::to_string(version) +
+                         ": " + e.what());
+      continue;
+    } catch (const Error& e) {
+      problem(where, std::string("invalid ") + node.op_type() + ": " + e.what());
+      continue;
+    }
+    for (const std::string& in : node.input()) {
+      step.inputs.push_back(in.empty() ? -1 : slot_of.at(in));
+    }
+    for (int o = 0; o < node.output_size(); ++o) {
+      const std::string& out = node.output(o);
+      const int slot = slot_of.at(out.empty() ? UnusedOutputName(n, o) : out);
+      step.outputs.push_back(slot);
+      current_[slot] = &values_[slot];
+      produced[slot] = true;
+    }
+    if (inputs_known && inputs_present && problems.empty()) {
+      // constant subgraph: evaluate once now
+      std::vector<const Tensor*> in;
+      std::vector<Tensor*> out;
+      for (int slot : step.inputs) in.push_back(slot < 0 ? nullptr : current_[slot]);
+      for (int slot : step.outputs) out.push_back(&values_[slot]);
+      try {
+        step.kernel->Run(in, out);
+        for (int slot : step.outputs) known[slot] = true;
+        ++folded_;
+        continue;
+      } catch (const Error& e) {
+        problem(where, std::string(node.op_type()) + " fails on its constant inputs: " + e.what());
+        continue;
+      }
+    }
+    steps_.push_back(std::move(step));
+  }
+
+  for (const ValueInfo& output : outputs_) {
+    const auto it = slot_of.find(output.name);
+    if (it == slot_of.end()) {
+      problem("graph.output '" + output.name + "'", "no node, input or initializer produces it");
+      continue;
+    }
+    output_slots_.push_back(it->second);
+  }
+  if (!problems.empty()) throw InputError(std::move(problems));
+
+  std::size_t max_in = 0, max_out = 0;
+  for (const Step& s : steps_) {
+    max_in = std::max(max_in, s.inputs.size());
+    max_out = std::max(max_out, s.outputs.size());
+  }
+  scratch_in_.resize(max_in);
+  scratch_out_.resize(max_out);
+}
+
+std::optional<std::size_t> Executor::FindInput(std::string_view name) const {
+  for (std::size_t i = 0; i < inputs_.size(); ++i) {
+    if (inputs_[i].name == name) return i;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::size_t> Executor::FindOutput(std::string_view name) const {
+  for (std::size_t i = 0; i < outputs_.size(); ++i) {
+    if (outputs_[i].name == name) return i;
+  }
+  return std::nullopt;
+}
+
+void Executor::CheckInputs(std::span<const Tensor* const> inputs) {
+  if (inputs.size() != inputs_.size()) {
+    ThrowInputError(origin_, "wrong number of inputs",
+                    std::to_string(inputs_.size()) + " (the model's inputs)", {},
+                    std::to_string(inputs.size()));
+  }
+  std::fill(symbol_values_.begin(), symbol_values_.end(), -1);
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const ValueInfo& info = inputs_[i];
+    // built only on failure: a successful check allocates nothing
+    const auto where = [&] { return origin_ + ": input '" + info.name + "'"; };
+    if (inputs[i] == nullptr) ThrowInputError(where(), "missing input", info.TypeString());
+    const Tensor& t = *inputs[i];
+    if (info.dtype && t.dtype() != *info.dtype) {
+      ThrowInputError(where(), "wrong element type", std::string(DTypeName(*info.dtype)), {},
+                      std::string(DTypeName(t.dtype())));
+    }
+    if (!info.shape) continue;
+    const std::vector<Dim>& dims = *info.shape;
+    if (t.rank() != dims.size()) {
+      ThrowInputError(where(), "wrong rank", info.TypeString(), {},
+                      std::string(DTypeName(t.dtype())) + ShapeString(t.shape()));
+    }
+    for (std::size_t d = 0; d < dims.size(); ++d) {
+      const std::int64_t got = t.dim(d);
+      if (dims[d].known() && got != dims[d].value) {
+        ThrowInputError(where(), "dimension " + std::to_string(d) + " is " + std::to_string(got),
+                        std::to_string(dims[d].value) + " (" + info.TypeString() + ")", {},
+                        ShapeString(t.shape()));
+      }
+      const int symbol = input_bindings_[i].dim_symbols[d];
+      if (symbol < 0) continue;
+      std::int64_t& bound = symbol_values_[static_cast<std::size_t>(symbol)];
+      if (bound < 0) {
+        bound = got;
+      } else if (bound != got) {
+        ThrowInputError(
+            where(),
+            "dimension " + std::to_string(d) + " ('" + symbols_[symbol] + "') is " +
+                std::to_string(got),
+            std::to_string(bound) + ", the value another input binds '" + symbols_[symbol] + "' to",
+            {}, ShapeString(t.shape()));
+      }
+    }
+  }
+}
+
+void Executor::Run(std::span<const Tensor* const> inputs) {
+  CheckInputs(inputs);
+  for (std::size_t i = 0; i < inputs.size(); ++i) current_[input_bindings_[i].slot] = inputs[i];
+  for (Step& step : steps_) {
+    const std::size_t n_in = step.inputs.size();
+    const std::size_t n_out = step.outputs.size();
+    for (std::size_t i = 0; i < n_in; ++i) {
+      scratch_in_[i] = step.inputs[i] < 0 ? nullptr : current_[step.inputs[i]];
+    }
+    for (std::size_t i = 0; i < n_out; ++i) {
+      scratch_out_[i] = &values_[step.outputs[i]];
+    }
+    try {
+      step.kernel->Run(std::span<const Tensor* const>(scratch_in_.data(), n_in),
+                       std::span<Tensor* const>(scratch_out_.data(), n_out));
+    } catch (const Error& e) {
+      throw Error(origin_ + ": node '" + step.name + "' (" + step.op + "): " + e.what());
+    }
+  }
+}
+
+const Tensor& Executor::output(std::size_t i) const { return *current_[output_slots_.at(i)]; }
+
+std::map<std::string, Tensor> Executor::Run(const std::map<std::string, Tensor>& inputs) {
+  std::vector<const Tensor*> ordered(inputs_.size(), nullptr);
+  for (const auto& [name, tensor] : inputs) {
+    const std::optional<std::size_t> index = FindInput(name);
+    if (!index) {
+      std::string names;
+      for (const ValueInfo& v : inputs_) names += (names.empty() ? "" : ", ") + v.name;
+      ThrowInputError(origin_, "the model has no input named '" + name + "'", "one of: " + names);
+    }
+    ordered[*index] = &tensor;
+  }
+  Run(ordered);
+  std::map<std::string, Tensor> results;
+  for (std::size_t i = 0; i < outputs_.size(); ++i) results[outputs_[i].name] = output(i);
+  return results;
+}
+
+std::size_t Executor::buffer_bytes() const {
+  std::size_t total = 0;
+  for (const Tensor& t : values_) total += t.capacity_bytes();
+  return total;
+}
+
+}  // namespace rsim::nn

@@ -1,0 +1,439 @@
+// Conv and ConvTranspose on 1 to 3 spatial dimensions, with groups (depthwise included),
+// strides, dilations, pads and auto_pad. Conv is im2col followed by one Eigen GEMM per image and
+// group; ConvTranspose is a GEMM followed by col2im. The weight is read in place (its ONNX
+// layout is already the GEMM's row-major operand), and the column buffer lives in the kernel, so
+// a call with unchanged shapes allocates nothing.
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cstring>
+
+#include "nn/ops/common.h"
+#include "nn/ops/ops.h"
+#include "nn/ops/sgemm.h"
+#include "nn/ops/window.h"
+
+namespace rsim::nn::ops {
+namespace {
+
+using Inputs = std::span<const Tensor* const>;
+using Outputs = std::span<Tensor* const>;
+
+template <typename T>
+using RowMatrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+template <typename T>
+using ConstMatrixMap = Eigen::Map<const RowMatrix<T>>;
+template <typename T>
+using MatrixMap = Eigen::Map<RowMatrix<T>>;
+template <typename T>
+using ConstVectorMap = Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, 1>>;
+
+// The first output index o in [0, n) with o * s + offset >= 0, and the end of those with
+// o * s + offset < size: the outputs whose tap lands inside the input.
+void ValidRange(std::int64_t offset, std::int64_t s, std::int64_t size, std::int64_t n,
+                std::int64_t& lo, std::int64_t& hi) {
+  lo = offset >= 0 ? 0 : (-offset + s - 1) / s;
+  hi = size - offset <= 0 ? 0 : (size - offset + s - 1) / s;
+  lo = std::min(lo, n);
+  hi = std::clamp(hi, lo, n);
+}
+
+// Writes the im2col matrix of one group's `channels` input planes `x` into `col`:
+// row (c, kd, kh, kw), column (od, oh, ow) holds the input value that tap reads, 0 in padding.
+template <typename T>
+void Im2Col(const T* x, std::int64_t channels, const Window& w, T* col) {
+  const std::int64_t plane = w.in_size();
+  const std::int64_t ow_n = w.out[2];
+  for (std::int64_t c = 0; c < channels; ++c) {
+    const T* xc = x + c * plane;
+    for (std::int64_t kd = 0; kd < w.kernel[0]; ++kd) {
+      for (std::int64_t kh = 0; kh < w.kernel[1]; ++kh) {
+        for (std::int64_t kw = 0; kw < w.kernel[2]; ++kw) {
+          const std::int64_t iw0 = kw * w.dilation[2] - w.pad_begin[2];
+          std::int64_t lo = 0, hi = 0;
+          ValidRange(iw0, w.stride[2], w.in[2], ow_n, lo, hi);
+          for (std::int64_t od = 0; od < w.out[0]; ++od) {
+            const std::int64_t id = od * w.stride[0] - w.pad_begin[0] + kd * w.dilation[0];
+            for (std::int64_t oh = 0; oh < w.out[1]; ++oh, col += ow_n) {
+              const std::int64_t ih = oh * w.stride[1] - w.pad_begin[1] + kh * w.dilation[1];
+              if (id < 0 || id >= w.in[0] || ih < 0 || ih >= w.in[1]) {
+                std::fill(col, col + ow_n, T{0});
+                continue;
+              }
+              const T* row = xc + (id * w.in[1] + ih) * w.in[2] + iw0;
+              std::fill(col, col + lo, T{0});
+              if (w.stride[2] == 1) {
+                std::copy(row + lo, row + hi, col + lo);
+              } else {
+                for (std::int64_t ow = lo; ow < hi; ++ow) col[ow] = row[ow * w.stride[2]];
+              }
+              std::fill(col + hi, col + ow_n, T{0});
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+// The inverse scatter of Im2Col: adds each column entry to the output position its tap
+// reaches, for ConvTranspose (rows (m, kd, kh, kw), columns the input positions (id, ih, iw)).
+template <typename T>
+void Col2Im(const T* col, std::int64_t channels, const Window& w, T* y) {
+  // here `w.in` is ConvTranspose's input and `w.out` its output
+  const std::int64_t plane = w.out_size();
+  const std::int64_t iw_n = w.in[2];
+  for (std::int64_t c = 0; c < channels; ++c) {
+    T* yc = y + c * plane;
+    for (std::int64_t kd = 0; kd < w.kernel[0]; ++kd) {
+      for (std::int64_t kh = 0; kh < w.kernel[1]; ++kh) {
+        for (std::int64_t kw = 0; kw < w.kernel[2]; ++kw) {
+          const std::int64_t ow0 = kw * w.dilation[2] - w.pad_begin[2];
+          std::int64_t lo = 0, hi = 0;
+          ValidRange(ow0, w.stride[2], w.out[2], iw_n, lo, hi);
+          for (std::int64_t id = 0; id < w.in[0]; ++id) {
+            const std::int64_t od = id * w.stride[0] - w.pad_begin[0] + kd * w.dilation[0];
+            for (std::int64_t ih = 0; ih < w.in[1]; ++ih, col += iw_n) {
+              const std::int64_t oh = ih * w.stride[1] - w.pad_begin[1] + kh * w.dilation[1];
+              if (od < 0 || od >= w.out[0] || oh < 0 || oh >= w.out[1]) continue;
+              T* row = yc + (od * w.out[1] + oh) * w.out[2] + ow0;
+              for (std::int64_t iw = lo; iw < hi; ++iw) row[iw * w.stride[2]] += col[iw];
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+// Checks the weight and bias of a Conv or ConvTranspose node: rank >= 3, kernel_shape (when
+// given) equal to the weight's spatial dims, the weight's group dimension divisible by group,
+// and a bias of length `out_channels`. `group_axis` is the weight axis split into groups (0 for
+// Conv's M, 0 for ConvTranspose's C).
+void CheckWeight(const Tensor& weight, const Tensor* bias, const WindowAttributes& window,
+                 std::int64_t group, bool transpose) {
+  if (weight.rank() < 3) {
+    throw Error("weight W has shape " + ShapeString(weight.shape()) + "; expected rank 3 to 5 ([" +
+                (transpose ? "C, M/group" : "M, C/group") + ", k1, ...])");
+  }
+  const std::span<const std::int64_t> kernel(weight.shape().data() + 2, weight.rank() - 2);
+  if (!window.kernel_shape.empty() &&
+      !std::equal(kernel.begin(), kernel.end(), window.kernel_shape.begin(),
+                  window.kernel_shape.end())) {
+    throw Error("attribute 'kernel_shape' " + ShapeString(window.kernel_shape) +
+                " does not match the spatial dimensions " + ShapeString(kernel) + " of weight W " +
+                ShapeString(weight.shape()));
+  }
+  if (weight.dim(0) % group != 0) {
+    throw Error(std::string("weight W ") + ShapeString(weight.shape()) + " has " +
+                std::to_string(weight.dim(0)) + (transpose ? " input" : " output") +
+                " channels, not divisible by group " + std::to_string(group));
+  }
+  const std::int64_t out_channels = transpose ? weight.dim(1) * group : weight.dim(0);
+  if (bias != nullptr && (bias->rank() != 1 || bias->dim(0) != out_channels)) {
+    throw Error("bias B has shape " + ShapeString(bias->shape()) + "; expected [" +
+                std::to_string(out_channels) + "] (one per output channel)");
+  }
+}
+
+std::int64_t ReadGroup(const NodeInfo& node) {
+  const std::int64_t group = node.attributes.Int("group", 1);
+  if (group < 1) {
+    throw Error("attribute 'group' is " + std::to_string(group) + "; expected >= 1");
+  }
+  return group;
+}
+
+class ConvKernel final : public Kernel {
+ public:
+  explicit ConvKernel(const NodeInfo& node)
+      : window_(ReadWindowAttributes(node.attributes)), group_(ReadGroup(node)) {
+    if (!node.HasInput(1)) throw Error("required input 1 (weight W) is missing");
+    const Tensor* weight = node.constant_inputs[1];
+    if (weight != nullptr) {
+      CheckWeight(*weight, node.HasInput(2) ? node.constant_inputs[2] : nullptr, window_, group_,
+                  false);
+      if (weight->dtype() == DType::kFloat32 && PackedSgemm::Available()) {
+        PackWeight(weight->data<float>(), weight->dim(0), weight->size() / weight->dim(0));
+        packed_at_load_ = true;
+      }
+    }
+  }
+
+  void Run(Inputs in, Outputs out) override {
+    const Tensor& x = RequireInput(in, 0);
+    const Tensor& weight = RequireInput(in, 1);
+    const Tensor* bias = in.size() > 2 ? in[2] : nullptr;
+    CheckWeight(weight, bias, window_, group_, false);
+    if (x.rank() != weight.rank()) {
+      throw Error("input X " + ShapeString(x.shape()) + " and weight W " +
+                  ShapeString(weight.shape()) + " differ in rank; expected the same rank");
+    }
+    const std::int64_t n = x.dim(0);
+    const std::int64_t c = x.dim(1);
+    const std::int64_t m = weight.dim(0);
+    const std::int64_t cg = weight.dim(1);  // input channels per group
+    if (c != cg * group_) {
+      throw Error("input X " + ShapeString(x.shape()) + " has " + std::to_string(c) +
+                  " channels; weight W " + ShapeString(weight.shape()) + " with group " +
+                  std::to_string(group_) + " expects " + std::to_string(cg * group_));
+    }
+    const std::span<const std::int64_t> spatial(x.shape().data() + 2, x.rank() - 2);
+    const std::span<const std::int64_t> kernel(weight.shape().data() + 2, weight.rank() - 2);
+    ResolveWindow(window_, spatial, kernel, w_);
+    out_shape_.assign({n, m});
+    for (std::size_t i = 0; i < w_.spatial; ++i)
+      out_shape_.push_back(w_.out[kMaxSpatial - w_.spatial + i]);
+    VisitDType<RSIM_NN_FLOATS>(x.dtype(), "input X", [&](auto tag) {
+      using T = decltype(tag);
+      if (weight.dtype() != x.dtype() || (bias != nullptr && bias->dtype() != x.dtype())) {
+        throw Error("input X is " + std::string(DTypeName(x.dtype())) + " but W or B is not");
+      }
+      out[0]->Reset(x.dtype(), out_shape_);
+      Compute<T>(x.data<T>(), weight.data<T>(), bias == nullptr ? nullptr : bias->data<T>(), n, cg,
+                 m, out[0]->data<T>());
+    });
+  }
+
+ private:
+  // Packs each group's [m / group, rows] block of the weight for PackedSgemm.
+  void PackWeight(const float* weight, std::int64_t m, std::int64_t rows) {
+    const std::int64_t mg = m / group_;
+    packs_.resize(static_cast<std::size_t>(group_));
+    for (std::int64_t g = 0; g < group_; ++g) {
+      packs_[static_cast<std::size_t>(g)].PackA(weight + g * mg * rows, mg, rows, rows);
+    }
+  }
+
+  template <typename T>
+  void Compute(const T* x, const T* weight, const T* bias, std::int64_t n, std::int64_t cg,
+               std::int64_t m, T* y) {
+    const std::int64_t mg = m / group_;
+    const std::int64_t rows = cg * w_.kernel_size();  // GEMM depth
+    const std::int64_t cols = w_.out_size();
+    const bool pointwise = w_.kernel_size() == 1 && w_.in == w_.out &&
+                           w_.pad_begin == std::array<std::int64_t, kMaxSpatial>{};
+    if (!pointwise) {
+      const std::array<std::int64_t, 2> col_shape = {rows, cols};
+      col_.Reset(DTypeOf<T>(), col_shape);
+    }
+    const std::int64_t in_plane = w_.in_size();
+    bool packed = false;
+    if constexpr (std::is_same_v<T, float>) {
+      if (PackedSgemm::Available()) {
+        if (!packed_at_load_) PackWeight(weight, m, rows);
+        packed = true;
+      }
+    }
+    for (std::int64_t b = 0; b < n; ++b) {
+      for (std::int64_t g = 0; g < group_; ++g) {
+        const T* xg = x + (b * group_ + g) * cg * in_plane;
+        const T* col = xg;  // a 1x1 kernel with unit stride reads the input as it is
+        if (!pointwise) {
+          Im2Col(xg, cg, w_, col_.data<T>());
+          col = col_.data<T>();
+        }
+        T* yg = y + (b * m + g * mg) * cols;
+        if constexpr (std::is_same_v<T, float>) {
+          if (packed) {
+            packs_[static_cast<std::size_t>(g)].Multiply(
+                col, cols, cols, bias == nullptr ? nullptr : bias + g * mg, yg, cols, strip_);
+            continue;
+          }
+        }
+        const ConstMatrixMap<T> wm(weight + g * mg * rows, mg, rows);
+        const ConstMatrixMap<T> cm(col, rows, cols);
+        MatrixMap<T> ym(yg, mg, cols);
+        ym.noalias() = wm * cm;
+        if (bias != nullptr) ym.colwise() += ConstVectorMap<T>(bias + g * mg, mg);
+      }
+    }
+  }
+
+  WindowAttributes window_;
+  std::int64_t group_;
+  Window w_;
+  Tensor col_;
+  std::vector<std::int64_t> out_shape_;
+  // float32 on AVX2: the weight packed per group (at load when it is a constant), B's strips
+  std::vector<PackedSgemm> packs_;
+  bool packed_at_load_ = false;
+  std::vector<float> strip_;
+};
+
+class ConvTransposeKernel final : public Kernel {
+ public:
+  explicit ConvTransposeKernel(const NodeInfo& node)
+      : window_(ReadWindowAttributes(node.attributes)),
+        group_(ReadGroup(node)),
+        output_padding_(node.attributes.Ints("output_padding", {})),
+        output_shape_(node.attributes.Ints("output_shape", {})) {
+    if (!node.HasInput(1)) throw Error("required input 1 (weight W) is missing");
+    if (node.constant_inputs[1] != nullptr) {
+      CheckWeight(*node.constant_inputs[1], node.HasInput(2) ? node.constant_inputs[2] : nullptr,
+                  window_, group_, true);
+    }
+    for (std::int64_t p : output_padding_) {
+      if (p < 0) {
+        throw Error("attribute 'output_padding' " + ShapeString(output_padding_) + " holds " +
+                    std::to_string(p) + "; expected values >= 0");
+      }
+    }
+  }
+
+  void Run(Inputs in, Outputs out) override {
+    const Tensor& x = RequireInput(in, 0);
+    const Tensor& weight = RequireInput(in, 1);
+    const Tensor* bias = in.size() > 2 ? in[2] : nullptr;
+    CheckWeight(weight, bias, window_, group_, true);
+    if (x.rank() != weight.rank()) {
+      throw Error("input X " + ShapeString(x.shape()) + " and weight W " +
+                  ShapeString(weight.shape()) + " differ in rank; expected the same rank");
+    }
+    const std::int64_t n = x.dim(0);
+    const std::int64_t c = x.dim(1);
+    if (c != weight.dim(0)) {
+      throw Error("input X " + ShapeString(x.shape()) + " has " + std::to_string(c) +
+                  " channels; weight W " + ShapeString(weight.shape()) + " expects " +
+                  std::to_string(weight.dim(0)));
+    }
+    const std::int64_t m = weight.dim(1) * group_;
+    Resolve(std::span<const std::int64_t>(x.shape().data() + 2, x.rank() - 2),
+            std::span<const std::int64_t>(weight.shape().data() + 2, weight.rank() - 2));
+    out_shape_.assign({n, m});
+    for (std::size_t i = 0; i < w_.spatial; ++i)
+      out_shape_.push_back(w_.out[kMaxSpatial - w_.spatial + i]);
+    VisitDType<RSIM_NN_FLOATS>(x.dtype(), "input X", [&](auto tag) {
+      using T = decltype(tag);
+      if (weight.dtype() != x.dtype() || (bias != nullptr && bias->dtype() != x.dtype())) {
+        throw Error("input X is " + std::string(DTypeName(x.dtype())) + " but W or B is not");
+      }
+      out[0]->Reset(x.dtype(), out_shape_);
+      Compute<T>(x.data<T>(), weight.data<T>(), bias == nullptr ? nullptr : bias->data<T>(), n, c,
+                 m, out[0]->data<T>());
+    });
+  }
+
+ private:
+  // The output geometry: from pads and output_padding, or from output_shape / auto_pad, which
+  // set the pads (ONNX's total_padding rule; an odd total puts the extra pad at the end for
+  // SAME_UPPER and NOTSET, at the start for SAME_LOWER).
+  void Resolve(std::span<const std::int64_t> in_spatial, std::span<const std::int64_t> kernel) {
+    const std::size_t s = in_spatial.size();
+    if (s < 1 || s > kMaxSpatial) {
+      throw Error("input has " + std::to_string(s) +
+                  " spatial dimension(s); expected 1 to 3 (rank 3 to 5)");
+    }
+    auto check_len = [&](const std::vector<std::int64_t>& v, std::size_t want, const char* name) {
+      if (!v.empty() && v.size() != want) {
+        throw Error("attribute '" + std::string(name) + "' " + ShapeString(v) + " has " +
+                    std::to_string(v.size()) + " entries; expected " + std::to_string(want));
+      }
+    };
+    check_len(window_.strides, s, "strides");
+    check_len(window_.dilations, s, "dilations");
+    check_len(window_.pads, 2 * s, "pads");
+    check_len(output_padding_, s, "output_padding");
+    // output_shape may list the spatial dims only or the whole output shape
+    const std::size_t skip = output_shape_.size() == s + 2 ? 2 : 0;
+    if (!output_shape_.empty()) check_len(output_shape_, s + skip, "output_shape");
+    w_.spatial = s;
+    const std::size_t lead = kMaxSpatial - s;
+    for (std::size_t i = 0; i < kMaxSpatial; ++i) {
+      w_.in[i] = w_.out[i] = w_.kernel[i] = w_.stride[i] = w_.dilation[i] = 1;
+      w_.pad_begin[i] = w_.pad_end[i] = 0;
+    }
+    for (std::size_t i = 0; i < s; ++i) {
+      const std::size_t d = lead + i;
+      const std::int64_t stride = window_.strides.empty() ? 1 : window_.strides[i];
+      const std::int64_t dil = window_.dilations.empty() ? 1 : window_.dilations[i];
+      const std::int64_t adj = output_padding_.empty() ? 0 : output_padding_[i];
+      if (adj >= stride && adj >= dil) {
+        throw Error("attribute 'output_padding' " + ShapeString(output_padding_) + " holds " +
+                    std::to_string(adj) + "; expected less than the stride " +
+                    std::to_string(stride) + " or the dilation " + std::to_string(dil));
+      }
+      const std::int64_t full = stride * (in_spatial[i] - 1) + adj + (kernel[i] - 1) * dil + 1;
+      std::int64_t pb = window_.pads.empty() ? 0 : window_.pads[i];
+      std::int64_t pe = window_.pads.empty() ? 0 : window_.pads[s + i];
+      std::int64_t target = -1;
+      if (!output_shape_.empty()) {
+        target = output_shape_[skip + i];
+      } else if (window_.auto_pad == AutoPad::kSameUpper ||
+                 window_.auto_pad == AutoPad::kSameLower) {
+        target = in_spatial[i] * stride;
+      }
+      if (window_.auto_pad == AutoPad::kValid) pb = pe = 0;
+      std::int64_t out = full - pb - pe;
+      if (target >= 0) {
+        // a target beyond the full output is reached with zeros at the end (pads of 0)
+        const std::int64_t total = std::max<std::int64_t>(0, full - target);
+        const std::int64_t small = total / 2;
+        pb = window_.auto_pad == AutoPad::kSameLower ? total - small : small;
+        pe = total - pb;
+        out = target;
+      }
+      if (out < 1) {
+        throw Error("the output's spatial dimension " + std::to_string(i) + " would be " +
+                    std::to_string(out) + " (input " + ShapeString(in_spatial) + ", pads " +
+                    ShapeString(window_.pads) + "); expected >= 1");
+      }
+      w_.in[d] = in_spatial[i];
+      w_.out[d] = out;
+      w_.kernel[d] = kernel[i];
+      w_.stride[d] = stride;
+      w_.dilation[d] = dil;
+      w_.pad_begin[d] = pb;
+      w_.pad_end[d] = pe;
+    }
+  }
+
+  template <typename T>
+  void Compute(const T* x, const T* weight, const T* bias, std::int64_t n, std::int64_t c,
+               std::int64_t m, T* y) {
+    const std::int64_t cg = c / group_;
+    const std::int64_t mg = m / group_;
+    const std::int64_t rows = mg * w_.kernel_size();
+    const std::int64_t in_plane = w_.in_size();
+    const std::int64_t out_plane = w_.out_size();
+    const std::array<std::int64_t, 2> col_shape = {rows, in_plane};
+    col_.Reset(DTypeOf<T>(), col_shape);
+    std::fill(y, y + n * m * out_plane, T{0});
+    for (std::int64_t b = 0; b < n; ++b) {
+      for (std::int64_t g = 0; g < group_; ++g) {
+        const ConstMatrixMap<T> wm(weight + g * cg * rows, cg, rows);
+        const ConstMatrixMap<T> xm(x + (b * c + g * cg) * in_plane, cg, in_plane);
+        MatrixMap<T> cm(col_.data<T>(), rows, in_plane);
+        cm.noalias() = wm.transpose() * xm;
+        T* yg = y + (b * m + g * mg) * out_plane;
+        Col2Im(col_.data<T>(), mg, w_, yg);
+        if (bias != nullptr) {
+          for (std::int64_t j = 0; j < mg; ++j) {
+            const T v = bias[g * mg + j];
+            T* plane = yg + j * out_plane;
+            for (std::int64_t k = 0; k < out_plane; ++k) plane[k] += v;
+          }
+        }
+      }
+    }
+  }
+
+  WindowAttributes window_;
+  std::int64_t group_;
+  std::vector<std::int64_t> output_padding_;
+  std::vector<std::int64_t> output_shape_;
+  Window w_;
+  Tensor col_;
+  std::vector<std::int64_t> out_shape_;
+};
+
+}  // namespace
+
+std::unique_ptr<Kernel> CreateConv(const NodeInfo& node) {
+  return std::make_unique<ConvKernel>(node);
+}
+std::unique_ptr<Kernel> CreateConvTranspose(const NodeInfo& node) {
+  return std::make_unique<ConvTransposeKernel>(node);
+}
+
+}  // namespace rsim::nn::ops

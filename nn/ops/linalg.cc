@@ -1,0 +1,150 @@
+// Matrix products on Eigen: MatMul (numpy matmul: batched, broadcast, 1-D promotion) and Gemm.
+// Eigen is built without OpenMP here, so every product runs on the calling thread.
+
+#include <Eigen/Core>
+
+#include "nn/ops/common.h"
+#include "nn/ops/ops.h"
+
+namespace rsim::nn::ops {
+namespace {
+
+using Inputs = std::span<const Tensor* const>;
+using Outputs = std::span<Tensor* const>;
+
+template <typename T>
+using RowMatrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+template <typename T>
+using ConstMap = Eigen::Map<const RowMatrix<T>>;
+template <typename T>
+using Map = Eigen::Map<RowMatrix<T>>;
+
+class MatMulKernel final : public Kernel {
+ public:
+  void Run(Inputs in, Outputs out) override {
+    const Tensor& a = RequireInput(in, 0);
+    const Tensor& b = RequireInput(in, 1);
+    if (a.dtype() != b.dtype()) {
+      throw Error("input element types differ: " + std::string(DTypeName(a.dtype())) + " and " +
+                  std::string(DTypeName(b.dtype())));
+    }
+    if (a.rank() == 0 || b.rank() == 0) throw Error("MatMul inputs must have rank >= 1");
+    // 1-D operands are promoted to matrices: [K] -> [1, K] for a, [K] -> [K, 1] for b
+    a_shape_.assign(a.shape().begin(), a.shape().end());
+    b_shape_.assign(b.shape().begin(), b.shape().end());
+    if (a.rank() == 1) a_shape_.insert(a_shape_.begin(), 1);
+    if (b.rank() == 1) b_shape_.push_back(1);
+    const std::int64_t m = a_shape_[a_shape_.size() - 2];
+    const std::int64_t k = a_shape_.back();
+    const std::int64_t kb = b_shape_[b_shape_.size() - 2];
+    const std::int64_t n = b_shape_.back();
+    if (k != kb) {
+      throw Error("inner dimensions differ: " + ShapeString(a.shape()) + " x " +
+                  ShapeString(b.shape()) + " (" + std::to_string(k) + " vs " + std::to_string(kb) +
+                  ")");
+    }
+    const std::span<const std::int64_t> a_batch(a_shape_.data(), a_shape_.size() - 2);
+    const std::span<const std::int64_t> b_batch(b_shape_.data(), b_shape_.size() - 2);
+    BroadcastShapes(a_batch, b_batch, batch_);
+    out_shape_.assign(batch_.begin(), batch_.end());
+    if (a.rank() > 1) out_shape_.push_back(m);
+    if (b.rank() > 1) out_shape_.push_back(n);
+    VisitDType<RSIM_NN_FLOATS>(a.dtype(), "inputs", [&](auto tag) {
+      using T = decltype(tag);
+      out[0]->Reset(a.dtype(), out_shape_);
+      const T* pa = a.data<T>();
+      const T* pb = b.data<T>();
+      T* py = out[0]->data<T>();
+      const BroadcastLoop<2> loop(batch_, {a_batch, b_batch});
+      loop.Run([&](std::int64_t o, const std::array<std::int64_t, 2>& off) {
+        const ConstMap<T> am(pa + off[0] * m * k, m, k);
+        const ConstMap<T> bm(pb + off[1] * k * n, k, n);
+        Map<T> ym(py + o * m * n, m, n);
+        ym.noalias() = am * bm;
+      });
+    });
+  }
+
+ private:
+  std::vector<std::int64_t> a_shape_, b_shape_, batch_, out_shape_;
+};
+
+class GemmKernel final : public Kernel {
+ public:
+  explicit GemmKernel(const NodeInfo& node)
+      : alpha_(node.attributes.Float("alpha", 1.0f)),
+        beta_(node.attributes.Float("beta", 1.0f)),
+        trans_a_(node.attributes.Int("transA", 0) != 0),
+        trans_b_(node.attributes.Int("transB", 0) != 0) {}
+
+  void Run(Inputs in, Outputs out) override {
+    const Tensor& a = RequireInput(in, 0);
+    const Tensor& b = RequireInput(in, 1);
+    const Tensor* c = in.size() > 2 ? in[2] : nullptr;
+    if (a.rank() != 2 || b.rank() != 2) {
+      throw Error("Gemm needs 2-D A and B; got " + ShapeString(a.shape()) + " and " +
+                  ShapeString(b.shape()));
+    }
+    if (a.dtype() != b.dtype() || (c != nullptr && c->dtype() != a.dtype())) {
+      throw Error("input element types differ");
+    }
+    const std::int64_t m = trans_a_ ? a.dim(1) : a.dim(0);
+    const std::int64_t k = trans_a_ ? a.dim(0) : a.dim(1);
+    const std::int64_t kb = trans_b_ ? b.dim(1) : b.dim(0);
+    const std::int64_t n = trans_b_ ? b.dim(0) : b.dim(1);
+    if (k != kb) {
+      throw Error("inner dimensions differ: A " + ShapeString(a.shape()) +
+                  (trans_a_ ? " (transposed)" : "") + ", B " + ShapeString(b.shape()) +
+                  (trans_b_ ? " (transposed)" : ""));
+    }
+    const std::array<std::int64_t, 2> y_shape = {m, n};
+    if (c != nullptr) {
+      // C broadcasts one way, to [M, N]
+      BroadcastShapes(c->shape(), y_shape, check_);
+      if (check_.size() != 2 || check_[0] != m || check_[1] != n) {
+        throw Error("C of shape " + ShapeString(c->shape()) + " does not broadcast to [" +
+                    std::to_string(m) + ", " + std::to_string(n) + "]");
+      }
+    }
+    VisitDType<RSIM_NN_FLOATS>(a.dtype(), "inputs", [&](auto tag) {
+      using T = decltype(tag);
+      out[0]->Reset(a.dtype(), y_shape);
+      const ConstMap<T> am(a.data<T>(), a.dim(0), a.dim(1));
+      const ConstMap<T> bm(b.data<T>(), b.dim(0), b.dim(1));
+      Map<T> ym(out[0]->data<T>(), m, n);
+      const T alpha = static_cast<T>(alpha_);
+      if (trans_a_ && trans_b_) {
+        ym.noalias() = alpha * (am.transpose() * bm.transpose());
+      } else if (trans_a_) {
+        ym.noalias() = alpha * (am.transpose() * bm);
+      } else if (trans_b_) {
+        ym.noalias() = alpha * (am * bm.transpose());
+      } else {
+        ym.noalias() = alpha * (am * bm);
+      }
+      if (c != nullptr && beta_ != 0.0f) {
+        const T beta = static_cast<T>(beta_);
+        const T* pc = c->data<T>();
+        T* py = out[0]->data<T>();
+        BroadcastLoop<1>(y_shape, {c->shape()})
+            .Run([&](std::int64_t o, const std::array<std::int64_t, 1>& off) {
+              py[o] += beta * pc[off[0]];
+            });
+      }
+    });
+  }
+
+ private:
+  float alpha_, beta_;
+  bool trans_a_, trans_b_;
+  std::vector<std::int64_t> check_;
+};
+
+}  // namespace
+
+std::unique_ptr<Kernel> CreateMatMul(const NodeInfo&) { return std::make_unique<MatMulKernel>(); }
+std::unique_ptr<Kernel> CreateGemm(const NodeInfo& node) {
+  return std::make_unique<GemmKernel>(node);
+}
+
+}  // namespace rsim::nn::ops

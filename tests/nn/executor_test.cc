@@ -1,0 +1,439 @@
+// The model loader, the executor and the op registry on small graphs built here with the ONNX
+// protobuf API: load errors, the listing of unsupported ops, broadcasting, dynamic batch, input
+// checks, constant folding, kernel errors, buffer reuse.
+
+#include <onnx/onnx_pb.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "manifest/error.h"
+#include "nn/executor.h"
+#include "nn/kernel.h"
+#include "nn/model.h"
+
+namespace rsim::nn {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+// Builds a ModelProto graph by hand.
+class GraphBuilder {
+ public:
+  explicit GraphBuilder(int opset = 17) {
+    model_.set_ir_version(8);
+    model_.set_producer_name("rsim-test");
+    onnx::OperatorSetIdProto* id = model_.add_opset_import();
+    id->set_domain("");
+    id->set_version(opset);
+    model_.mutable_graph()->set_name("g");
+  }
+  // A tensor value info; dims < 0 are unknown, symbols go in `symbols` at the same index.
+  static void SetType(onnx::ValueInfoProto* v, const std::string& name, int type,
+                      const std::vector<std::int64_t>& dims,
+                      const std::vector<std::string>& symbols = {}) {
+    v->set_name(name);
+    onnx::TypeProto::Tensor* t = v->mutable_type()->mutable_tensor_type();
+    t->set_elem_type(type);
+    onnx::TensorShapeProto* shape = t->mutable_shape();
+    for (std::size_t i = 0; i < dims.size(); ++i) {
+      onnx::TensorShapeProto::Dimension* d = shape->add_dim();
+      if (i < symbols.size() && !symbols[i].empty()) {
+        d->set_dim_param(symbols[i]);
+      } else if (dims[i] >= 0) {
+        d->set_dim_value(dims[i]);
+      }
+    }
+  }
+  GraphBuilder& Input(const std::string& name, int type, const std::vector<std::int64_t>& dims,
+                      const std::vector<std::string>& symbols = {}) {
+    SetType(model_.mutable_graph()->add_input(), name, type, dims, symbols);
+    return *this;
+  }
+  GraphBuilder& Output(const std::string& name, int type = onnx::TensorProto::FLOAT) {
+    onnx::ValueInfoProto* v = model_.mutable_graph()->add_output();
+    v->set_name(name);
+    v->mutable_type()->mutable_tensor_type()->set_elem_type(type);
+    return *this;
+  }
+  onnx::NodeProto& Node(const std::string& op, const std::vector<std::string>& inputs,
+                        const std::vector<std::string>& outputs, const std::string& name = {}) {
+    onnx::NodeProto* n = model_.mutable_graph()->add_node();
+    n->set_op_type(op);
+    n->set_name(name);
+    for (const auto& i : inputs) n->add_input(i);
+    for (const auto& o : outputs) n->add_output(o);
+    return *n;
+  }
+  GraphBuilder& Int64Initializer(const std::string& name, const std::vector<std::int64_t>& v) {
+    onnx::TensorProto* t = model_.mutable_graph()->add_initializer();
+    t->set_name(name);
+    t->set_data_type(onnx::TensorProto::INT64);
+    t->add_dims(static_cast<std::int64_t>(v.size()));
+    for (std::int64_t x : v) t->add_int64_data(x);
+    return *this;
+  }
+  GraphBuilder& FloatInitializer(const std::string& name, const std::vector<std::int64_t>& dims,
+                                 const std::vector<float>& v) {
+    onnx::TensorProto* t = model_.mutable_graph()->add_initializer();
+    t->set_name(name);
+    t->set_data_type(onnx::TensorProto::FLOAT);
+    for (std::int64_t d : dims) t->add_dims(d);
+    for (float x : v) t->add_float_data(x);
+    return *this;
+  }
+  onnx::ModelProto& proto() { return model_; }
+  Model Build() const { return Model::FromBytes(model_.SerializeAsString(), "test.onnx"); }
+
+ private:
+  onnx::ModelProto model_;
+};
+
+template <typename Fn>
+std::string InputErrorOf(Fn&& fn) {
+  try {
+    fn();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return "";
+}
+
+template <typename Fn>
+std::string ErrorOf(Fn&& fn) {
+  try {
+    fn();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an rsim::Error";
+  return "";
+}
+
+TEST(ModelTest, LoadErrorsNameTheFileAndTheProblem) {
+  EXPECT_THAT(InputErrorOf([] { Model::Load("/nonexistent/m.onnx"); }),
+              HasSubstr("/nonexistent/m.onnx: error: no such model file"));
+  EXPECT_THAT(InputErrorOf([] { Model::FromBytes("\x01\x02garbage", "bad.onnx"); }),
+              HasSubstr("bad.onnx: error: not an ONNX model"));
+  GraphBuilder old(12);
+  old.Input("x", onnx::TensorProto::FLOAT, {2}).Output("y").Node("Relu", {"x"}, {"y"});
+  EXPECT_THAT(InputErrorOf([&] { old.Build(); }),
+              AllOf(HasSubstr("test.onnx: error: unsupported opset of the default ONNX domain"),
+                    HasSubstr("got 12; expected 13 to 17")));
+  GraphBuilder newer(18);
+  newer.Input("x", onnx::TensorProto::FLOAT, {2}).Output("y").Node("Relu", {"x"}, {"y"});
+  EXPECT_THAT(InputErrorOf([&] { newer.Build(); }), HasSubstr("got 18; expected 13 to 17"));
+  GraphBuilder ir(17);
+  ir.proto().set_ir_version(2);
+  EXPECT_THAT(InputErrorOf([&] { ir.Build(); }),
+              HasSubstr("unsupported IR version; got 2; expected ir_version 3 to 10"));
+  GraphBuilder no_opset(17);
+  no_opset.proto().mutable_opset_import(0)->set_domain("ai.onnx.ml");
+  EXPECT_THAT(InputErrorOf([&] { no_opset.Build(); }),
+              HasSubstr("imports no opset of the default ONNX domain"));
+  GraphBuilder meta(17);
+  for (int i = 0; i < 2; ++i) {
+    onnx::StringStringEntryProto* e = meta.proto().add_metadata_props();
+    e->set_key("schedule");
+    e->set_value("x");
+  }
+  EXPECT_THAT(InputErrorOf([&] { meta.Build(); }),
+              HasSubstr("duplicate metadata_props key; got 'schedule'"));
+}
+
+TEST(ModelTest, ExposesInputsOutputsMetadataAndHistogram) {
+  GraphBuilder b;
+  b.Input("obs", onnx::TensorProto::FLOAT, {-1, 3}, {"batch"})
+      .FloatInitializer("w", {3, 2}, {1, 2, 3, 4, 5, 6})
+      .Output("y");
+  GraphBuilder::SetType(b.proto().mutable_graph()->add_input(), "w", onnx::TensorProto::FLOAT,
+                        {3, 2});  // IR < 4 style: the initializer is also listed as an input
+  b.Node("MatMul", {"obs", "w"}, {"h"});
+  b.Node("Relu", {"h"}, {"y"});
+  onnx::StringStringEntryProto* e = b.proto().add_metadata_props();
+  e->set_key("rsim.schedule");
+  e->set_value("ddim");
+  const Model model = b.Build();
+  ASSERT_EQ(model.inputs().size(), 1u);  // the initializer listed as an input is not one
+  EXPECT_EQ(model.inputs()[0].TypeString(), "float32[batch, 3]");
+  // shape inference fills the output's shape
+  EXPECT_EQ(model.outputs()[0].TypeString(), "float32[batch, 2]");
+  EXPECT_EQ(model.metadata().at("rsim.schedule"), "ddim");
+  EXPECT_EQ(model.op_histogram().at("MatMul"), 1);
+  EXPECT_EQ(model.parameter_count(), 6);
+  EXPECT_EQ(model.producer_name(), "rsim-test");
+}
+
+TEST(ExecutorTest, ListsEveryUnsupportedNodeAtOnce) {
+  const std::filesystem::path file =
+      std::filesystem::path(RSIM_TESTDATA_DIR) / "nn" / "unsupported_ops.onnx";
+  const Model model = Model::Load(file);
+  try {
+    Executor executor(model);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 3u) << e.what();
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("node 'det_node': unsupported op Det-11"),
+                                HasSubstr("node 'nonzero_node': unsupported op NonZero-13"),
+                                HasSubstr("node 'custom_node': unsupported op "
+                                          "com.example.Frobnicate"),
+                                HasSubstr(file.string()), Not(HasSubstr("relu_ok"))));
+  }
+}
+
+TEST(ExecutorTest, UnsupportedAttributeIsListedWithTheNode) {
+  GraphBuilder b;
+  b.Input("x", onnx::TensorProto::FLOAT, {2}).Output("y", onnx::TensorProto::FLOAT16);
+  onnx::NodeProto& cast = b.Node("Cast", {"x"}, {"y"}, "to_half");
+  onnx::AttributeProto* to = cast.add_attribute();
+  to->set_name("to");
+  to->set_type(onnx::AttributeProto::INT);
+  to->set_i(onnx::TensorProto::FLOAT16);
+  const Model model = b.Build();
+  EXPECT_THAT(InputErrorOf([&] { Executor executor(model); }),
+              AllOf(HasSubstr("node 'to_half': unsupported Cast-13: cast to FLOAT16")));
+}
+
+TEST(ExecutorTest, BroadcastsLikeNumpy) {
+  GraphBuilder b;
+  b.Input("a", onnx::TensorProto::FLOAT, {2, 3, 4})
+      .Input("b", onnx::TensorProto::FLOAT, {3, 1})
+      .Input("c", onnx::TensorProto::BOOL, {4})
+      .Output("sum")
+      .Output("picked");
+  b.Node("Add", {"a", "b"}, {"sum"});
+  b.Node("Where", {"c", "a", "b"}, {"picked"});
+  const Model model = b.Build();
+  Executor executor(model);
+  std::vector<float> av(24);
+  for (int i = 0; i < 24; ++i) av[static_cast<std::size_t>(i)] = static_cast<float>(i);
+  const Tensor a = Tensor::From<float>({2, 3, 4}, std::span<const float>(av));
+  const Tensor bt = Tensor::From<float>({3, 1}, {100, 200, 300});
+  const Tensor c = Tensor::From<bool>({4}, {true, false, true, false});
+  const std::map<std::string, Tensor> out = executor.Run({{"a", a}, {"b", bt}, {"c", c}});
+  const Tensor& sum = out.at("sum");
+  ASSERT_EQ(sum.shape(), std::vector<std::int64_t>({2, 3, 4}));
+  for (std::int64_t n = 0; n < 2; ++n) {
+    for (std::int64_t i = 0; i < 3; ++i) {
+      for (std::int64_t j = 0; j < 4; ++j) {
+        const std::int64_t k = (n * 3 + i) * 4 + j;
+        EXPECT_EQ(sum.data<float>()[k], static_cast<float>(k) + 100.0f * static_cast<float>(i + 1));
+        EXPECT_EQ(out.at("picked").data<float>()[k],
+                  j % 2 == 0 ? static_cast<float>(k) : 100.0f * static_cast<float>(i + 1));
+      }
+    }
+  }
+  const Tensor bad = Tensor::From<float>({3, 2}, {1, 2, 3, 4, 5, 6});
+  GraphBuilder d;
+  d.Input("a", onnx::TensorProto::FLOAT, {-1, -1}).Input("b", onnx::TensorProto::FLOAT, {-1, -1});
+  d.Output("s").Node("Add", {"a", "b"}, {"s"}, "adder");
+  const Model dm = d.Build();
+  Executor de(dm);
+  const Tensor a2 = Tensor::From<float>({2, 3}, {1, 2, 3, 4, 5, 6});
+  EXPECT_THAT(ErrorOf([&] {
+                de.Run({{"a", a2}, {"b", bad}});
+              }),
+              AllOf(HasSubstr("node 'adder' (Add)"),
+                    HasSubstr("shapes [2, 3] and [3, 2] do not broadcast")));
+}
+
+TEST(ExecutorTest, BatchedMatMulBroadcastsBatchDimensions) {
+  GraphBuilder b;
+  b.Input("a", onnx::TensorProto::FLOAT, {2, 1, 3, 4})
+      .Input("b", onnx::TensorProto::FLOAT, {5, 4, 2})
+      .Output("y");
+  b.Node("MatMul", {"a", "b"}, {"y"});
+  const Model model = b.Build();
+  Executor executor(model);
+  std::vector<float> av(24), bv(40);
+  for (std::size_t i = 0; i < av.size(); ++i) av[i] = 0.5f * static_cast<float>(i) - 3.0f;
+  for (std::size_t i = 0; i < bv.size(); ++i) bv[i] = 0.25f * static_cast<float>(i % 7) - 1.0f;
+  const Tensor a = Tensor::From<float>({2, 1, 3, 4}, std::span<const float>(av));
+  const Tensor bt = Tensor::From<float>({5, 4, 2}, std::span<const float>(bv));
+  const std::map<std::string, Tensor> out = executor.Run({{"a", a}, {"b", bt}});
+  const Tensor& y = out.at("y");
+  ASSERT_EQ(y.shape(), std::vector<std::int64_t>({2, 5, 3, 2}));
+  for (int n = 0; n < 2; ++n) {
+    for (int m = 0; m < 5; ++m) {
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 2; ++j) {
+          float expect = 0;
+          for (int k = 0; k < 4; ++k) expect += av[(n * 3 + i) * 4 + k] * bv[(m * 4 + k) * 2 + j];
+          EXPECT_FLOAT_EQ(y.data<float>()[((n * 5 + m) * 3 + i) * 2 + j], expect);
+        }
+      }
+    }
+  }
+}
+
+// x [batch, 4] -> Reshape(x, [0, 2, 2]) -> ReduceSum over the last axis, with a shape subgraph.
+GraphBuilder DynamicBatchGraph() {
+  GraphBuilder b;
+  b.Input("x", onnx::TensorProto::FLOAT, {-1, 4}, {"batch"})
+      .Input("m", onnx::TensorProto::FLOAT, {-1, 1}, {"batch"})
+      .Int64Initializer("shape", {0, 2, 2})
+      .Int64Initializer("axes", {-1})
+      .Output("y");
+  b.Node("Reshape", {"x", "shape"}, {"r"});
+  b.Node("ReduceSum", {"r", "axes"}, {"s"}, "sum");
+  b.Node("Flatten", {"s"}, {"f"});
+  b.Node("Mul", {"f", "m"}, {"y"});
+  return b;
+}
+
+TEST(ExecutorTest, DynamicBatchBindsAtRunTimeAndChecksInputs) {
+  const Model model = DynamicBatchGraph().Build();
+  Executor executor(model);
+  for (std::int64_t batch : {1, 5, 2}) {
+    std::vector<float> xv(static_cast<std::size_t>(batch * 4));
+    for (std::size_t i = 0; i < xv.size(); ++i) xv[i] = static_cast<float>(i);
+    const Tensor x = Tensor::From<float>({batch, 4}, std::span<const float>(xv));
+    const std::vector<float> mv(static_cast<std::size_t>(batch), 2.0f);
+    const Tensor m = Tensor::From<float>({batch, 1}, std::span<const float>(mv));
+    const std::map<std::string, Tensor> out = executor.Run({{"x", x}, {"m", m}});
+    const Tensor& y = out.at("y");
+    ASSERT_EQ(y.shape(), std::vector<std::int64_t>({batch, 2}));
+    for (std::int64_t i = 0; i < batch * 2; ++i) {
+      EXPECT_EQ(y.data<float>()[i], 2.0f * static_cast<float>(4 * i + 1));
+    }
+  }
+  const Tensor x = Tensor(DType::kFloat32, {2, 4});
+  const Tensor m3 = Tensor(DType::kFloat32, {3, 1});
+  EXPECT_THAT(InputErrorOf([&] {
+                executor.Run({{"x", x}, {"m", m3}});
+              }),
+              AllOf(HasSubstr("test.onnx: input 'm': error: dimension 0 ('batch') is 3"),
+                    HasSubstr("expected 2, the value another input binds 'batch' to")));
+  const Tensor wrong_dim = Tensor(DType::kFloat32, {2, 5});
+  const Tensor m2 = Tensor(DType::kFloat32, {2, 1});
+  EXPECT_THAT(InputErrorOf([&] {
+                executor.Run({{"x", wrong_dim}, {"m", m2}});
+              }),
+              AllOf(HasSubstr("input 'x': error: dimension 1 is 5"),
+                    HasSubstr("expected 4 (float32[batch, 4])")));
+  const Tensor wrong_type = Tensor(DType::kInt64, {2, 4});
+  EXPECT_THAT(InputErrorOf([&] {
+                executor.Run({{"x", wrong_type}, {"m", m2}});
+              }),
+              HasSubstr("input 'x': error: wrong element type; got int64; expected float32"));
+  const Tensor wrong_rank = Tensor(DType::kFloat32, {8});
+  EXPECT_THAT(InputErrorOf([&] {
+                executor.Run({{"x", wrong_rank}, {"m", m2}});
+              }),
+              HasSubstr("wrong rank; got float32[8]; expected float32[batch, 4]"));
+  EXPECT_THAT(InputErrorOf([&] {
+                executor.Run({{"x", x}});
+              }),
+              HasSubstr("input 'm': error: missing input"));
+  EXPECT_THAT(InputErrorOf([&] {
+                executor.Run({{"x", x}, {"m", m2}, {"z", m2}});
+              }),
+              HasSubstr("the model has no input named 'z'; expected one of: x, m"));
+}
+
+TEST(ExecutorTest, ReusesBuffersForRepeatedShapes) {
+  const Model model = DynamicBatchGraph().Build();
+  Executor executor(model);
+  const Tensor x8 = Tensor(DType::kFloat32, {8, 4});
+  const Tensor m8 = Tensor(DType::kFloat32, {8, 1});
+  const Tensor x2 = Tensor(DType::kFloat32, {2, 4});
+  const Tensor m2 = Tensor(DType::kFloat32, {2, 1});
+  const Tensor* big[] = {&x8, &m8};
+  const Tensor* small[] = {&x2, &m2};
+  executor.Run(big);
+  const std::size_t bytes = executor.buffer_bytes();
+  const float* before = executor.output(0).data<float>();
+  for (int i = 0; i < 3; ++i) {
+    executor.Run(small);
+    executor.Run(big);
+  }
+  EXPECT_EQ(executor.buffer_bytes(), bytes);
+  EXPECT_EQ(executor.output(0).data<float>(), before) << "the output buffer moved";
+}
+
+TEST(ExecutorTest, FoldsConstantSubgraphsAtLoad) {
+  GraphBuilder b;
+  b.Input("x", onnx::TensorProto::FLOAT, {-1, 6}, {"batch"})
+      .FloatInitializer("w", {2, 3}, {1, 2, 3, 4, 5, 6})
+      .Int64Initializer("zero", {0})
+      .Output("y");
+  b.Node("Shape", {"w"}, {"ws"});                 // folded
+  b.Node("Gather", {"ws", "zero"}, {"rows"});     // folded
+  b.Node("Concat", {"rows", "rows"}, {"shape"});  // folded (needs axis)
+  onnx::AttributeProto* axis = b.proto().mutable_graph()->mutable_node(2)->add_attribute();
+  axis->set_name("axis");
+  axis->set_type(onnx::AttributeProto::INT);
+  axis->set_i(0);
+  b.Node("Shape", {"x"}, {"xs"});  // depends on the input: runs
+  b.Node("Identity", {"x"}, {"y"});
+  const Model model = b.Build();
+  const Executor executor(model);
+  EXPECT_EQ(executor.folded_count(), 3u);
+  EXPECT_EQ(executor.node_count(), 2u);
+}
+
+TEST(ExecutorTest, KernelErrorsNameTheNode) {
+  GraphBuilder b;
+  b.Input("data", onnx::TensorProto::FLOAT, {3}).Input("idx", onnx::TensorProto::INT64, {1});
+  b.Output("y").Node("Gather", {"data", "idx"}, {"y"}, "pick");
+  const Model model = b.Build();
+  Executor executor(model);
+  const Tensor data = Tensor::From<float>({3}, {1, 2, 3});
+  const Tensor idx = Tensor::From<std::int64_t>({1}, {7});
+  EXPECT_THAT(ErrorOf([&] {
+                executor.Run({{"data", data}, {"idx", idx}});
+              }),
+              AllOf(HasSubstr("test.onnx: node 'pick' (Gather)"),
+                    HasSubstr("index 7 is out of range for axis 0 of size 3")));
+  const Tensor neg = Tensor::From<std::int64_t>({1}, {-1});
+  EXPECT_EQ(executor.Run({{"data", data}, {"idx", neg}}).at("y").data<float>()[0], 3.0f);
+}
+
+TEST(ExecutorTest, MalformedGraphs) {
+  GraphBuilder b;
+  b.Input("x", onnx::TensorProto::FLOAT, {2}).Output("y");
+  b.Node("Relu", {"nowhere"}, {"y"}, "orphan");
+  const Model model = b.Build();
+  EXPECT_THAT(InputErrorOf([&] { Executor executor(model); }),
+              HasSubstr("node 'orphan': input 'nowhere' is not a graph input, an initializer or "
+                        "any node's output"));
+  GraphBuilder c;
+  c.Input("x", onnx::TensorProto::FLOAT, {2}).Output("missing");
+  c.Node("Relu", {"x"}, {"y"});
+  const Model cm = c.Build();
+  EXPECT_THAT(InputErrorOf([&] { Executor executor(cm); }),
+              HasSubstr("graph.output 'missing': no node, input or initializer produces it"));
+}
+
+TEST(RegistryTest, VersionRangesMatchOnnxSchemas) {
+  const std::vector<OpEntry>& ops = BuiltinOps();
+  ASSERT_FALSE(ops.empty());
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    const OpEntry& e = ops[i];
+    if (i > 0) {
+      EXPECT_LT(ops[i - 1].op, e.op) << "sorted and unique";
+    }
+    EXPECT_NE(FindOp(e.op), nullptr);
+    EXPECT_LE(e.first_version, e.last_version) << e.op;
+    // every opset rsim loads resolves the op to a version its kernel implements
+    bool exists = false;
+    for (int opset = kMinOpset; opset <= kMaxOpset; ++opset) {
+      const int v = OpSchemaVersion(std::string(e.op), opset);
+      if (v == 0) continue;  // not defined yet at this opset (LayerNormalization before 17)
+      exists = true;
+      EXPECT_GE(v, e.first_version) << e.op << " at opset " << opset;
+      EXPECT_LE(v, e.last_version) << e.op << " at opset " << opset;
+    }
+    EXPECT_TRUE(exists) << e.op << " is no ONNX op at opsets 13-17";
+  }
+  EXPECT_EQ(FindOp("NoSuchOp"), nullptr);
+}
+
+}  // namespace
+}  // namespace rsim::nn

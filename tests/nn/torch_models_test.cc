@@ -1,0 +1,136 @@
+// Whole models against PyTorch: the small models of policies/export/make_test_models.py, run by
+// rsim's executor on the committed inputs and compared with PyTorch's committed outputs.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <new>
+
+#include "nn/executor.h"
+#include "nn/model.h"
+#include "nn/npy.h"
+
+// Counts heap allocations in this test binary (every replaceable global operator new), for the
+// no-allocation-after-warm-up check.
+namespace {
+std::atomic<long> g_allocations{0};
+
+void* Counted(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* CountedAligned(std::size_t size, std::align_val_t align) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  const std::size_t a = static_cast<std::size_t>(align);
+  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t size) { return Counted(size); }
+void* operator new[](std::size_t size) { return Counted(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* operator new(std::size_t size, std::align_val_t align) { return CountedAligned(size, align); }
+void* operator new[](std::size_t size, std::align_val_t align) {
+  return CountedAligned(size, align);
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace rsim::nn {
+namespace {
+
+const std::filesystem::path kData = std::filesystem::path(RSIM_TESTDATA_DIR) / "nn";
+
+// max |actual - expected| / max |expected|: the relative error of the whole output.
+double RelativeError(const Tensor& actual, const Tensor& expected) {
+  double diff = 0.0, scale = 0.0;
+  const float* a = actual.data<float>();
+  const float* e = expected.data<float>();
+  for (std::int64_t i = 0; i < expected.size(); ++i) {
+    diff = std::max(diff, std::fabs(static_cast<double>(a[i]) - e[i]));
+    scale = std::max(scale, std::fabs(static_cast<double>(e[i])));
+  }
+  return diff / std::max(scale, 1e-12);
+}
+
+class TorchModelTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TorchModelTest, MatchesPyTorchAtEveryBatchSize) {
+  const std::string name = GetParam();
+  const Model model = Model::Load(kData / (name + ".onnx"));
+  EXPECT_EQ(model.opset(), 17);
+  EXPECT_EQ(model.metadata().at("rsim.test_model"), name);
+  ASSERT_EQ(model.inputs().size(), 1u);
+  ASSERT_TRUE(model.inputs()[0].shape);
+  EXPECT_EQ((*model.inputs()[0].shape)[0].symbol, "batch");
+  Executor executor(model);  // one executor serves both batch sizes
+  for (int batch : {3, 1, 3}) {
+    const std::string stem = name + "_b" + std::to_string(batch);
+    const Tensor input = ReadNpy(kData / (stem + "_input.npy"));
+    const Tensor expected = ReadNpy(kData / (stem + "_output.npy"));
+    const Tensor* inputs[] = {&input};
+    executor.Run(inputs);
+    const Tensor& output = executor.output(0);
+    ASSERT_EQ(output.shape(), expected.shape()) << stem;
+    const double error = RelativeError(output, expected);
+    EXPECT_LE(error, 1e-4) << stem;
+    RecordProperty("relative_error_b" + std::to_string(batch), std::to_string(error));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Exported, TorchModelTest,
+                         ::testing::Values("mlp", "transformer", "torch_encoder"));
+
+TEST(TorchModelTest, NoAllocationAfterWarmUpAndLatency) {
+  const Model model = Model::Load(kData / "transformer.onnx");
+  Executor executor(model);
+  const Tensor big = ReadNpy(kData / "transformer_b3_input.npy");
+  const Tensor small = ReadNpy(kData / "transformer_b1_input.npy");
+  const Tensor* big_in[] = {&big};
+  const Tensor* small_in[] = {&small};
+  executor.Run(big_in);  // warm-up sizes every buffer for batch 3
+  const std::size_t bytes = executor.buffer_bytes();
+  const long before = g_allocations.load();
+  executor.Run(big_in);
+  executor.Run(small_in);  // a smaller batch fits the same buffers
+  executor.Run(big_in);
+  EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations in Run after warm-up";
+  EXPECT_EQ(executor.buffer_bytes(), bytes);
+
+  // per-call latency at batch 1 (the control loop's case), single thread
+  std::vector<double> ms;
+  for (int i = 0; i < 200; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    executor.Run(small_in);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                     .count());
+  }
+  std::sort(ms.begin(), ms.end());
+  RecordProperty("transformer_b1_median_ms", std::to_string(ms[ms.size() / 2]));
+  std::printf("transformer batch 1: median %.4f ms, min %.4f ms per call (%zu nodes)\n",
+              ms[ms.size() / 2], ms.front(), executor.node_count());
+}
+
+}  // namespace
+}  // namespace rsim::nn
