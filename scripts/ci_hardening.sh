@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Reliability checks CI runs after the normal tests (docs/reliability.md):
-#   1. libFuzzer over the manifest layer: manifest_fuzzer, robot_fuzzer, suite_fuzzer, each for
-#      RSIM_FUZZ_SECONDS (default 45) from the committed seeds (tests/fuzz/corpus/<target>);
+#   1. libFuzzer over the manifest layer (manifest_fuzzer, robot_fuzzer, suite_fuzzer) and the
+#      ONNX layer (npy_fuzzer, onnx_model_fuzzer), each for RSIM_FUZZ_SECONDS (default 45) from
+#      the committed seeds (tests/fuzz/corpus/<target>);
 #   2. the manifest unit tests under ASan+UBSan (same clang tree as the fuzzers), and with
 #      RSIM_HARDENING_FULL=1 (nightly) the eval tests too: they need the whole project built
 #      with ASan, too slow for every commit on a 2-core runner;
@@ -36,7 +37,7 @@ manifest_tests=(manifest/manifest_test manifest/robot_description_test manifest/
 eval_tests=(eval/eval_test eval/rollout_test eval/check_command_test eval/matrix_test
             eval/cli_test eval/aloha_rollout_test eval/latency_test eval/divergence_test
             eval/crash_safety_test)
-fuzzers=(manifest robot suite)
+fuzzers=(manifest robot suite npy onnx_model)
 if [ "${RSIM_HARDENING_FULL:-0}" = 1 ]; then
   asan_tests=("${manifest_tests[@]}" "${eval_tests[@]}")
 else

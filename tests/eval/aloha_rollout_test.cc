@@ -93,11 +93,12 @@ CliRun Rsim(std::vector<std::string> args) {
 }
 
 TEST(RunCommandTest, SkillsOwnPolicyThatCannotRunIsExplained) {
-  const CliRun run = Rsim({"run", "--skill", "act-aloha"});
+  const CliRun run = Rsim({"run", "--skill", "act-aloha-insertion"});
   EXPECT_EQ(run.code, kExitBadInput);
-  EXPECT_THAT(run.err, AllOf(HasSubstr("cannot run OpenRAL/rskill-act-aloha's own policy"),
-                             HasSubstr("hf://lerobot/act_aloha_sim_transfer_cube_human"),
-                             HasSubstr("--policy scripted")));
+  EXPECT_THAT(run.err,
+              AllOf(HasSubstr("cannot run OpenRAL/rskill-act-aloha-insertion's own policy"),
+                    HasSubstr("hf://lerobot/act_aloha_sim_insertion_human"),
+                    HasSubstr("--policy scripted")));
 }
 
 TEST(RunCommandTest, EmbodimentRunWritesJsonWithEveryEpisode) {
