@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -50,7 +51,9 @@ void WriteStep(std::string_view what) {
                               "rsim: fault injection: stopping at write step %ld (before %.*s)\n",
                               step, static_cast<int>(what.size()), what.data());
   if (n > 0) {
-    const ssize_t ignored = ::write(STDERR_FILENO, message, static_cast<std::size_t>(n));
+    // snprintf returns the untruncated length; a long `what` (a path) must not read past.
+    const std::size_t length = std::min(static_cast<std::size_t>(n), sizeof(message) - 1);
+    const ssize_t ignored = ::write(STDERR_FILENO, message, length);
     (void)ignored;
   }
   ::_exit(kExitFaultInjected);

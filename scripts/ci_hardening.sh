@@ -4,8 +4,8 @@
 #      ONNX layer (npy_fuzzer, onnx_model_fuzzer), each for RSIM_FUZZ_SECONDS (default 45) from
 #      the committed seeds (tests/fuzz/corpus/<target>);
 #   2. the manifest unit tests under ASan+UBSan (same clang tree as the fuzzers), and with
-#      RSIM_HARDENING_FULL=1 (nightly) the eval tests too: they need the whole project built
-#      with ASan, too slow for every commit on a 2-core runner;
+#      RSIM_HARDENING_FULL=1 (nightly) the whole ctest suite (benchmarks aside): that needs the
+#      whole project built with ASan, too slow for every commit on a 2-core runner;
 #   3. the parallel evaluator tests (EvalTest.*, 2 workers, journal and resume) and the
 #      latency/watchdog tests (LatencyTest.*, a watchdog thread beside the rollout) under TSan.
 # Only the targets these checks need are built. Any sanitizer report, crash or failing test
@@ -28,28 +28,22 @@ common=(-G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRSIM_WERROR=ON -DRSIM_BUILD
         "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only"
         "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only")
 
-# Not yaml_document_test: it caps its address space at 1 GiB unless __SANITIZE_ADDRESS__ is
-# defined, which clang 14 does not define, and ASan's shadow memory needs more. The fuzzers
-# cover LoadYamlString instead.
-manifest_tests=(manifest/manifest_test manifest/robot_description_test manifest/suite_test
-                manifest/compatibility_test)
-# Physics-only eval tests plus the ALOHA rollouts (their AlohaRenderTest renders through EGL).
-eval_tests=(eval/eval_test eval/rollout_test eval/check_command_test eval/matrix_test
-            eval/cli_test eval/aloha_rollout_test eval/latency_test eval/divergence_test
-            eval/crash_safety_test)
+manifest_tests=(manifest/yaml_document_test manifest/manifest_test manifest/robot_description_test
+                manifest/suite_test manifest/compatibility_test)
 fuzzers=(manifest robot suite npy onnx_model)
-if [ "${RSIM_HARDENING_FULL:-0}" = 1 ]; then
-  asan_tests=("${manifest_tests[@]}" "${eval_tests[@]}")
-else
-  asan_tests=("${manifest_tests[@]}")
-fi
+full=${RSIM_HARDENING_FULL:-0}
 
-step "configure + build the ASan+UBSan tree ($asan: fuzzers and ${#asan_tests[@]} unit tests)"
 cmake -S . -B "$asan" "${common[@]}" -DRSIM_FUZZ=ON >/dev/null
-targets=()
-for f in "${fuzzers[@]}"; do targets+=("${f}_fuzzer"); done
-for t in "${asan_tests[@]}"; do targets+=("$(basename "$t")"); done
-cmake --build "$asan" -j "$jobs" --target "${targets[@]}"
+if [ "$full" = 1 ]; then
+  step "configure + build the whole ASan+UBSan tree ($asan)"
+  cmake --build "$asan" -j "$jobs"
+else
+  step "configure + build the ASan+UBSan tree ($asan: fuzzers and ${#manifest_tests[@]} unit tests)"
+  targets=()
+  for f in "${fuzzers[@]}"; do targets+=("${f}_fuzzer"); done
+  for t in "${manifest_tests[@]}"; do targets+=("$(basename "$t")"); done
+  cmake --build "$asan" -j "$jobs" --target "${targets[@]}"
+fi
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
@@ -72,15 +66,26 @@ for f in "${fuzzers[@]}"; do
   grep -E '^stat::number_of_executed_units|^Done' "$artifacts/${f}.log" | sed "s/^/  ${f}: /"
 done
 
-step "ASan+UBSan unit tests"
-for t in "${asan_tests[@]}"; do
-  echo "  $t"
-  "$asan/tests/$t" --gtest_brief=1 >"$asan/$(basename "$t").log" 2>&1 || {
-    tail -n 80 "$asan/$(basename "$t").log"
-    echo "ci_hardening: $t failed under ASan+UBSan" >&2
+if [ "$full" = 1 ]; then
+  step "ASan+UBSan: the whole ctest suite"
+  ctest --test-dir "$asan" -LE benchmark -j "$jobs" --timeout 900 --output-on-failure \
+    >"$asan/ctest.log" 2>&1 || {
+    grep -E "Failed|\*\*\*|tests passed" "$asan/ctest.log" | tail -n 40
+    echo "ci_hardening: tests failed under ASan+UBSan; the log is $asan/ctest.log" >&2
     exit 1
   }
-done
+  grep -E "tests passed" "$asan/ctest.log" | sed "s/^/  /"
+else
+  step "ASan+UBSan unit tests"
+  for t in "${manifest_tests[@]}"; do
+    echo "  $t"
+    "$asan/tests/$t" --gtest_brief=1 >"$asan/$(basename "$t").log" 2>&1 || {
+      tail -n 80 "$asan/$(basename "$t").log"
+      echo "ci_hardening: $t failed under ASan+UBSan" >&2
+      exit 1
+    }
+  done
+fi
 
 step "configure + build the TSan tree ($tsan: eval_test, latency_test)"
 cmake -S . -B "$tsan" "${common[@]}" -DRSIM_SANITIZE=thread >/dev/null

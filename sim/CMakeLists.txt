@@ -22,4 +22,4 @@ add_library(rsim_sim
 add_library(rsim::sim ALIAS rsim_sim)
 rsim_target_defaults(rsim_sim)
 target_link_libraries(rsim_sim PUBLIC rsim::manifest mujoco::mujoco)
-target_link_libraries(rsim_sim PRIVATE OpenGL::EGL OpenGL::OpenGL)
+target_link_libraries(rsim_sim PRIVATE OpenGL::EGL OpenGL::OpenGL ${CMAKE_DL_LIBS})

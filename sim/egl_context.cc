@@ -3,6 +3,8 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GL/gl.h>
+#include <dlfcn.h>
+#include <link.h>
 
 #include <algorithm>
 #include <cctype>
@@ -159,6 +161,31 @@ void ReleaseDisplay(EGLDisplay display) {
   }
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+#define RSIM_PIN_GL_MODULES 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RSIM_PIN_GL_MODULES 1
+#endif
+#endif
+
+// LeakSanitizer reports at exit, after the last eglTerminate has dlclose'd Mesa's driver, so the
+// driver's own allocations read "<unknown module>" and tests/sanitizers/lsan.supp cannot name
+// them. ASan builds therefore keep every module loaded so far mapped for the life of the process
+// (RTLD_NOLOAD | RTLD_NODELETE loads nothing new). Other builds do nothing.
+void PinLoadedModulesForLeakReports() {
+#if defined(RSIM_PIN_GL_MODULES)
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void*) {
+        if (info->dlpi_name != nullptr && info->dlpi_name[0] != '\0') {
+          dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+        }
+        return 0;
+      },
+      nullptr);
+#endif
+}
+
 std::string GlString(GLenum name) {
   const GLubyte* text = glGetString(name);
   return text != nullptr ? reinterpret_cast<const char*>(text) : "";
@@ -266,6 +293,7 @@ class EglContextBuilder {
     }
     context->context_ = handle;
     context->MakeCurrent();
+    PinLoadedModulesForLeakReports();  // the driver is loaded once a context is current
     context->gl_renderer_ = GlString(GL_RENDERER);
     context->gl_vendor_ = GlString(GL_VENDOR);
     context->gl_version_ = GlString(GL_VERSION);

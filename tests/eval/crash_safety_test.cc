@@ -198,6 +198,32 @@ TEST_F(CrashSafetyTest, JournalReadsBackAPrefixAtEveryKillPoint) {
   std::printf("journal: %ld kill points, %d with a torn last line\n", n - 1, torn);
 }
 
+// The kill message names the step; a long one (a deep path) is cut to the message buffer, never
+// written past it (ASan found the over-read at a path of 273 characters).
+TEST(FaultInjectionTest, LongStepNameIsTruncatedNotOverread) {
+  int pipe_fds[2];
+  ASSERT_EQ(::pipe(pipe_fds), 0);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    ::dup2(pipe_fds[1], STDERR_FILENO);
+    SetFaultInjection(1, 0);
+    WriteStep("rename " + std::string(400, 'x'));
+    ::_exit(0);
+  }
+  ::close(pipe_fds[1]);
+  std::string message;
+  char buffer[1024];
+  for (ssize_t n; (n = ::read(pipe_fds[0], buffer, sizeof(buffer))) > 0;) message.append(buffer, n);
+  ::close(pipe_fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), kExitFaultInjected);
+  EXPECT_THAT(message, ::testing::StartsWith("rsim: fault injection: stopping at write step "));
+  EXPECT_EQ(message.size(), 255u);
+  EXPECT_EQ(message.find('\0'), std::string::npos);
+}
+
 TEST(JournalTest, MalformedLineInTheMiddleIsAnErrorWithItsLine) {
   const fs::path dir = fs::temp_directory_path() / "rsim_journal_middle";
   fs::remove_all(dir);
