@@ -86,6 +86,46 @@ int Inspect(const PolicyOptions& options, std::ostream& out, std::ostream& err) 
   }
 }
 
+// Time per op type, most expensive first, with its share and node count.
+void PrintProfile(const std::vector<nn::Executor::NodeTime>& nodes, std::ostream& out) {
+  struct OpTime {
+    double ms = 0;
+    int nodes = 0;
+  };
+  std::map<std::string, OpTime> by_op;
+  double total = 0;
+  long calls = 1;
+  for (const auto& node : nodes) {
+    OpTime& op = by_op[node.op];
+    const double per_call = node.calls > 0 ? node.total_ms / static_cast<double>(node.calls) : 0;
+    op.ms += per_call;
+    ++op.nodes;
+    total += per_call;
+    calls = std::max(calls, node.calls);
+  }
+  std::vector<std::pair<std::string, OpTime>> sorted(by_op.begin(), by_op.end());
+  std::sort(sorted.begin(), sorted.end(),
+            [](const auto& a, const auto& b) { return a.second.ms > b.second.ms; });
+  out << "profile   mean ms per call by op over " << calls << " calls (sum " << std::fixed
+      << std::setprecision(4) << total << " ms)\n";
+  for (const auto& [op, time] : sorted) {
+    out << "  " << std::left << std::setw(22) << op << std::right << std::setw(9) << time.ms
+        << " ms " << std::setw(5) << std::setprecision(1) << 100.0 * time.ms / total << "%  "
+        << time.nodes << " node(s)\n"
+        << std::setprecision(4);
+  }
+  std::vector<nn::Executor::NodeTime> slowest = nodes;
+  std::sort(slowest.begin(), slowest.end(),
+            [](const auto& a, const auto& b) { return a.total_ms > b.total_ms; });
+  slowest.resize(std::min<std::size_t>(slowest.size(), 8));
+  out << "  slowest nodes:\n";
+  for (const auto& node : slowest) {
+    const double per_call = node.calls > 0 ? node.total_ms / static_cast<double>(node.calls) : 0;
+    out << "    " << std::setw(9) << per_call << " ms  " << node.op << "  " << node.name << '\n';
+  }
+  out << std::defaultfloat;
+}
+
 int Run(const PolicyOptions& options, std::ostream& out) {
   const nn::Model model = nn::Model::Load(options.model);
   nn::Executor executor(model);
@@ -153,6 +193,13 @@ int Run(const PolicyOptions& options, std::ostream& out) {
       const Clock::time_point start = Clock::now();
       executor.Run(pointers);
       times_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    }
+    if (options.profile) {
+      // Separate calls: reading the clock per node would tint the latency above.
+      executor.set_profiling(true);
+      for (int i = 1; i < options.repeat; ++i) executor.Run(pointers);
+      PrintProfile(executor.node_times(), out);
+      executor.set_profiling(false);
     }
     std::sort(times_ms.begin(), times_ms.end());
     out << "latency   median " << std::fixed << std::setprecision(4)
@@ -227,6 +274,8 @@ CLI::App* AddPolicyCommand(CLI::App& app, PolicyOptions& options) {
   run->add_option("--output", options.outputs,
                   "NAME=FILE.npy (FILE.npy for a one-output model); without it outputs are "
                   "printed");
+  run->add_flag("--profile", options.profile,
+                "With --repeat: also print the time per op type (a second round of calls)");
   run->add_option("--repeat", options.repeat, "Run N times and print the per-call latency")
       ->capture_default_str();
   run->callback([&options] { options.action = "run"; });

@@ -3,7 +3,8 @@
 // `rsim policy`: ONNX models on rsim's own executor (nn/).
 //   inspect MODEL.onnx                       IR/opset, producer, inputs/outputs, metadata, op
 //                                            histogram, the nodes rsim cannot run
-//   run MODEL.onnx --input NAME=F.npy ...    runs the model once (or --repeat N times, timed) and
+//   run MODEL.onnx --input NAME=F.npy ...    runs the model once (or --repeat N times, timed,
+//                                            --profile: per op type too) and
 //       [--output [NAME=]F.npy ...]          writes or prints its outputs
 //   conformance [--markdown F.md]            the ONNX node conformance cases against the skip list
 
@@ -23,6 +24,7 @@ struct PolicyOptions {
   std::vector<std::string> inputs;   // NAME=FILE.npy, or FILE.npy for a one-input model
   std::vector<std::string> outputs;  // NAME=FILE.npy, or FILE.npy for a one-output model
   int repeat = 1;                    // run: calls to time (the first is the warm-up)
+  bool profile = false;              // run: with repeat, the time per op type
   std::string markdown;              // conformance: where to write the table
   std::string data_dir;              // conformance: the ONNX node cases
   std::string skips;                 // conformance: the skip list

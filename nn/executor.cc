@@ -3,6 +3,7 @@
 #include <onnx/onnx_pb.h>
 
 #include <algorithm>
+#include <chrono>
 #include <unordered_map>
 
 #include "nn/proto_tensor.h"
@@ -381,13 +382,36 @@ void Executor::Run(std::span<const Tensor* const> inputs) {
     for (std::size_t i = 0; i < n_out; ++i) {
       scratch_out_[i] = &values_[step.outputs[i]];
     }
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point start = profiling_ ? Clock::now() : Clock::time_point{};
     try {
       step.kernel->Run(std::span<const Tensor* const>(scratch_in_.data(), n_in),
                        std::span<Tensor* const>(scratch_out_.data(), n_out));
     } catch (const Error& e) {
       throw Error(origin_ + ": node '" + step.name + "' (" + step.op + "): " + e.what());
     }
+    if (profiling_) {
+      step.profiled_ms += std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+      ++step.profiled_calls;
+    }
   }
+}
+
+void Executor::set_profiling(bool on) {
+  profiling_ = on;
+  for (Step& step : steps_) {
+    step.profiled_ms = 0;
+    step.profiled_calls = 0;
+  }
+}
+
+std::vector<Executor::NodeTime> Executor::node_times() const {
+  std::vector<NodeTime> times;
+  times.reserve(steps_.size());
+  for (const Step& step : steps_) {
+    times.push_back({step.name, step.op, step.profiled_ms, step.profiled_calls});
+  }
+  return times;
 }
 
 const Tensor& Executor::output(std::size_t i) const { return *current_[output_slots_.at(i)]; }

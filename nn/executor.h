@@ -55,6 +55,16 @@ class Executor {
   // Bytes currently held by intermediate and output buffers (for the buffer-reuse tests).
   std::size_t buffer_bytes() const;
 
+  // Per-node wall time of the calls made while profiling is on (`rsim policy run --profile`).
+  // Off by default: then Run reads no clock. Turning it on clears what was accumulated.
+  void set_profiling(bool on);
+  struct NodeTime {
+    std::string name, op;
+    double total_ms = 0;
+    long calls = 0;
+  };
+  std::vector<NodeTime> node_times() const;  // execution order
+
  private:
   struct Step {
     std::string name;
@@ -62,6 +72,8 @@ class Executor {
     std::unique_ptr<Kernel> kernel;
     std::vector<int> inputs;   // value slots; -1 for an absent optional input
     std::vector<int> outputs;  // value slots (unused outputs get a hidden one)
+    double profiled_ms = 0;
+    long profiled_calls = 0;
   };
   struct InputBinding {
     int slot = -1;
@@ -82,6 +94,7 @@ class Executor {
   std::vector<const Tensor*> scratch_in_;
   std::vector<Tensor*> scratch_out_;
   std::size_t folded_ = 0;
+  bool profiling_ = false;
 };
 
 }  // namespace rsim::nn

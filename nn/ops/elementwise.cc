@@ -2,7 +2,9 @@
 // logic, Where, Clip, the variadic Min/Max/Sum/Mean, Cast.
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "nn/ops/common.h"
@@ -258,8 +260,22 @@ std::unique_ptr<Kernel> CreateSign(const NodeInfo&) {
 }
 
 // activations
+// max(x, 0) on the bits, because GCC compiles the float comparison to a branch, and on
+// activations whose sign is a coin toss that branch mispredicts half the time (10 ns an element,
+// as long as the convolution before it). NaN stays NaN, as in ONNX's reference (numpy's clip).
+template <typename T>
+T ReluOf(T x) {
+  if constexpr (std::is_floating_point_v<T>) {
+    using Bits = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+    const Bits keep = static_cast<Bits>(x < T(0)) - 1;  // all ones unless x < 0 (false for NaN)
+    return std::bit_cast<T>(std::bit_cast<Bits>(x) & keep);
+  } else {
+    return x < T(0) ? T(0) : x;
+  }
+}
+
 std::unique_ptr<Kernel> CreateRelu(const NodeInfo&) {
-  return Unary<RSIM_NN_SIGNED>([](auto x) { return x > decltype(x)(0) ? x : decltype(x)(0); });
+  return Unary<RSIM_NN_SIGNED>([](auto x) { return ReluOf(x); });
 }
 std::unique_ptr<Kernel> CreateSigmoid(const NodeInfo&) {
   return Unary<RSIM_NN_FLOATS>([](auto x) { return Sigmoid(x); });

@@ -1,10 +1,13 @@
 // Matrix products on Eigen: MatMul (numpy matmul: batched, broadcast, 1-D promotion) and Gemm.
-// Eigen is built without OpenMP here, so every product runs on the calling thread.
+// Eigen is built without OpenMP here, so every product runs on the calling thread. A float32
+// MatMul by a constant 2-D weight (every linear layer torch exports) runs on the AVX2/AVX-512
+// sgemm instead (sgemm.h).
 
 #include <Eigen/Core>
 
 #include "nn/ops/common.h"
 #include "nn/ops/ops.h"
+#include "nn/ops/sgemm.h"
 
 namespace rsim::nn::ops {
 namespace {
@@ -67,6 +70,59 @@ class MatMulKernel final : public Kernel {
 
  private:
   std::vector<std::int64_t> a_shape_, b_shape_, batch_, out_shape_;
+};
+
+// x [..., k] times a constant weight W [k, n]. Eigen's SSE product left the transformer policies'
+// linear layers about 2.5x behind ONNX Runtime. The sgemm packs its left operand once, so the
+// product is taken transposed, y^T = W^T x^T: W^T is packed at load, and x^T and y^T go through
+// scratch buffers (a few KiB; the product is the cost).
+class ConstantWeightMatMulKernel final : public Kernel {
+ public:
+  explicit ConstantWeightMatMulKernel(const Tensor& weight)
+      : k_(weight.shape()[0]), n_(weight.shape()[1]) {
+    const float* w = weight.data<float>();
+    std::vector<float> transposed(static_cast<std::size_t>(n_ * k_));
+    for (std::int64_t i = 0; i < k_; ++i) {
+      for (std::int64_t j = 0; j < n_; ++j) transposed[j * k_ + i] = w[i * n_ + j];
+    }
+    packed_.PackA(transposed.data(), n_, k_, k_);
+  }
+
+  void Run(Inputs in, Outputs out) override {
+    const Tensor& a = RequireInput(in, 0);
+    if (a.dtype() != DType::kFloat32) {
+      throw Error("input element types differ: " + std::string(DTypeName(a.dtype())) +
+                  " and float32");
+    }
+    if (a.rank() == 0) throw Error("MatMul inputs must have rank >= 1");
+    if (a.shape().back() != k_) {
+      throw Error("inner dimensions differ: " + ShapeString(a.shape()) + " x [" +
+                  std::to_string(k_) + ", " + std::to_string(n_) + "] (" +
+                  std::to_string(a.shape().back()) + " vs " + std::to_string(k_) + ")");
+    }
+    out_shape_.assign(a.shape().begin(), a.shape().end());
+    out_shape_.back() = n_;  // [K] x [K, N] -> [N]: 1-D promotion and its removal
+    out[0]->Reset(DType::kFloat32, out_shape_);
+    const std::int64_t rows = a.size() / k_;
+    if (rows == 0) return;
+    x_t_.resize(static_cast<std::size_t>(k_ * rows));
+    y_t_.resize(static_cast<std::size_t>(n_ * rows));
+    const float* x = a.data<float>();
+    for (std::int64_t r = 0; r < rows; ++r) {
+      for (std::int64_t i = 0; i < k_; ++i) x_t_[i * rows + r] = x[r * k_ + i];
+    }
+    packed_.Multiply(x_t_.data(), rows, rows, nullptr, y_t_.data(), rows, scratch_);
+    float* y = out[0]->data<float>();
+    for (std::int64_t j = 0; j < n_; ++j) {
+      for (std::int64_t r = 0; r < rows; ++r) y[r * n_ + j] = y_t_[j * rows + r];
+    }
+  }
+
+ private:
+  std::int64_t k_, n_;
+  PackedSgemm packed_;
+  std::vector<float> x_t_, y_t_, scratch_;
+  std::vector<std::int64_t> out_shape_;
 };
 
 class GemmKernel final : public Kernel {
@@ -142,7 +198,14 @@ class GemmKernel final : public Kernel {
 
 }  // namespace
 
-std::unique_ptr<Kernel> CreateMatMul(const NodeInfo&) { return std::make_unique<MatMulKernel>(); }
+std::unique_ptr<Kernel> CreateMatMul(const NodeInfo& node) {
+  const Tensor* weight = node.constant_inputs.size() > 1 ? node.constant_inputs[1] : nullptr;
+  if (weight != nullptr && weight->dtype() == DType::kFloat32 && weight->rank() == 2 &&
+      weight->size() > 0 && PackedSgemm::Available()) {
+    return std::make_unique<ConstantWeightMatMulKernel>(*weight);
+  }
+  return std::make_unique<MatMulKernel>();
+}
 std::unique_ptr<Kernel> CreateGemm(const NodeInfo& node) {
   return std::make_unique<GemmKernel>(node);
 }

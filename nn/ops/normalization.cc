@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Core>
+
 #include "nn/ops/common.h"
 #include "nn/ops/ops.h"
 
@@ -28,6 +30,19 @@ std::unique_ptr<Kernel> SoftmaxKernel(const NodeInfo& node) {
       out[0]->Reset(x.dtype(), x.shape());
       const T* px = x.data<T>();
       T* py = out[0]->data<T>();
+      if constexpr (std::is_same_v<T, float> && !kLog) {
+        if (inner == 1) {
+          // The last axis (attention weights, spatial softmax): Eigen's vectorised exp, about
+          // 8x cheaper than std::exp per element; the sum stays in double, in a fixed order.
+          for (std::int64_t o = 0; o < outer; ++o) {
+            const Eigen::Map<const Eigen::ArrayXf> row(px + o * n, n);
+            Eigen::Map<Eigen::ArrayXf> result(py + o * n, n);
+            result = (row - row.maxCoeff()).exp();
+            result *= static_cast<float>(1.0 / result.template cast<double>().sum());
+          }
+          return;
+        }
+      }
       for (std::int64_t o = 0; o < outer; ++o) {
         for (std::int64_t i = 0; i < inner; ++i) {
           const std::int64_t base = o * n * inner + i;

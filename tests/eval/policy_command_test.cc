@@ -93,5 +93,15 @@ TEST(PolicyCommandTest, RunChecksNamesAndShapes) {
   EXPECT_THAT(timed.out, AllOf(HasSubstr("latency   median"), HasSubstr("y  float32[1, 8, 32]")));
 }
 
+TEST(PolicyCommandTest, ProfileListsOpTypesAndTheSlowestNodes) {
+  const CliRun profiled =
+      Rsim({"policy", "run", (kData / "transformer.onnx").string(), "--input",
+            (kData / "transformer_b1_input.npy").string(), "--repeat", "5", "--profile"});
+  EXPECT_EQ(profiled.code, kExitOk) << profiled.err;
+  EXPECT_THAT(profiled.out, AllOf(HasSubstr("profile   mean ms per call by op over 4 calls"),
+                                  HasSubstr("  MatMul "), HasSubstr("  slowest nodes:"),
+                                  HasSubstr("latency   median")));
+}
+
 }  // namespace
 }  // namespace rsim::eval

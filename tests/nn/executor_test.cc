@@ -1,14 +1,17 @@
 // The model loader, the executor and the op registry on small graphs built here with the ONNX
 // protobuf API: load errors, the listing of unsupported ops, broadcasting, dynamic batch, input
-// checks, constant folding, kernel errors, buffer reuse.
+// checks, constant folding, kernel errors, buffer reuse, the constant-weight MatMul path, Relu's
+// special values, per-node profiling.
 
 #include <onnx/onnx_pb.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "manifest/error.h"
 #include "nn/executor.h"
@@ -355,6 +358,82 @@ TEST(ExecutorTest, ReusesBuffersForRepeatedShapes) {
   }
   EXPECT_EQ(executor.buffer_bytes(), bytes);
   EXPECT_EQ(executor.output(0).data<float>(), before) << "the output buffer moved";
+}
+
+// A MatMul by a constant 2-D weight (a linear layer) takes the sgemm path where the CPU has
+// AVX2; either path must give numpy's matmul, for a batched and for a 1-D left operand, with K
+// and N off the kernel's tile sizes.
+TEST(ExecutorTest, MatMulByAConstantWeightIsNumpysMatmul) {
+  constexpr int kK = 37, kN = 19;
+  std::vector<float> w(kK * kN);
+  for (std::size_t i = 0; i < w.size(); ++i) w[i] = 0.125f * static_cast<float>(i % 11) - 0.5f;
+  for (const std::vector<std::int64_t>& shape :
+       {std::vector<std::int64_t>{2, 7, kK}, std::vector<std::int64_t>{kK}}) {
+    GraphBuilder b;
+    b.Input("x", onnx::TensorProto::FLOAT, shape).FloatInitializer("w", {kK, kN}, w).Output("y");
+    b.Node("MatMul", {"x", "w"}, {"y"});
+    const Model model = b.Build();
+    Executor executor(model);
+    std::int64_t rows = 1;
+    for (std::size_t d = 0; d + 1 < shape.size(); ++d) rows *= shape[d];
+    std::vector<float> xv(static_cast<std::size_t>(rows * kK));
+    for (std::size_t i = 0; i < xv.size(); ++i) xv[i] = 0.01f * static_cast<float>(i) - 1.0f;
+    const std::map<std::string, Tensor> out =
+        executor.Run({{"x", Tensor::From<float>(shape, std::span<const float>(xv))}});
+    const Tensor& y = out.at("y");
+    std::vector<std::int64_t> expected_shape = shape;
+    expected_shape.back() = kN;
+    ASSERT_EQ(y.shape(), expected_shape);
+    for (std::int64_t r = 0; r < rows; ++r) {
+      for (int j = 0; j < kN; ++j) {
+        double expect = 0;
+        for (int k = 0; k < kK; ++k) expect += double(xv[r * kK + k]) * w[k * kN + j];
+        EXPECT_NEAR(y.data<float>()[r * kN + j], expect, 1e-5) << "row " << r << " col " << j;
+      }
+    }
+  }
+}
+
+TEST(ExecutorTest, ReluKeepsNanAndInfinities) {
+  GraphBuilder b;
+  b.Input("x", onnx::TensorProto::FLOAT, {7}).Output("y");
+  b.Node("Relu", {"x"}, {"y"});
+  const Model model = b.Build();
+  Executor executor(model);
+  const float inf = std::numeric_limits<float>::infinity();
+  const std::vector<float> xv = {-inf, -1.5f, -0.0f, 0.0f, 2.5f, std::nanf(""), inf};
+  const std::map<std::string, Tensor> out =
+      executor.Run({{"x", Tensor::From<float>({7}, std::span<const float>(xv))}});
+  const float* y = out.at("y").data<float>();
+  EXPECT_EQ(y[0], 0.0f);
+  EXPECT_EQ(y[1], 0.0f);
+  EXPECT_EQ(y[2], 0.0f);
+  EXPECT_EQ(y[3], 0.0f);
+  EXPECT_EQ(y[4], 2.5f);
+  EXPECT_TRUE(std::isnan(y[5]));
+  EXPECT_EQ(y[6], inf);
+}
+
+TEST(ExecutorTest, ProfilingCountsEveryNodeOnlyWhileOn) {
+  const Model model = DynamicBatchGraph().Build();
+  Executor executor(model);
+  const Tensor x = Tensor(DType::kFloat32, {2, 4});
+  const Tensor m = Tensor(DType::kFloat32, {2, 1});
+  const Tensor* inputs[] = {&x, &m};
+  executor.Run(inputs);
+  for (const auto& node : executor.node_times()) EXPECT_EQ(node.calls, 0) << node.name;
+  executor.set_profiling(true);
+  for (int i = 0; i < 3; ++i) executor.Run(inputs);
+  const std::vector<Executor::NodeTime> times = executor.node_times();
+  ASSERT_EQ(times.size(), executor.node_count());
+  for (const auto& node : times) {
+    EXPECT_EQ(node.calls, 3) << node.name;
+    EXPECT_GE(node.total_ms, 0.0) << node.name;
+    EXPECT_FALSE(node.op.empty());
+  }
+  executor.set_profiling(false);
+  executor.Run(inputs);
+  for (const auto& node : executor.node_times()) EXPECT_EQ(node.calls, 0) << node.name;
 }
 
 TEST(ExecutorTest, FoldsConstantSubgraphsAtLoad) {
