@@ -135,8 +135,8 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
     so.embodiment = suite.embodiment;
     so.task = task;
     so.policy = options.policy;
-    so.width = static_cast<int>(suite.render.width);
-    so.height = static_cast<int>(suite.render.height);
+    so.default_width = static_cast<int>(suite.render.width);
+    so.default_height = static_cast<int>(suite.render.height);
     so.shadows = suite.render.shadows;
     so.msaa_samples = static_cast<int>(suite.render.msaa_samples);
     so.renderer = options.renderer;
@@ -185,8 +185,9 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
   if (!first.policy_weights().empty() && fs::is_regular_file(first.policy_weights())) {
     weights_sha = Sha256File(first.policy_weights());
   }
-  const nlohmann::json render = {{"width", suite.render.width},
-                                 {"height", suite.render.height},
+  // The size rendered, which is the suite's unless the skill's model fixes its own.
+  const nlohmann::json render = {{"width", first.render().width},
+                                 {"height", first.render().height},
                                  {"shadows", suite.render.shadows},
                                  {"msaa_samples", suite.render.msaa_samples}};
   const nlohmann::json latency = LatencyToJson(first.rollout().latency);

@@ -130,6 +130,8 @@ std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions
     if (size.width > 0 && !render_width) render_width = size.width;
     if (size.height > 0 && !render_height) render_height = size.height;
   }
+  if (!render_width) render_width = options.default_width;
+  if (!render_height) render_height = options.default_height;
   if (m != nullptr) {
     s->report_ =
         manifest::CheckCompatibility(*m, s->robot_.robot, surface, {render_width, render_height});

@@ -31,6 +31,10 @@ struct SessionOptions {
   std::string task;        // default: the skill's evaluated task, else the embodiment's first
   std::string policy;      // default: the skill's own
   std::optional<int> width, height;  // render size (default: the cameras' own)
+  // A suite's render size: used like width/height, except where the skill's own ONNX model fixes
+  // its image size, which then wins (the model can take no other; the result records the size
+  // used).
+  std::optional<int> default_width, default_height;
   bool shadows = false;
   int msaa_samples = 0;
   std::string renderer = "auto";  // auto | gpu | cpu

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "eval/eval_command.h"
 #include "eval/gate_command.h"
 #include "eval/session.h"
 #include "manifest/error.h"
@@ -115,6 +116,33 @@ TEST_F(OnnxSkillTest, OwnPolicyRendersAtTheModelsSizeAndEnsemblesEveryStep) {
   const EpisodeResult again = worker.Run(1000);
   EXPECT_EQ(again.sum_reward, first.sum_reward);
   EXPECT_EQ(again.clamped_values, first.clamped_values);
+}
+
+// A suite's render size (640x480 for ACT's protocol) is a default: a model that takes 128x96 can
+// take nothing else, so its size wins, and rsim eval records the size rendered. An explicit
+// --width/--height still overrides both (and then the contract check refuses a mismatch).
+TEST_F(OnnxSkillTest, SuiteRenderSizeGivesWayToTheModelsFixedSize) {
+  const fs::path manifest = Skill("tiny", "tiny_act.onnx");
+  SessionOptions o = Options(manifest);
+  o.default_width = 640;
+  o.default_height = 480;
+  const auto session = Session::Open(ws_, o);
+  EXPECT_EQ(session->render().width, 128);
+  EXPECT_EQ(session->render().height, 96);
+
+  std::ofstream(root_ / "eval" / "suites" / "rsim_tiny.yaml")
+      << "id: rsim_tiny\ndescription: Two short episodes.\nembodiment: aloha\n"
+         "tasks: [transfer_cube]\nepisodes: 2\nbase_seed: 1000\nmax_steps: 3\n"
+         "render: {width: 640, height: 480, shadows: false, msaa_samples: 0}\n";
+  EvalOptions eval{
+      .skill = manifest.string(), .suite = "rsim_tiny", .out = (root_ / "run").string()};
+  eval.progress_bar = false;
+  std::ostringstream sink;
+  const nlohmann::json result = RunEvaluation(ws_, eval, sink, sink);
+  ASSERT_EQ(result["episodes"].size(), 2u);
+  for (const auto& e : result["episodes"]) EXPECT_EQ(e["outcome"], "completed") << e.dump();
+  EXPECT_EQ(result["protocol"]["render"]["width"], 128) << result["protocol"].dump();
+  EXPECT_EQ(result["protocol"]["render"]["height"], 96);
 }
 
 TEST_F(OnnxSkillTest, ExecutorMatchesPyTorchOnTheSampleInput) {
