@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -17,6 +18,9 @@
 
 #include "eval/results.h"
 #include "eval/session.h"
+#include "nn/executor.h"
+#include "nn/model.h"
+#include "nn/npy.h"
 #include "sim/egl_context.h"
 #include "sim/mujoco_errors.h"
 #include "sim/mujoco_ptr.h"
@@ -49,22 +53,37 @@ double Median(std::vector<double> values) {
 // Sizes of one run: --quick fits in well under 5 minutes on a 2-core machine.
 struct Plan {
   int repeats = 0;
-  int episodes = 0;  // per repeat, per worker
-  int frames = 0;    // per repeat, per renderer
+  int episodes = 0;    // per repeat, per worker
+  int frames = 0;      // per repeat, per renderer
+  int onnx_calls = 0;  // per repeat, per runtime
 };
 
-// The first line of a command's output, or "" (git revision, dirty state).
-std::string FirstLine(const std::string& command) {
-  std::string line;
+// A command's whole standard output ("" if it could not run). Only rsim's own commands (git, the
+// peer scripts) with shell-quoted paths pass through here, never text from a manifest.
+std::string CommandOutput(const std::string& command) {
+  std::string output;
   if (FILE* pipe = popen(command.c_str(), "r")) {
-    std::array<char, 256> buffer{};
-    if (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
-      line = buffer.data();
+    std::array<char, 4096> buffer{};
+    for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) {
+      output.append(buffer.data(), n);
     }
     pclose(pipe);
   }
-  while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+  return output;
+}
+
+// The first line of a command's output, or "" (git revision, dirty state).
+std::string FirstLine(const std::string& command) {
+  std::string line = CommandOutput(command);
+  line = line.substr(0, line.find('\n'));
+  while (!line.empty() && line.back() == '\r') line.pop_back();
   return line;
+}
+
+std::string ShellQuote(const std::string& text) {
+  std::string quoted = "'";
+  for (const char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
 }
 
 json Machine() {
@@ -88,7 +107,7 @@ json Machine() {
 }
 
 json Revision(const Workspace& ws) {
-  const std::string git = "git -C '" + ws.root.string() + "' ";
+  const std::string git = "git -C " + ShellQuote(ws.root.string()) + " ";
   std::string head = FirstLine(git + "rev-parse --short=12 HEAD 2>/dev/null");
   if (head.empty()) head = RSIM_GIT_REVISION;
   const bool dirty =
@@ -210,12 +229,129 @@ class BareRenderer {
 constexpr int kRenderWidth = 640;
 constexpr int kRenderHeight = 480;
 
+// --- ONNX policy call ----------------------------------------------------------------------
+
+// rsim's executor against ONNX Runtime on the in-tree ACT (rskills/act-aloha/act.onnx) and the
+// sample input export_act.py wrote beside it, both single-threaded. ONNX Runtime runs in
+// scripts/peers/onnxruntime_latency.py under a Python that imports it (the real PyPI package;
+// rsim has no C API for it). Per repeat, each side's median ms over plan.onnx_calls calls; the
+// two alternate which goes first.
+struct OnnxComparison {
+  json ratio = nullptr;  // median over repeats of rsim / onnxruntime; null when not measured
+  std::string note;
+  json raw = json::object();
+};
+
+OnnxComparison CompareOnnx(const Workspace& ws, const BenchOptions& options, const Plan& plan,
+                           std::ostream& out) {
+  namespace fs = std::filesystem;
+  OnnxComparison result;
+  const fs::path skill = ws.root / "rskills" / "act-aloha";
+  const fs::path model_file = skill / "act.onnx";
+  const std::vector<std::pair<std::string, fs::path>> inputs = {
+      {"observation.state", skill / "test_io" / "observation.state.npy"},
+      {"observation.images.top", skill / "test_io" / "observation.images.top.npy"}};
+  for (const fs::path& file : {model_file, inputs[0].second, inputs[1].second}) {
+    if (!fs::exists(file)) {
+      result.note = file.string() + " does not exist: not measured";
+      return result;
+    }
+  }
+  std::string python = options.peer_python;
+  if (python.empty()) {
+    const fs::path venv = ws.root / ".venv-export" / "bin" / "python";
+    python = fs::exists(venv) ? venv.string() : "python3";
+  }
+  const std::string version = FirstLine(
+      ShellQuote(python) + " -c 'import onnxruntime; print(onnxruntime.__version__)' 2>/dev/null");
+  if (version.empty()) {
+    result.note = python +
+                  " cannot import onnxruntime: not measured (bash policies/export/setup_venv.sh "
+                  "installs the pinned one into .venv-export; or pass --peer-python)";
+    return result;
+  }
+
+  const nn::Model model = nn::Model::Load(model_file);
+  nn::Executor executor(model);
+  std::vector<nn::Tensor> tensors;
+  tensors.reserve(inputs.size());  // `bound` points into it
+  std::vector<const nn::Tensor*> bound(executor.inputs().size(), nullptr);
+  std::string peer = ShellQuote(python) + " " +
+                     ShellQuote((ws.root / "scripts/peers/onnxruntime_latency.py").string()) + " " +
+                     ShellQuote(model_file.string());
+  for (const auto& [name, file] : inputs) {
+    const auto slot = executor.FindInput(name);
+    if (!slot) throw Error("bench: " + model_file.string() + " has no input '" + name + "'");
+    tensors.push_back(nn::ReadNpy(file));
+    bound[*slot] = &tensors.back();
+    peer += " --input " + ShellQuote(name + "=" + file.string());
+  }
+  if (std::find(bound.begin(), bound.end(), nullptr) != bound.end()) {
+    throw Error("bench: " + model_file.string() + " takes inputs besides state and top camera");
+  }
+  peer += " --calls " + std::to_string(plan.onnx_calls) + " --threads 1";
+
+  auto time_rsim = [&] {
+    for (int i = 0; i < 3; ++i) executor.Run(bound);  // warm-up, as the peer does
+    std::vector<double> ms;
+    for (int c = 0; c < plan.onnx_calls; ++c) {
+      const auto start = Clock::now();
+      executor.Run(bound);
+      ms.push_back(1000.0 * SecondsSince(start));
+    }
+    return Median(ms);
+  };
+  auto time_peer = [&] {
+    const json report = json::parse(CommandOutput(peer + " 2>/dev/null"), nullptr, false);
+    if (report.is_discarded() || !report.contains("ms") || report["ms"].empty()) {
+      throw Error("bench: the onnxruntime peer printed no timings; run it by hand to see why: " +
+                  peer);
+    }
+    return Median(report["ms"].get<std::vector<double>>());
+  };
+  std::vector<double> rsim_ms, peer_ms, ratios;
+  for (int r = 0; r < plan.repeats; ++r) {
+    double a = 0, b = 0;
+    if (r % 2 == 0) {
+      a = time_rsim();
+      b = time_peer();
+    } else {
+      b = time_peer();
+      a = time_rsim();
+    }
+    rsim_ms.push_back(a);
+    peer_ms.push_back(b);
+    ratios.push_back(a / b);
+    out << "  onnx repeat " << r + 1 << "/" << plan.repeats << ": rsim " << a
+        << " ms/call, onnxruntime " << b << " ms/call\n";
+  }
+  result.ratio = Median(ratios);
+  result.note =
+      "ms per call of rskills/act-aloha/act.onnx on its test_io sample, rsim's executor "
+      "over onnxruntime " +
+      version +
+      " (CPU provider, default graph optimisations), both 1 thread; per repeat the "
+      "median of " +
+      std::to_string(plan.onnx_calls) + " calls each; lower is better";
+  result.raw = {{"model", "rskills/act-aloha/act.onnx"},
+                {"threads", 1},
+                {"calls_per_repeat", plan.onnx_calls},
+                {"rsim_ms_per_call", rsim_ms},
+                {"onnxruntime_ms_per_call", peer_ms},
+                {"rsim_median_ms", Median(rsim_ms)},
+                {"onnxruntime_median_ms", Median(peer_ms)},
+                {"onnxruntime_version", version},
+                {"python", python}};
+  return result;
+}
+
 }  // namespace
 
 int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream& out,
                  std::ostream& err) {
-  const Plan plan = options.quick ? Plan{.repeats = 5, .episodes = 2, .frames = 20}
-                                  : Plan{.repeats = 11, .episodes = 5, .frames = 60};
+  const Plan plan = options.quick
+                        ? Plan{.repeats = 5, .episodes = 2, .frames = 20, .onnx_calls = 20}
+                        : Plan{.repeats = 11, .episodes = 5, .frames = 60, .onnx_calls = 50};
   SessionOptions so;
   so.embodiment = "aloha";
   so.task = "transfer_cube";
@@ -355,6 +491,8 @@ int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream&
   }
   report["gl"] = gl;
 
+  const OnnxComparison onnx = CompareOnnx(ws, options, plan, out);
+
   const double scaling_median = Median(scaling);
   const double bare_scaling_median = Median(bare_scaling);
   report["ratios"] = {
@@ -364,7 +502,7 @@ int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream&
       {"bare_scaling_2_threads", bare_scaling_median},
       {"scaling_vs_bare_scaling", scaling_median / bare_scaling_median},
       {"speedup_vs_gym_aloha", nullptr},
-      {"onnx_vs_onnxruntime", nullptr},
+      {"onnx_vs_onnxruntime", onnx.ratio},
   };
   report["ratio_notes"] = {
       {"method",
@@ -383,17 +521,17 @@ int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream&
       {"speedup_vs_gym_aloha",
        "gym-aloha not installed: not measured (python3 -m venv /tmp/peers && /tmp/peers/bin/pip "
        "install gym-aloha; see README Performance)"},
-      {"onnx_vs_onnxruntime",
-       "rsim has no ONNX policy runtime yet (the ONNX issue) and onnxruntime is not installed: "
-       "not measured"},
+      {"onnx_vs_onnxruntime", onnx.note},
   };
   report["targets"] = {{"rollout_vs_bare_step", ">= 0.95"},
                        {"render_vs_bare_render", "<= 1.10"},
-                       {"scaling_2_workers", ">= 0.95 * bare_scaling_2_threads"}};
+                       {"scaling_2_workers", ">= 0.95 * bare_scaling_2_threads"},
+                       {"onnx_vs_onnxruntime", "<= 1.5"}};
   report["raw"] = {
       {"rollout_steps_per_s", {{"rsim_1_thread", rsim1}, {"bare_1_thread", bare1}}},
       {"scaling_steps_per_s", {{"rsim_2_threads", rsim2}, {"bare_2_threads", bare2}}},
       {"render_ms_per_frame", {{"rsim", rsim_ms}, {"bare", bare_ms}}},
+      {"onnx_policy_call", onnx.raw},
       {"medians",
        {{"rsim_1_thread_steps_per_s", Median(rsim1)},
         {"bare_1_thread_steps_per_s", Median(bare1)},

@@ -15,6 +15,7 @@ struct BenchOptions {
   bool quick = false;        // fewer episodes, frames and repeats (minutes on 2 cores)
   std::string json;          // where to write the report
   std::string command_line;  // recorded in the report
+  std::string peer_python;   // runs the onnxruntime peer; "" = .venv-export's, else python3
 };
 
 // Runs every measurement and writes the JSON report; returns 0, or throws rsim::Error.
