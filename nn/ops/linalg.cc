@@ -200,8 +200,10 @@ class GemmKernel final : public Kernel {
 
 std::unique_ptr<Kernel> CreateMatMul(const NodeInfo& node) {
   const Tensor* weight = node.constant_inputs.size() > 1 ? node.constant_inputs[1] : nullptr;
+  // Below 16 output columns (a spatial softmax's [h*w, 2] grid) the transposed product fills
+  // under half an sgemm tile and the transposes dominate; Eigen is faster there.
   if (weight != nullptr && weight->dtype() == DType::kFloat32 && weight->rank() == 2 &&
-      weight->size() > 0 && PackedSgemm::Available()) {
+      weight->dim(1) >= 16 && PackedSgemm::Available()) {
     return std::make_unique<ConstantWeightMatMulKernel>(*weight);
   }
   return std::make_unique<MatMulKernel>();

@@ -33,12 +33,12 @@ std::unique_ptr<Kernel> SoftmaxKernel(const NodeInfo& node) {
       if constexpr (std::is_same_v<T, float> && !kLog) {
         if (inner == 1) {
           // The last axis (attention weights, spatial softmax): Eigen's vectorised exp, about
-          // 8x cheaper than std::exp per element; the sum stays in double, in a fixed order.
+          // 8x cheaper than std::exp per element; Eigen sums in a fixed order for a given size.
           for (std::int64_t o = 0; o < outer; ++o) {
             const Eigen::Map<const Eigen::ArrayXf> row(px + o * n, n);
             Eigen::Map<Eigen::ArrayXf> result(py + o * n, n);
             result = (row - row.maxCoeff()).exp();
-            result *= static_cast<float>(1.0 / result.template cast<double>().sum());
+            result *= 1.0f / result.sum();
           }
           return;
         }
