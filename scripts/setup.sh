@@ -45,8 +45,8 @@ cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRSIM_WER
 cmake --build "$build_dir" -j "$(nproc)"
 
 if [ "$run_main_job" = 1 ]; then
-  # The main job: ACT's transfer-cube skill on rsim's ALOHA, with the scripted expert until the
-  # in-tree ONNX ACT policy lands (rsim run --skill act-aloha explains why it cannot run yet).
-  echo "setup: main job: rsim run --skill act-aloha --policy scripted"
-  "$build_dir/eval/rsim" run --skill act-aloha --policy scripted
+  # The main job: rsim's own ACT policy (rskills/act-aloha/act.onnx, run in-process by rsim's
+  # ONNX executor) on the ALOHA transfer-cube task.
+  echo "setup: main job: rsim run --skill act-aloha"
+  "$build_dir/eval/rsim" run --skill act-aloha
 fi

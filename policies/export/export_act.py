@@ -52,7 +52,9 @@ def main():
     checkpoint = torch.load(run / "checkpoint.pt", weights_only=False)
     config = checkpoint["config"]
     n_dof, (height, width) = checkpoint["n_dof"], checkpoint["image_hw"]
-    policy = ActPolicy(n_dof, (height, width), config["chunk"], dim=config["dim"])
+    policy = ActPolicy(n_dof, (height, width), config["chunk"], dim=config["dim"],
+                       keypoints=config.get("keypoints", 0),
+                       aux_outputs=len(config.get("aux_steps", [])) * n_dof)
     policy.load_state_dict(checkpoint["model"])
     policy.eval()
     model = Exported(policy).eval()

@@ -25,7 +25,9 @@ import torch
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from act_model import ActPolicy  # noqa: E402
 
-CONFIG_KEYS = ("data", "chunk", "batch", "lr", "steps", "seed", "dim", "camera", "weight_decay")
+CONFIG_KEYS = ("data", "chunk", "batch", "lr", "steps", "seed", "dim", "camera", "weight_decay",
+               "keypoints", "aux_steps", "aux_weight", "early_steps", "early_fraction",
+               "keypoint_lr_scale")
 
 
 def load_dataset(folder: Path, camera: str):
@@ -47,16 +49,27 @@ def load_dataset(folder: Path, camera: str):
 
 class Batches:
     """Random (episode, step) samples: the state and frame at the step, the next `chunk` actions
-    (padded with the last one past the episode's end) and a mask of the real ones."""
+    (padded with the last one past the episode's end), a mask of the real ones, and the episode's
+    actions at `aux_steps` (the auxiliary head's target). A fraction `early_fraction` of the
+    steps is drawn from the first `early_steps` of the episode, where the state says nothing yet
+    about where the cube is."""
 
-    def __init__(self, states, actions, images, chunk, rng):
+    def __init__(self, states, actions, images, chunk, rng, aux_steps=(), early_steps=0,
+                 early_fraction=0.0):
         self.states, self.actions, self.images, self.chunk, self.rng = (
             states, actions, images, chunk, rng)
         self.lengths = np.array([len(s) for s in states])
+        self.aux = np.stack([a[[min(t, len(a) - 1) for t in aux_steps]].reshape(-1)
+                             for a in actions]) if aux_steps else None
+        self.early_steps, self.early_fraction = early_steps, early_fraction
 
     def sample(self, size):
         episodes = self.rng.integers(0, len(self.states), size)
-        steps = (self.rng.random(size) * self.lengths[episodes]).astype(np.int64)
+        spans = self.lengths[episodes].copy()
+        if self.early_steps:
+            early = self.rng.random(size) < self.early_fraction
+            spans[early] = np.minimum(spans[early], self.early_steps)
+        steps = (self.rng.random(size) * spans).astype(np.int64)
         n_dof = self.actions[0].shape[1]
         state = np.empty((size, n_dof), np.float32)
         image = np.empty((size,) + self.images[0].shape[1:], np.uint8)
@@ -70,8 +83,9 @@ class Batches:
             target[i, len(future):] = future[-1]
             mask[i, :len(future)] = 1.0
         image_t = torch.from_numpy(image).permute(0, 3, 1, 2).float().div_(255.0)
+        aux = torch.from_numpy(self.aux[episodes]) if self.aux is not None else None
         return (torch.from_numpy(state), image_t, torch.from_numpy(target),
-                torch.from_numpy(mask))
+                torch.from_numpy(mask), aux)
 
 
 def learning_rate(step, total, peak, warmup=200):
@@ -99,6 +113,16 @@ def main():
     parser.add_argument("--lr", type=float, default=3e-4)
     parser.add_argument("--weight-decay", type=float, default=1e-4)
     parser.add_argument("--dim", type=int, default=128)
+    parser.add_argument("--keypoints", type=int, default=16,
+                        help="spatial-softmax keypoint tokens from the stride-4 features (0: none)")
+    parser.add_argument("--aux-steps", default="90,120",
+                        help="episode steps whose actions the keypoint-only auxiliary head "
+                             "predicts (comma-separated; empty: no auxiliary loss)")
+    parser.add_argument("--aux-weight", type=float, default=1.0)
+    parser.add_argument("--keypoint-lr-scale", type=float, default=10.0)
+    parser.add_argument("--early-steps", type=int, default=120)
+    parser.add_argument("--early-fraction", type=float, default=0.5,
+                        help="share of samples drawn from the first --early-steps steps")
     parser.add_argument("--steps", type=int, default=6000)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--threads", type=int, default=2)
@@ -107,6 +131,7 @@ def main():
     parser.add_argument("--stop-after", type=int, default=0,
                         help="stop (with a checkpoint) after this many steps in this invocation")
     args = parser.parse_args()
+    args.aux_steps = [int(t) for t in args.aux_steps.split(",") if t.strip()]
     torch.set_num_threads(args.threads)
 
     out = Path(args.out)
@@ -118,11 +143,26 @@ def main():
     n_dof = actions[0].shape[1]
     image_hw = images[0].shape[1:3]
     all_states, all_actions = np.concatenate(states), np.concatenate(actions)
-    model = ActPolicy(n_dof, image_hw, args.chunk, dim=args.dim)
+    model = ActPolicy(n_dof, image_hw, args.chunk, dim=args.dim, keypoints=args.keypoints,
+                      aux_outputs=len(args.aux_steps) * n_dof)
     # A floor on the deviation keeps near-constant joints (a gripper that never moves) finite.
+    # Image statistics from every 10th frame are plenty for three channel means.
+    frames = np.concatenate([i[::10] for i in images]).reshape(-1, 3) / 255.0
     model.set_stats(all_states.mean(0), np.maximum(all_states.std(0), 1e-2),
-                    all_actions.mean(0), np.maximum(all_actions.std(0), 1e-2))
-    optimizer = torch.optim.AdamW(model.parameters(), lr=args.lr, weight_decay=args.weight_decay)
+                    all_actions.mean(0), np.maximum(all_actions.std(0), 1e-2),
+                    frames.mean(0), np.maximum(frames.std(0), 1e-2))
+    # The keypoint heat maps and the auxiliary head learn at --keypoint-lr-scale times the rate
+    # (few weights, and at the base rate the maps were still flat when the policy had learned to
+    # do without them).
+    keypoint_params = [p for part in (model.keypoints, model.aux) if part is not None
+                       for p in part.parameters()]
+    keypoint_ids = {id(p) for p in keypoint_params}
+    groups = [{"params": [p for p in model.parameters() if id(p) not in keypoint_ids],
+               "lr_scale": 1.0}]
+    if keypoint_params:
+        groups.append({"params": keypoint_params, "lr_scale": args.keypoint_lr_scale,
+                       "weight_decay": 0.0})
+    optimizer = torch.optim.AdamW(groups, lr=args.lr, weight_decay=args.weight_decay)
     rng = np.random.default_rng(args.seed)
     torch.manual_seed(args.seed)
     step = 0
@@ -156,33 +196,40 @@ def main():
                          "torch_rng": torch.get_rng_state(),
                          "n_dof": int(n_dof), "image_hw": list(image_hw)}, checkpoint_path)
 
-    batches = Batches(states, actions, images, args.chunk, rng)
+    batches = Batches(states, actions, images, args.chunk, rng, args.aux_steps,
+                      args.early_steps, args.early_fraction)
     model.train()
-    started, first_step, loss_sum, loss_count = time.time(), step, 0.0, 0
+    started, first_step, loss_sum, loss_count, aux_sum = time.time(), step, 0.0, 0, 0.0
     with open(out / "log.jsonl", "a") as log:
         while step < args.steps:
             for group in optimizer.param_groups:
-                group["lr"] = learning_rate(step, args.steps, args.lr)
-            state, image, target, mask = batches.sample(args.batch)
+                group["lr"] = learning_rate(step, args.steps, args.lr) * group["lr_scale"]
+            state, image, target, mask, aux = batches.sample(args.batch)
             predicted = model.normalized(state, image)
             target_n = (target - model.action_mean) / model.action_std
             loss = ((predicted - target_n).abs().mean(-1) * mask).sum() / mask.sum()
+            if aux is not None:
+                aux_n = (aux.reshape(len(aux), -1, n_dof) - model.action_mean) / model.action_std
+                aux_loss = (model.auxiliary(image) - aux_n.reshape(len(aux), -1)).abs().mean()
+                policy_loss, loss = loss, loss + args.aux_weight * aux_loss
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), 10.0)
             optimizer.step()
             step += 1
-            loss_sum, loss_count = loss_sum + loss.item(), loss_count + 1
+            reported = policy_loss if aux is not None else loss
+            loss_sum, loss_count = loss_sum + reported.item(), loss_count + 1
+            aux_sum = aux_sum + (aux_loss.item() if aux is not None else 0.0)
             if step % args.log_every == 0 or step == args.steps:
                 rate = (step - first_step) / (time.time() - started)
-                line = {"step": step, "l1": loss_sum / loss_count,
+                line = {"step": step, "l1": loss_sum / loss_count, "aux_l1": aux_sum / loss_count,
                         "lr": optimizer.param_groups[0]["lr"], "steps_per_s": rate}
                 log.write(json.dumps(line) + "\n")
                 log.flush()
                 eta = (args.steps - step) / max(rate, 1e-9)
-                print(f"step {step}/{args.steps}  l1 {line['l1']:.4f}  {rate:.2f} steps/s  "
-                      f"eta {eta / 60:.0f} min", flush=True)
-                loss_sum, loss_count = 0.0, 0
+                print(f"step {step}/{args.steps}  l1 {line['l1']:.4f}  aux {line['aux_l1']:.4f}  "
+                      f"{rate:.2f} steps/s  eta {eta / 60:.0f} min", flush=True)
+                loss_sum, loss_count, aux_sum = 0.0, 0, 0.0
             if step % args.checkpoint_every == 0 or step == args.steps:
                 checkpoint_now()
             if args.stop_after and step - first_step >= args.stop_after:

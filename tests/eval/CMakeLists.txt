@@ -56,7 +56,8 @@ else()
 endif()
 
 # The regression gates CI runs on every commit: static for every in-tree skill, and a small
-# dynamic gate of the scripted skills against their recorded baselines (same seeds).
+# dynamic gate of the scripted skills and of the trained act-aloha (its ONNX policy, rendered)
+# against their recorded baselines (same seeds).
 add_test(NAME gate_static_all
          COMMAND rsim gate --all --junit ${CMAKE_BINARY_DIR}/gate_static.xml)
 add_test(NAME gate_dynamic_scripted_transfer_cube
@@ -65,8 +66,12 @@ add_test(NAME gate_dynamic_scripted_transfer_cube
 add_test(NAME gate_dynamic_scripted_insertion
          COMMAND rsim gate --skill scripted-aloha-insertion --dynamic --episodes 10 --jobs 2
                  --junit ${CMAKE_BINARY_DIR}/gate_dynamic_insertion.xml)
+add_test(NAME gate_dynamic_act_aloha
+         COMMAND rsim gate --skill act-aloha --dynamic --episodes 10 --jobs 2
+                 --junit ${CMAKE_BINARY_DIR}/gate_dynamic_act_aloha.xml)
 set_tests_properties(gate_static_all gate_dynamic_scripted_transfer_cube
-                     gate_dynamic_scripted_insertion PROPERTIES LABELS "gate" TIMEOUT 300)
+                     gate_dynamic_scripted_insertion gate_dynamic_act_aloha
+                     PROPERTIES LABELS "gate" TIMEOUT 300)
 
 # The compatibility matrix as users run it: exit 1 if any verdict differs from the expectation.
 add_test(NAME check_all_matrix COMMAND rsim check --all)

@@ -1,5 +1,6 @@
-// Whole models against PyTorch: the small models of policies/export/make_test_models.py, run by
-// rsim's executor on the committed inputs and compared with PyTorch's committed outputs.
+// Whole models against PyTorch: the small models of policies/export/make_test_models.py and the
+// shipped rskills/act-aloha/act.onnx, run by rsim's executor on the committed inputs and compared
+// with PyTorch's committed outputs.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -130,6 +131,30 @@ TEST(TorchModelTest, NoAllocationAfterWarmUpAndLatency) {
   RecordProperty("transformer_b1_median_ms", std::to_string(ms[ms.size() / 2]));
   std::printf("transformer batch 1: median %.4f ms, min %.4f ms per call (%zu nodes)\n",
               ms[ms.size() / 2], ms.front(), executor.node_count());
+}
+
+// The in-tree ACT as it ships: export_act.py wrote PyTorch's output for a sample input beside it.
+TEST(TorchModelTest, ShippedActAlohaMatchesPyTorch) {
+  const std::filesystem::path skill = std::filesystem::path(RSIM_SOURCE_DIR) / "rskills/act-aloha";
+  const Model model = Model::Load(skill / "act.onnx");
+  EXPECT_EQ(model.metadata().at("rsim.policy"), "act");
+  EXPECT_EQ(model.metadata().at("rsim.chunk_size"), "50");
+  Executor executor(model);
+  const Tensor state = ReadNpy(skill / "test_io/observation.state.npy");
+  const Tensor image = ReadNpy(skill / "test_io/observation.images.top.npy");
+  const Tensor expected = ReadNpy(skill / "test_io/action.npy");
+  std::vector<const Tensor*> inputs(2);
+  inputs[*executor.FindInput("observation.state")] = &state;
+  inputs[*executor.FindInput("observation.images.top")] = &image;
+  executor.Run(inputs);
+  const long before = g_allocations.load();
+  executor.Run(inputs);
+  EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations in Run after warm-up";
+  const Tensor& action = executor.output(*executor.FindOutput("action"));
+  ASSERT_EQ(action.shape(), std::vector<std::int64_t>({1, 50, 14}));
+  const double error = RelativeError(action, expected);
+  EXPECT_LE(error, 1e-4);
+  RecordProperty("relative_error", std::to_string(error));
 }
 
 }  // namespace
