@@ -1,7 +1,9 @@
 """Trains rsim's ACT-style policy (act_model.py) on demonstrations from `rsim collect`.
 
     python policies/export/train_act.py --data data/aloha_transfer_cube_128x96 \
-        --out policies/export/runs/act_aloha --steps 6000
+        --out policies/export/runs/act_aloha_plan --steps 4000
+
+(the shipped rskills/act-aloha: the defaults below, 4,000 steps, 20 minutes on two CPU cores)
 
 The run folder holds config.json, log.jsonl (one line per logged step) and checkpoint.pt, written
 atomically every --checkpoint-every steps; started again with the same --out, training resumes
