@@ -22,6 +22,7 @@ add_library(rsim_nn
   ops/sgemm.cc
   ops/shape.cc
   ops/spatial.cc
+  ops/vector_math.cc
   ops/window.cc
 )
 add_library(rsim::nn ALIAS rsim_nn)

@@ -43,6 +43,37 @@ class BroadcastLoop {
   BroadcastLoop(std::span<const std::int64_t> out,
                 const std::array<std::span<const std::int64_t>, N>& inputs);
 
+  // Like Run, a whole innermost row at a time: f(out_index, offsets, length, steps), where input
+  // k's elements of the row are at offsets[k] + j * steps[k] for j < length. A kernel can then
+  // write the loops of steps 1 and 0 (the usual ones) so that the compiler vectorises them.
+  template <typename F>
+  void RunRows(F&& f) const {
+    if (total_ == 0) return;
+    if (rank_ == 0) {
+      f(std::int64_t{0}, std::array<std::int64_t, N>{}, std::int64_t{1},
+        std::array<std::int64_t, N>{});
+      return;
+    }
+    std::array<std::int64_t, kMaxRank> counter{};
+    std::array<std::int64_t, N> base{};
+    const std::size_t last = rank_ - 1;
+    std::array<std::int64_t, N> steps{};
+    for (std::size_t k = 0; k < N; ++k) steps[k] = strides_[k][last];
+    for (std::int64_t o = 0;; o += dims_[last]) {
+      f(o, base, dims_[last], steps);
+      std::size_t d = last;
+      while (true) {
+        if (d == 0) return;
+        --d;
+        ++counter[d];
+        for (std::size_t k = 0; k < N; ++k) base[k] += strides_[k][d];
+        if (counter[d] < dims_[d]) break;
+        for (std::size_t k = 0; k < N; ++k) base[k] -= strides_[k][d] * dims_[d];
+        counter[d] = 0;
+      }
+    }
+  }
+
   template <typename F>
   void Run(F&& f) const {
     if (total_ == 0) return;

@@ -64,8 +64,26 @@ std::unique_ptr<Kernel> Binary(F f) {
       const T* pb = b.data<T>();
       Out* y = out[0]->data<Out>();
       const BroadcastLoop<2> loop(shape, {a.shape(), b.shape()});
-      loop.Run([&](std::int64_t o, const std::array<std::int64_t, 2>& off) {
-        y[o] = static_cast<Out>(f(pa[off[0]], pb[off[1]]));
+      // Rows of equal shapes, and of a bias or a scale broadcast along them, in loops the
+      // compiler vectorises; anything else element by element.
+      loop.RunRows([&](std::int64_t o, const std::array<std::int64_t, 2>& off, std::int64_t n,
+                       const std::array<std::int64_t, 2>& step) {
+        const T* ra = pa + off[0];
+        const T* rb = pb + off[1];
+        Out* ry = y + o;
+        if (step[0] == 1 && step[1] == 1) {
+          for (std::int64_t j = 0; j < n; ++j) ry[j] = static_cast<Out>(f(ra[j], rb[j]));
+        } else if (step[0] == 1 && step[1] == 0) {
+          const T vb = *rb;
+          for (std::int64_t j = 0; j < n; ++j) ry[j] = static_cast<Out>(f(ra[j], vb));
+        } else if (step[0] == 0 && step[1] == 1) {
+          const T va = *ra;
+          for (std::int64_t j = 0; j < n; ++j) ry[j] = static_cast<Out>(f(va, rb[j]));
+        } else {
+          for (std::int64_t j = 0; j < n; ++j) {
+            ry[j] = static_cast<Out>(f(ra[j * step[0]], rb[j * step[1]]));
+          }
+        }
       });
     });
   });

@@ -1,7 +1,6 @@
-// Matrix products on Eigen: MatMul (numpy matmul: batched, broadcast, 1-D promotion) and Gemm.
-// Eigen is built without OpenMP here, so every product runs on the calling thread. A float32
-// MatMul by a constant 2-D weight (every linear layer torch exports) runs on the AVX2/AVX-512
-// sgemm instead (sgemm.h).
+// Matrix products: MatMul (numpy matmul: batched, broadcast, 1-D promotion) and Gemm, on Eigen,
+// which is built without OpenMP here, so every product runs on the calling thread. Float32
+// MatMuls at least kMinSgemmColumns wide run on the AVX2/AVX-512 sgemm instead (sgemm.h).
 
 #include <Eigen/Core>
 
@@ -14,6 +13,10 @@ namespace {
 
 using Inputs = std::span<const Tensor* const>;
 using Outputs = std::span<Tensor* const>;
+
+// Narrower products stay on Eigen: the sgemm's tile is 16 (AVX2) or 32 (AVX-512) columns wide,
+// and the padding would be most of the work.
+constexpr std::int64_t kMinSgemmColumns = 16;
 
 template <typename T>
 using RowMatrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -59,6 +62,17 @@ class MatMulKernel final : public Kernel {
       const T* pb = b.data<T>();
       T* py = out[0]->data<T>();
       const BroadcastLoop<2> loop(batch_, {a_batch, b_batch});
+      if constexpr (std::is_same_v<T, float>) {
+        // Attention's products (scores, weighted values): B is packed per product, a copy of
+        // k x n floats against m x k x n multiply-adds.
+        if (n >= kMinSgemmColumns && PackedSgemm::Available()) {
+          loop.Run([&](std::int64_t o, const std::array<std::int64_t, 2>& off) {
+            right_.PackB(pb + off[1] * k * n, k, n, n);
+            right_.Multiply(pa + off[0] * m * k, m, k, py + o * m * n, n);
+          });
+          return;
+        }
+      }
       loop.Run([&](std::int64_t o, const std::array<std::int64_t, 2>& off) {
         const ConstMap<T> am(pa + off[0] * m * k, m, k);
         const ConstMap<T> bm(pb + off[1] * k * n, k, n);
@@ -70,22 +84,17 @@ class MatMulKernel final : public Kernel {
 
  private:
   std::vector<std::int64_t> a_shape_, b_shape_, batch_, out_shape_;
+  RightPackedSgemm right_;
 };
 
-// x [..., k] times a constant weight W [k, n]. Eigen's SSE product left the transformer policies'
-// linear layers about 2.5x behind ONNX Runtime. The sgemm packs its left operand once, so the
-// product is taken transposed, y^T = W^T x^T: W^T is packed at load, and x^T and y^T go through
-// scratch buffers (a few KiB; the product is the cost).
+// x [..., k] times a constant weight W [k, n] (every linear layer torch exports): W is packed
+// once, at load, and x is read in place. Eigen's SSE product left the transformer policies'
+// linear layers about 2.5x behind ONNX Runtime.
 class ConstantWeightMatMulKernel final : public Kernel {
  public:
   explicit ConstantWeightMatMulKernel(const Tensor& weight)
       : k_(weight.shape()[0]), n_(weight.shape()[1]) {
-    const float* w = weight.data<float>();
-    std::vector<float> transposed(static_cast<std::size_t>(n_ * k_));
-    for (std::int64_t i = 0; i < k_; ++i) {
-      for (std::int64_t j = 0; j < n_; ++j) transposed[j * k_ + i] = w[i * n_ + j];
-    }
-    packed_.PackA(transposed.data(), n_, k_, k_);
+    packed_.PackB(weight.data<float>(), k_, n_, n_);
   }
 
   void Run(Inputs in, Outputs out) override {
@@ -105,23 +114,12 @@ class ConstantWeightMatMulKernel final : public Kernel {
     out[0]->Reset(DType::kFloat32, out_shape_);
     const std::int64_t rows = a.size() / k_;
     if (rows == 0) return;
-    x_t_.resize(static_cast<std::size_t>(k_ * rows));
-    y_t_.resize(static_cast<std::size_t>(n_ * rows));
-    const float* x = a.data<float>();
-    for (std::int64_t r = 0; r < rows; ++r) {
-      for (std::int64_t i = 0; i < k_; ++i) x_t_[i * rows + r] = x[r * k_ + i];
-    }
-    packed_.Multiply(x_t_.data(), rows, rows, nullptr, y_t_.data(), rows, scratch_);
-    float* y = out[0]->data<float>();
-    for (std::int64_t j = 0; j < n_; ++j) {
-      for (std::int64_t r = 0; r < rows; ++r) y[r * n_ + j] = y_t_[j * rows + r];
-    }
+    packed_.Multiply(a.data<float>(), rows, k_, out[0]->data<float>(), n_);
   }
 
  private:
   std::int64_t k_, n_;
-  PackedSgemm packed_;
-  std::vector<float> x_t_, y_t_, scratch_;
+  RightPackedSgemm packed_;
   std::vector<std::int64_t> out_shape_;
 };
 
@@ -203,7 +201,7 @@ std::unique_ptr<Kernel> CreateMatMul(const NodeInfo& node) {
   // Below 16 output columns (a spatial softmax's [h*w, 2] grid) the transposed product fills
   // under half an sgemm tile and the transposes dominate; Eigen is faster there.
   if (weight != nullptr && weight->dtype() == DType::kFloat32 && weight->rank() == 2 &&
-      weight->dim(1) >= 16 && PackedSgemm::Available()) {
+      weight->dim(1) >= kMinSgemmColumns && PackedSgemm::Available()) {
     return std::make_unique<ConstantWeightMatMulKernel>(*weight);
   }
   return std::make_unique<MatMulKernel>();

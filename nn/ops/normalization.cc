@@ -8,6 +8,7 @@
 
 #include "nn/ops/common.h"
 #include "nn/ops/ops.h"
+#include "nn/ops/vector_math.h"
 
 namespace rsim::nn::ops {
 namespace {
@@ -31,9 +32,14 @@ std::unique_ptr<Kernel> SoftmaxKernel(const NodeInfo& node) {
       const T* px = x.data<T>();
       T* py = out[0]->data<T>();
       if constexpr (std::is_same_v<T, float> && !kLog) {
+        if (inner == 1 && VectorMathAvailable()) {
+          // The last axis (attention weights, spatial softmax) in 8 lanes: 3x Eigen's SSE exp.
+          for (std::int64_t o = 0; o < outer; ++o) SoftmaxRow(px + o * n, py + o * n, n);
+          return;
+        }
         if (inner == 1) {
-          // The last axis (attention weights, spatial softmax): Eigen's vectorised exp, about
-          // 8x cheaper than std::exp per element; Eigen sums in a fixed order for a given size.
+          // Eigen's vectorised exp, about 8x cheaper than std::exp per element; Eigen sums in a
+          // fixed order for a given size.
           for (std::int64_t o = 0; o < outer; ++o) {
             const Eigen::Map<const Eigen::ArrayXf> row(px + o * n, n);
             Eigen::Map<Eigen::ArrayXf> result(py + o * n, n);

@@ -27,35 +27,39 @@ bool HasAvx512() {
 }
 
 #ifdef RSIM_SGEMM_AVX2
-// C tile [rows, cols] = A panel [k][6] * B strip [k][16] (+ bias), rows <= 6, cols <= 16.
-__attribute__((target("avx2,fma"))) void Tile(const float* a, const float* b, std::int64_t k,
-                                              const float* bias, float* c, std::int64_t ldc,
-                                              std::int64_t rows, std::int64_t cols) {
+// C tile [rows, cols] = A [6 rows][k] * B strip [k][16] (+ bias per row), rows <= 6, cols <= 16.
+// Row i of A is a[i][0], a[i][step], ...: a packed panel (step 6) or a row-major matrix (step 1).
+__attribute__((target("avx2,fma"))) void Tile(const float* const* a_rows, std::int64_t step,
+                                              const float* b, std::int64_t k, const float* bias,
+                                              float* c, std::int64_t ldc, std::int64_t rows,
+                                              std::int64_t cols) {
+  const float *a0 = a_rows[0], *a1 = a_rows[1], *a2 = a_rows[2];
+  const float *a3 = a_rows[3], *a4 = a_rows[4], *a5 = a_rows[5];
   __m256 c00 = _mm256_setzero_ps(), c01 = _mm256_setzero_ps();
   __m256 c10 = _mm256_setzero_ps(), c11 = _mm256_setzero_ps();
   __m256 c20 = _mm256_setzero_ps(), c21 = _mm256_setzero_ps();
   __m256 c30 = _mm256_setzero_ps(), c31 = _mm256_setzero_ps();
   __m256 c40 = _mm256_setzero_ps(), c41 = _mm256_setzero_ps();
   __m256 c50 = _mm256_setzero_ps(), c51 = _mm256_setzero_ps();
-  for (std::int64_t p = 0; p < k; ++p, a += kRows, b += kCols) {
+  for (std::int64_t p = 0, q = 0; p < k; ++p, q += step, b += kCols) {
     const __m256 b0 = _mm256_loadu_ps(b);
     const __m256 b1 = _mm256_loadu_ps(b + 8);
-    __m256 s = _mm256_broadcast_ss(a);
+    __m256 s = _mm256_broadcast_ss(a0 + q);
     c00 = _mm256_fmadd_ps(s, b0, c00);
     c01 = _mm256_fmadd_ps(s, b1, c01);
-    s = _mm256_broadcast_ss(a + 1);
+    s = _mm256_broadcast_ss(a1 + q);
     c10 = _mm256_fmadd_ps(s, b0, c10);
     c11 = _mm256_fmadd_ps(s, b1, c11);
-    s = _mm256_broadcast_ss(a + 2);
+    s = _mm256_broadcast_ss(a2 + q);
     c20 = _mm256_fmadd_ps(s, b0, c20);
     c21 = _mm256_fmadd_ps(s, b1, c21);
-    s = _mm256_broadcast_ss(a + 3);
+    s = _mm256_broadcast_ss(a3 + q);
     c30 = _mm256_fmadd_ps(s, b0, c30);
     c31 = _mm256_fmadd_ps(s, b1, c31);
-    s = _mm256_broadcast_ss(a + 4);
+    s = _mm256_broadcast_ss(a4 + q);
     c40 = _mm256_fmadd_ps(s, b0, c40);
     c41 = _mm256_fmadd_ps(s, b1, c41);
-    s = _mm256_broadcast_ss(a + 5);
+    s = _mm256_broadcast_ss(a5 + q);
     c50 = _mm256_fmadd_ps(s, b0, c50);
     c51 = _mm256_fmadd_ps(s, b1, c51);
   }
@@ -79,17 +83,20 @@ __attribute__((target("avx2,fma"))) void Tile(const float* a, const float* b, st
   }
 }
 
-__attribute__((target("avx512f"))) void Tile512(const float* a, const float* b, std::int64_t k,
-                                                const float* bias, float* c, std::int64_t ldc,
-                                                std::int64_t rows, std::int64_t cols) {
+__attribute__((target("avx512f"))) void Tile512(const float* const* a_rows, std::int64_t step,
+                                                const float* b, std::int64_t k, const float* bias,
+                                                float* c, std::int64_t ldc, std::int64_t rows,
+                                                std::int64_t cols) {
   __m512 acc[kRows512][2];
   for (auto& row : acc) row[0] = row[1] = _mm512_setzero_ps();
-  for (std::int64_t p = 0; p < k; ++p, a += kRows512, b += kCols512) {
+  const float* a[kRows512];
+  for (std::int64_t i = 0; i < kRows512; ++i) a[i] = a_rows[i];
+  for (std::int64_t p = 0, q = 0; p < k; ++p, q += step, b += kCols512) {
     const __m512 b0 = _mm512_loadu_ps(b);
     const __m512 b1 = _mm512_loadu_ps(b + 16);
 #pragma GCC unroll 8
     for (std::int64_t i = 0; i < kRows512; ++i) {
-      const __m512 s = _mm512_set1_ps(a[i]);
+      const __m512 s = _mm512_set1_ps(a[i][q]);
       acc[i][0] = _mm512_fmadd_ps(s, b0, acc[i][0]);
       acc[i][1] = _mm512_fmadd_ps(s, b1, acc[i][1]);
     }
@@ -164,12 +171,51 @@ void PackedSgemm::Multiply(const float* b, std::int64_t n, std::int64_t ldb, con
     }
     for (std::int64_t panel = 0; panel < panels; ++panel) {
       const std::int64_t i0 = panel * rows;
-      tile(packed_.data() + panel * k_ * rows, strip, k_, bias == nullptr ? nullptr : bias + i0,
-           c + i0 * ldc + j0, ldc, std::min(rows, m_ - i0), cols);
+      const float* a_rows[kRows512];
+      for (std::int64_t i = 0; i < rows; ++i) a_rows[i] = packed_.data() + panel * k_ * rows + i;
+      tile(a_rows, rows, strip, k_, bias == nullptr ? nullptr : bias + i0, c + i0 * ldc + j0, ldc,
+           std::min(rows, m_ - i0), cols);
     }
   }
 #else
   (void)b, (void)n, (void)ldb, (void)bias, (void)c, (void)ldc, (void)scratch;
+#endif
+}
+
+void RightPackedSgemm::PackB(const float* b, std::int64_t k, std::int64_t n, std::int64_t ldb) {
+  k_ = k;
+  n_ = n;
+  wide_ = HasAvx512();
+  const std::int64_t width = wide_ ? kCols512 : kCols;
+  const std::int64_t strips = (n + width - 1) / width;
+  packed_.assign(static_cast<std::size_t>(strips * k * width), 0.0f);
+  for (std::int64_t strip = 0; strip < strips; ++strip) {
+    const std::int64_t j0 = strip * width;
+    const std::int64_t cols = std::min(width, n - j0);
+    for (std::int64_t p = 0; p < k; ++p) {
+      std::copy(b + p * ldb + j0, b + p * ldb + j0 + cols,
+                packed_.begin() + (strip * k + p) * width);
+    }
+  }
+}
+
+void RightPackedSgemm::Multiply(const float* a, std::int64_t m, std::int64_t lda, float* c,
+                                std::int64_t ldc) const {
+#ifdef RSIM_SGEMM_AVX2
+  const std::int64_t rows = wide_ ? kRows512 : kRows;
+  const std::int64_t width = wide_ ? kCols512 : kCols;
+  const auto tile = wide_ ? &Tile512 : &Tile;
+  for (std::int64_t i0 = 0; i0 < m; i0 += rows) {
+    // Rows past m repeat the last one: read, never stored.
+    const float* a_rows[kRows512];
+    for (std::int64_t i = 0; i < rows; ++i) a_rows[i] = a + std::min(i0 + i, m - 1) * lda;
+    for (std::int64_t j0 = 0, strip = 0; j0 < n_; j0 += width, ++strip) {
+      tile(a_rows, 1, packed_.data() + strip * k_ * width, k_, nullptr, c + i0 * ldc + j0, ldc,
+           std::min(rows, m - i0), std::min(width, n_ - j0));
+    }
+  }
+#else
+  (void)a, (void)m, (void)lda, (void)c, (void)ldc;
 #endif
 }
 

@@ -39,4 +39,26 @@ class PackedSgemm {
   std::vector<float> packed_;  // [ceil(m / rows)][k][rows], rows past m zero
 };
 
+// C = A * B with B packed once ahead of time (a MatMul's constant weight) and A read in place,
+// row-major: no transpose and no packing per call. Same kernels, availability and summation
+// order as PackedSgemm.
+class RightPackedSgemm {
+ public:
+  // Packs row-major B [k, n] (leading dimension ldb) into column strips.
+  void PackB(const float* b, std::int64_t k, std::int64_t n, std::int64_t ldb);
+
+  std::int64_t k() const { return k_; }
+  std::int64_t n() const { return n_; }
+
+  // C [m, n] (leading dimension ldc) = A [m, k] (row-major, leading dimension lda) * B. Requires
+  // PackedSgemm::Available() and a packed B. Allocates nothing.
+  void Multiply(const float* a, std::int64_t m, std::int64_t lda, float* c, std::int64_t ldc) const;
+
+ private:
+  std::int64_t k_ = 0;
+  std::int64_t n_ = 0;
+  bool wide_ = false;
+  std::vector<float> packed_;  // [ceil(n / width)][k][width], columns past n zero
+};
+
 }  // namespace rsim::nn::ops

@@ -524,6 +524,42 @@ TEST(PackedSgemmTest, MatchesANaiveProductAtRaggedSizes) {
   }
 }
 
+// The MatMul-by-a-constant path: A read in place (leading dimension wider than k), rows and
+// columns that leave ragged tiles, and nothing written past C's rows or its leading dimension.
+TEST(PackedSgemmTest, RightPackedMatchesANaiveProductAtRaggedSizes) {
+  if (!ops::PackedSgemm::Available()) GTEST_SKIP() << "this CPU has no AVX2/FMA";
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> dist(-1.0f, 1.0f);
+  for (const auto& [m, k, n] : std::vector<std::array<std::int64_t, 3>>{
+           {7, 5, 19}, {1, 1, 1}, {65, 128, 256}, {9, 33, 32}, {6, 0, 3}, {50, 256, 14}}) {
+    const std::int64_t lda = k + 3, ldc = n + 2;
+    std::vector<float> a(static_cast<std::size_t>(m * lda)), b(static_cast<std::size_t>(k * n));
+    for (float& v : a) v = dist(rng);
+    for (float& v : b) v = dist(rng);
+    ops::RightPackedSgemm gemm;
+    gemm.PackB(b.data(), k, n, n);
+    std::vector<float> c(static_cast<std::size_t>(m * ldc + 1), 99.0f);
+    gemm.Multiply(a.data(), m, lda, c.data(), ldc);
+    for (std::int64_t i = 0; i < m; ++i) {
+      for (std::int64_t j = 0; j < ldc; ++j) {
+        const float got = c[static_cast<std::size_t>(i * ldc + j)];
+        if (j >= n) {
+          EXPECT_EQ(got, 99.0f) << "wrote past column " << n << " at " << i << "," << j;
+          continue;
+        }
+        double want = 0;
+        for (std::int64_t p = 0; p < k; ++p) {
+          want += static_cast<double>(a[static_cast<std::size_t>(i * lda + p)]) *
+                  static_cast<double>(b[static_cast<std::size_t>(p * n + j)]);
+        }
+        EXPECT_NEAR(got, want, 1e-4)
+            << "m=" << m << " k=" << k << " n=" << n << " at " << i << "," << j;
+      }
+    }
+    EXPECT_EQ(c.back(), 99.0f) << "wrote past the last row";
+  }
+}
+
 TEST(ConvTest, RepeatedRunsReuseBuffersAndRepeatResults) {
   const NodeModel m = ConvModel(Iota({2, 3, 9, 11}), Iota({4, 3, 3, 3}), [](onnx::NodeProto& n) {
     SetInts(n, "pads", {1, 0, 1, 2});
