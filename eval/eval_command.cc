@@ -23,6 +23,7 @@
 #include "manifest/field_reader.h"
 #include "manifest/manifest.h"
 #include "manifest/suite.h"
+#include "sim/task.h"
 
 namespace rsim::eval {
 namespace {
@@ -142,6 +143,22 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
     so.renderer = options.renderer;
     if (suite.max_steps) so.max_steps = static_cast<int>(*suite.max_steps);
     sessions.push_back(Session::Open(ws, so));
+  }
+  // A score is a fraction (the benchmarks entry, the gates): an average max reward is one only
+  // when the task's reward is (PushT's coverage); ALOHA's stage rewards go up to 4.
+  if (suite.score == "avg_max_reward") {
+    for (const auto& session : sessions) {
+      const std::string& task = session->spec().name;
+      const double best = sim::FindTask(suite.embodiment, task)
+                              .create(session->spec(), session->model())
+                              ->max_reward();
+      if (best != 1.0) {
+        std::ostringstream got;
+        got << "task " << task << " rewards up to " << best;
+        Fail(suite_file.string(), "score: avg_max_reward needs tasks whose reward is in [0, 1]",
+             got.str(), "score: success_rate, or tasks rewarding in [0, 1]");
+      }
+    }
   }
   const Session& first = *sessions.front();
   const bool full_protocol = !options.episodes.has_value() || *options.episodes == suite.episodes;
@@ -362,7 +379,7 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
   j["provenance"] = prov;
   j["episodes"] = nlohmann::json::array();
   for (const auto& rec : done) j["episodes"].push_back(EpisodeToJson(rec));
-  j["summary"] = SuiteAggregates(done, suite.tasks, wall_s);
+  j["summary"] = SuiteAggregates(done, suite.tasks, wall_s, suite.score);
 
   WriteJsonAtomically(out_dir / "result.json", j);
   out << "suite " << suite.id << ": " << (first.skill() ? first.skill()->manifest.name : "-")
@@ -374,8 +391,9 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
         << 100 * agg["success_rate_wilson95"][0].get<double>() << "-"
         << 100 * agg["success_rate_wilson95"][1].get<double>() << "%)\n";
   }
-  out << "  score " << std::setprecision(4) << j["summary"]["score"].get<double>()
-      << std::defaultfloat << "  ->  " << (out_dir / "result.json").string() << '\n';
+  out << "  score " << std::setprecision(4) << j["summary"]["score"].get<double>() << " ("
+      << suite.score << ")" << std::defaultfloat << "  ->  " << (out_dir / "result.json").string()
+      << '\n';
   if (partial) {
     out << "  interrupted: " << done.size() << " of " << items.size()
         << " episodes finished (partial results, nothing recorded); continue with --resume "
@@ -465,7 +483,9 @@ nlohmann::json MergeShards(const std::vector<nlohmann::json>& shards) {
       first["protocol"]["episodes_per_task"] == first["protocol"]["suite_episodes_per_task"];
   merged["episodes"] = nlohmann::json::array();
   for (const auto& r : records) merged["episodes"].push_back(EpisodeToJson(r));
-  merged["summary"] = SuiteAggregates(records, tasks, wall_s);
+  // Shards written before suites named their score metric scored the success rate.
+  merged["summary"] = SuiteAggregates(records, tasks, wall_s,
+                                      first["summary"].value("score_metric", "success_rate"));
   return merged;
 }
 

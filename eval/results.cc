@@ -176,7 +176,8 @@ nlohmann::json Aggregate(const std::vector<EpisodeRecord>& episodes, double wall
 }
 
 nlohmann::json SuiteAggregates(const std::vector<EpisodeRecord>& episodes,
-                               const std::vector<std::string>& tasks, double wall_s) {
+                               const std::vector<std::string>& tasks, double wall_s,
+                               const std::string& score_metric) {
   nlohmann::json per_task = nlohmann::json::object();
   double score = 0;
   for (const std::string& task : tasks) {
@@ -187,10 +188,11 @@ nlohmann::json SuiteAggregates(const std::vector<EpisodeRecord>& episodes,
     per_task[task] = Aggregate(mine, 0.0);
     per_task[task].erase("wall_s");
     per_task[task].erase("episodes_per_s");
-    score += per_task[task]["success_rate"].get<double>() / static_cast<double>(tasks.size());
+    score += per_task[task].at(score_metric).get<double>() / static_cast<double>(tasks.size());
   }
   nlohmann::json all = Aggregate(episodes, wall_s);
   all["score"] = score;
+  all["score_metric"] = score_metric;
   all["per_task"] = per_task;
   return all;
 }

@@ -33,9 +33,12 @@ nlohmann::json LatencyToJson(const LatencyLimits& limits);
 // Success rate, Wilson interval, rewards, latencies over `episodes` (one task or all).
 nlohmann::json Aggregate(const std::vector<EpisodeRecord>& episodes, double wall_s);
 
-// Per-task aggregates and the suite score: the mean of the per-task success rates.
+// Per-task aggregates and the suite score: the mean over tasks of the per-task aggregate named
+// `score_metric` (one of manifest::SuiteScoreMetrics(), a suite's `score`), also recorded in the
+// summary as "score_metric".
 nlohmann::json SuiteAggregates(const std::vector<EpisodeRecord>& episodes,
-                               const std::vector<std::string>& tasks, double wall_s);
+                               const std::vector<std::string>& tasks, double wall_s,
+                               const std::string& score_metric = "success_rate");
 
 // sha256 of a file's bytes, lowercase hex. Throws rsim::Error if it cannot be read.
 std::string Sha256File(const std::filesystem::path& file);

@@ -30,9 +30,16 @@ void ParseSuiteFields(ObjectReader& r, Suite& s) {
              "episode i uses seed base_seed + i");
   r.Optional("max_steps", s.max_steps, Integer({.minimum = 1}));
   r.Default("render", s.render, ObjectOf<RenderSettings>("RenderSettings", ParseRender));
+  r.Default("score", s.score, Enum(EnumSet{"score metric", SuiteScoreMetrics()}),
+            "the per-task aggregate whose mean over tasks is the suite's score");
 }
 
 }  // namespace
+
+const std::vector<std::string>& SuiteScoreMetrics() {
+  static const std::vector<std::string> kMetrics{"success_rate", "avg_max_reward"};
+  return kMetrics;
+}
 
 LoadedSuite ParseSuite(const YamlDocument& document) {
   LoadedSuite loaded;

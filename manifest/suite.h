@@ -33,7 +33,13 @@ struct Suite {
   std::int64_t base_seed = 0;
   std::optional<std::int64_t> max_steps;  // default: the task's own episode length
   RenderSettings render;
+  // What the suite's score (and the manifest's benchmarks entry) is: the mean over tasks of
+  // "success_rate" or of "avg_max_reward" (PushT's average max coverage). SuiteScoreMetrics().
+  std::string score = "success_rate";
 };
+
+// The per-task aggregates a suite's `score` may name.
+const std::vector<std::string>& SuiteScoreMetrics();
 
 struct LoadedSuite {
   Suite suite;

@@ -15,6 +15,7 @@ rsim_add_test(zero_alloc_test SRCS zero_alloc_test.cc LIBS rsim::eval)
 # child processes of the built rsim (hang + watchdog + --resume, SIGKILL, SIGINT).
 rsim_add_test(latency_test SRCS latency_test.cc LIBS rsim::eval)
 rsim_add_test(divergence_test SRCS divergence_test.cc LIBS rsim::eval)
+rsim_add_test(results_test SRCS results_test.cc LIBS rsim::eval)
 rsim_add_test(crash_safety_test SRCS crash_safety_test.cc LIBS rsim::eval)
 rsim_add_test(child_process_test SRCS child_process_test.cc LIBS rsim::eval)
 target_compile_definitions(child_process_test PRIVATE RSIM_BINARY="$<TARGET_FILE:rsim>")

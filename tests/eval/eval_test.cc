@@ -104,6 +104,21 @@ TEST_F(EvalTest, SameResultsForOneAndTwoWorkers) {
   EXPECT_TRUE(one["provenance"].contains("policy_weights_sha256"));
 }
 
+TEST_F(EvalTest, AnAverageMaxRewardScoreNeedsRewardsInZeroToOne) {
+  std::ofstream(root_ / "eval" / "suites" / "rsim_test_reward.yaml")
+      << "id: rsim_test_reward\ndescription: Transfer-cube scored by reward.\n"
+         "embodiment: aloha\ntasks: [transfer_cube]\nepisodes: 2\nbase_seed: 2000\n"
+         "score: avg_max_reward\n";
+  try {
+    Eval({.suite = "rsim_test_reward"});
+    FAIL() << "a stage reward up to 4 was accepted as a fraction";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("rsim_test_reward.yaml"));
+    EXPECT_THAT(e.what(), HasSubstr("task transfer_cube rewards up to 4"));
+    EXPECT_THAT(e.what(), HasSubstr("score: success_rate"));
+  }
+}
+
 TEST_F(EvalTest, ThreeShardsMergeIntoTheSingleRun) {
   const nlohmann::json single = Eval({.jobs = 1, .out = (root_ / "single").string()});
   std::vector<nlohmann::json> shards;

@@ -36,6 +36,14 @@ TEST(SuiteTest, ParsesWithRenderDefaults) {
   EXPECT_EQ(s.render.width, 640);
   EXPECT_FALSE(s.render.shadows);
   EXPECT_FALSE(s.max_steps.has_value());
+  EXPECT_EQ(s.score, "success_rate");
+}
+
+TEST(SuiteTest, ScoreNamesAnAggregate) {
+  EXPECT_EQ(Parse(std::string(kSuite) + "score: avg_max_reward\n").score, "avg_max_reward");
+  EXPECT_THAT(ErrorOf(std::string(kSuite) + "score: coverage\n"),
+              AllOf(HasSubstr("suites/rsim_aloha_transfer_cube.yaml:7:8: error: score:"),
+                    HasSubstr("coverage"), HasSubstr("success_rate"), HasSubstr("avg_max_reward")));
 }
 
 TEST(SuiteTest, IdMustBeTheFileStemAndAnRsimId) {
