@@ -53,9 +53,12 @@ double Median(std::vector<double> values) {
 // Sizes of one run: --quick fits in well under 5 minutes on a 2-core machine.
 struct Plan {
   int repeats = 0;
-  int episodes = 0;    // per repeat, per worker
-  int frames = 0;      // per repeat, per renderer
-  int onnx_calls = 0;  // per repeat, per runtime
+  int episodes = 0;       // per repeat, per worker
+  int frames = 0;         // per repeat, per renderer
+  int onnx_calls = 0;     // per repeat, per runtime
+  int peer_repeats = 0;   // gym-aloha: its episodes take a minute each on 2 cores
+  int peer_steps = 0;     // control steps per gym-aloha episode (and per rsim one beside it)
+  int peer_episodes = 0;  // per repeat, per side
 };
 
 // A command's whole standard output ("" if it could not run). Only rsim's own commands (git, the
@@ -229,6 +232,39 @@ class BareRenderer {
 constexpr int kRenderWidth = 640;
 constexpr int kRenderHeight = 480;
 
+// --- Peers ---------------------------------------------------------------------------------
+
+// The Python a peer runs under, and the version of the PyPI distribution it needs ("" when none
+// imports it): --peer-python, else the first of .venv-peers (scripts/peers/setup_venv.sh),
+// .venv-export and python3 that has it.
+struct PeerPython {
+  std::string python;
+  std::string version;
+};
+
+PeerPython FindPeerPython(const Workspace& ws, const BenchOptions& options,
+                          const std::string& distribution) {
+  std::vector<std::string> candidates;
+  if (!options.peer_python.empty()) {
+    candidates.push_back(options.peer_python);
+  } else {
+    for (const char* venv : {".venv-peers", ".venv-export"}) {
+      const std::filesystem::path python = ws.root / venv / "bin" / "python";
+      if (std::filesystem::exists(python)) candidates.push_back(python.string());
+    }
+    candidates.push_back("python3");
+  }
+  for (const std::string& python : candidates) {
+    const std::string version =
+        FirstLine(ShellQuote(python) + " -c " +
+                  ShellQuote("from importlib import metadata; print(metadata.version('" +
+                             distribution + "'))") +
+                  " 2>/dev/null");
+    if (!version.empty()) return {python, version};
+  }
+  return {candidates.front(), ""};
+}
+
 // --- ONNX policy call ----------------------------------------------------------------------
 
 // rsim's executor against ONNX Runtime on the in-tree ACT (rskills/act-aloha/act.onnx) and the
@@ -257,17 +293,13 @@ OnnxComparison CompareOnnx(const Workspace& ws, const BenchOptions& options, con
       return result;
     }
   }
-  std::string python = options.peer_python;
-  if (python.empty()) {
-    const fs::path venv = ws.root / ".venv-export" / "bin" / "python";
-    python = fs::exists(venv) ? venv.string() : "python3";
-  }
-  const std::string version = FirstLine(
-      ShellQuote(python) + " -c 'import onnxruntime; print(onnxruntime.__version__)' 2>/dev/null");
+  const PeerPython peer_python = FindPeerPython(ws, options, "onnxruntime");
+  const std::string& python = peer_python.python;
+  const std::string& version = peer_python.version;
   if (version.empty()) {
     result.note = python +
-                  " cannot import onnxruntime: not measured (bash policies/export/setup_venv.sh "
-                  "installs the pinned one into .venv-export; or pass --peer-python)";
+                  " cannot import onnxruntime: not measured (bash scripts/peers/setup_venv.sh"
+                  " installs the pinned one into .venv-peers; or pass --peer-python)";
     return result;
   }
 
@@ -345,13 +377,135 @@ OnnxComparison CompareOnnx(const Workspace& ws, const BenchOptions& options, con
   return result;
 }
 
+// --- Peer harness: gym-aloha --------------------------------------------------------------
+
+// Episodes per second of the transfer-cube task in rsim and in gym-aloha from PyPI under a
+// LeRobot-style loop (scripts/peers/gym_aloha_episodes.py), both holding the first observed
+// joint positions so that neither times a network. rsim runs as `rsim run --skill act-aloha`
+// observes (the top camera at the 128x96 its model takes) and again with gym-aloha's camera (top
+// at 640x480). Both run plan.peer_steps control steps per episode, the reset included.
+struct GymAlohaComparison {
+  json ratio = nullptr;                // rsim as users run it over gym-aloha; null: not measured
+  json equal_cameras_ratio = nullptr;  // rsim rendering gym-aloha's camera over gym-aloha
+  std::string note;
+  json raw = json::object();
+};
+
+GymAlohaComparison CompareGymAloha(const Workspace& ws, const BenchOptions& options,
+                                   const Plan& plan, std::ostream& out) {
+  GymAlohaComparison result;
+  const PeerPython peer_python = FindPeerPython(ws, options, "gym-aloha");
+  if (peer_python.version.empty()) {
+    result.note = peer_python.python +
+                  " cannot import gym-aloha: not measured (bash scripts/peers/setup_venv.sh "
+                  "installs the pinned one into .venv-peers; or pass --peer-python)";
+    return result;
+  }
+  const std::string peer = ShellQuote(peer_python.python) + " " +
+                           ShellQuote((ws.root / "scripts/peers/gym_aloha_episodes.py").string()) +
+                           " --episodes " + std::to_string(plan.peer_episodes) + " --steps " +
+                           std::to_string(plan.peer_steps);
+
+  // The two rsim sides: act-aloha's observation, and gym-aloha's camera.
+  auto open = [&](int width, int height) {
+    SessionOptions so;
+    so.skill = "act-aloha";
+    so.task = "transfer_cube";
+    so.policy = "hold";
+    so.width = width;
+    so.height = height;
+    so.max_steps = plan.peer_steps;
+    return Session::Open(ws, so);
+  };
+  const std::unique_ptr<Session> users = open(128, 96);
+  const std::unique_ptr<Session> equal = open(640, 480);
+  Worker users_worker(*users), equal_worker(*equal);
+  std::string fault;
+  auto episodes_per_s = [&](Worker& worker, std::uint64_t seed0) {
+    const auto start = Clock::now();
+    for (int e = 0; e < plan.peer_episodes; ++e) {
+      const EpisodeResult r = worker.Run(seed0 + static_cast<std::uint64_t>(e));
+      if (r.outcome != Outcome::kCompleted && fault.empty()) {
+        fault = std::string(OutcomeName(r.outcome)) + ": " + r.detail;
+      }
+    }
+    return plan.peer_episodes / SecondsSince(start);
+  };
+  episodes_per_s(users_worker, 0);  // warm-up: contexts, buffers, caches
+  episodes_per_s(equal_worker, 0);
+  json peer_report;
+  auto peer_episodes_per_s = [&] {
+    peer_report = json::parse(CommandOutput(peer + " 2>/dev/null"), nullptr, false);
+    if (peer_report.is_discarded() || !peer_report.contains("episode_seconds") ||
+        peer_report["episode_seconds"].empty()) {
+      throw Error("bench: the gym-aloha peer printed no timings; run it by hand to see why: " +
+                  peer);
+    }
+    double seconds = 0;
+    for (const auto& t : peer_report["episode_seconds"]) seconds += t.get<double>();
+    return static_cast<double>(peer_report["episode_seconds"].size()) / seconds;
+  };
+  std::vector<double> rsim_eps, equal_eps, peer_eps, ratios, equal_ratios;
+  for (int r = 0; r < plan.peer_repeats; ++r) {
+    double a = 0, b = 0, g = 0;
+    if (r % 2 == 0) {
+      a = episodes_per_s(users_worker, 0);
+      b = episodes_per_s(equal_worker, 0);
+      g = peer_episodes_per_s();
+    } else {
+      g = peer_episodes_per_s();
+      b = episodes_per_s(equal_worker, 0);
+      a = episodes_per_s(users_worker, 0);
+    }
+    rsim_eps.push_back(a);
+    equal_eps.push_back(b);
+    peer_eps.push_back(g);
+    ratios.push_back(a / g);
+    equal_ratios.push_back(b / g);
+    out << "  gym-aloha repeat " << r + 1 << "/" << plan.peer_repeats << ": rsim " << a
+        << " episodes/s (128x96), " << b << " (640x480); gym-aloha " << g << " episodes/s\n";
+  }
+  if (!fault.empty()) throw Error("bench: an rsim episode did not complete: " + fault);
+  result.ratio = Median(ratios);
+  result.equal_cameras_ratio = Median(equal_ratios);
+  result.note = "episodes/s of transfer_cube (" + std::to_string(plan.peer_steps) +
+                " control steps, hold policy) in rsim as `rsim run --skill act-aloha` observes "
+                "(top camera at 128x96) over gym-aloha " +
+                peer_python.version +
+                " as LeRobot runs it (obs_type pixels_agent_pos, top at 640x480, a LeRobot-style "
+                "loop in Python); higher is better";
+  result.raw = {{"steps_per_episode", plan.peer_steps},
+                {"episodes_per_repeat", plan.peer_episodes},
+                {"rsim_episodes_per_s", rsim_eps},
+                {"rsim_equal_cameras_episodes_per_s", equal_eps},
+                {"gym_aloha_episodes_per_s", peer_eps},
+                {"rsim_median_episodes_per_s", Median(rsim_eps)},
+                {"rsim_equal_cameras_median_episodes_per_s", Median(equal_eps)},
+                {"gym_aloha_median_episodes_per_s", Median(peer_eps)},
+                {"peer", peer_report.is_object() ? peer_report.value("versions", json()) : json()},
+                {"mujoco_gl", peer_report.is_object() ? peer_report.value("mujoco_gl", "") : ""},
+                {"python", peer_python.python}};
+  return result;
+}
+
 }  // namespace
 
 int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream& out,
                  std::ostream& err) {
-  const Plan plan = options.quick
-                        ? Plan{.repeats = 5, .episodes = 2, .frames = 20, .onnx_calls = 20}
-                        : Plan{.repeats = 11, .episodes = 5, .frames = 60, .onnx_calls = 50};
+  const Plan plan = options.quick ? Plan{.repeats = 5,
+                                         .episodes = 2,
+                                         .frames = 20,
+                                         .onnx_calls = 20,
+                                         .peer_repeats = 5,
+                                         .peer_steps = 50,
+                                         .peer_episodes = 1}
+                                  : Plan{.repeats = 11,
+                                         .episodes = 5,
+                                         .frames = 60,
+                                         .onnx_calls = 50,
+                                         .peer_repeats = 5,
+                                         .peer_steps = 400,
+                                         .peer_episodes = 1};
   SessionOptions so;
   so.embodiment = "aloha";
   so.task = "transfer_cube";
@@ -492,6 +646,7 @@ int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream&
   report["gl"] = gl;
 
   const OnnxComparison onnx = CompareOnnx(ws, options, plan, out);
+  const GymAlohaComparison gym = CompareGymAloha(ws, options, plan, out);
 
   const double scaling_median = Median(scaling);
   const double bare_scaling_median = Median(bare_scaling);
@@ -501,7 +656,8 @@ int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream&
       {"scaling_2_workers", scaling_median},
       {"bare_scaling_2_threads", bare_scaling_median},
       {"scaling_vs_bare_scaling", scaling_median / bare_scaling_median},
-      {"speedup_vs_gym_aloha", nullptr},
+      {"speedup_vs_gym_aloha", gym.ratio},
+      {"speedup_vs_gym_aloha_equal_cameras", gym.equal_cameras_ratio},
       {"onnx_vs_onnxruntime", onnx.ratio},
   };
   report["ratio_notes"] = {
@@ -518,20 +674,22 @@ int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream&
        "physics-only evaluation throughput of 2 EpisodeRunner workers in 2 threads sharing one "
        "mjModel over 1 worker"},
       {"bare_scaling_2_threads", "the same for two bare mj_step loops over one"},
-      {"speedup_vs_gym_aloha",
-       "gym-aloha not installed: not measured (python3 -m venv /tmp/peers && /tmp/peers/bin/pip "
-       "install gym-aloha; see README Performance)"},
+      {"speedup_vs_gym_aloha", gym.note},
+      {"speedup_vs_gym_aloha_equal_cameras",
+       "the same, with rsim rendering gym-aloha's camera (top at 640x480) every step"},
       {"onnx_vs_onnxruntime", onnx.note},
   };
   report["targets"] = {{"rollout_vs_bare_step", ">= 0.95"},
                        {"render_vs_bare_render", "<= 1.10"},
                        {"scaling_2_workers", ">= 0.95 * bare_scaling_2_threads"},
+                       {"speedup_vs_gym_aloha", ">= 10"},
                        {"onnx_vs_onnxruntime", "<= 1.5"}};
   report["raw"] = {
       {"rollout_steps_per_s", {{"rsim_1_thread", rsim1}, {"bare_1_thread", bare1}}},
       {"scaling_steps_per_s", {{"rsim_2_threads", rsim2}, {"bare_2_threads", bare2}}},
       {"render_ms_per_frame", {{"rsim", rsim_ms}, {"bare", bare_ms}}},
       {"onnx_policy_call", onnx.raw},
+      {"gym_aloha_episodes", gym.raw},
       {"medians",
        {{"rsim_1_thread_steps_per_s", Median(rsim1)},
         {"bare_1_thread_steps_per_s", Median(bare1)},

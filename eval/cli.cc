@@ -290,8 +290,8 @@ int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   bench_cmd->add_flag("--quick", bench.quick, "Fewer repeats and episodes (minutes on 2 cores)");
   bench_cmd->add_option("--json", bench.json, "Write the report as JSON");
   bench_cmd->add_option("--peer-python", bench.peer_python,
-                        "Python that imports onnxruntime, for onnx_vs_onnxruntime (default: "
-                        ".venv-export/bin/python, else python3)");
+                        "Python for the peers (onnxruntime, gym-aloha); default: the first of "
+                        ".venv-peers, .venv-export and python3 that imports each");
 
   CollectOptions collect;
   CLI::App* collect_cmd = app.add_subcommand(
