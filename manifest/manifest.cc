@@ -231,7 +231,8 @@ void ParseManifestFields(ObjectReader& r, Manifest& m,
   r.Default("benchmarks", m.benchmarks,
             MapOf(Enum(EnumSet{"benchmark suite", benchmark_keys}),
                   Number({.minimum = 0.0, .maximum = 1.0})),
-            "suite id -> success rate in [0, 1]; keys are rsim suites (eval/suites) or "
+            "suite id -> the suite's score in [0, 1] (its success rate or average max reward); "
+            "keys are rsim suites (eval/suites) or "
             "OpenRAL benchmark names");
   r.Default("evaluated_tasks", m.evaluated_tasks, ListOf(Text()));
   r.Optional("sim_env_control_mode", m.sim_env_control_mode, Text());
