@@ -13,6 +13,8 @@ import math
 import torch
 from torch import nn
 
+from act_model import SpatialSoftmax
+
 
 class SinusoidalEmbedding(nn.Module):
     def __init__(self, dim: int):
@@ -108,3 +110,30 @@ class ObservationEncoder(nn.Module):
         state_n = (state - self.state_low) / (self.state_high - self.state_low) * 2 - 1
         features = self.cnn(image - 0.5).flatten(1)
         return self.project(torch.cat([features, state_n], dim=1))
+
+
+class KeypointEncoder(nn.Module):
+    """state [B, S] and image [B, 3, H, W] in [0, 1] -> global_cond [B, C], through K learned
+    keypoints (Diffusion Policy's spatial softmax) on a three-layer CNN at stride 4.
+
+    The shipped diffusion-pusht's encoder: it is about half the cost of ObservationEncoder to
+    train on two CPU cores, and a PushT policy needs where the block and its bar are, which is what
+    a keypoint says, more than what a pooled feature map says."""
+
+    def __init__(self, state_dim, image_hw, cond_dim=128, channels=32, keypoints=32):
+        super().__init__()
+        self.cnn = nn.Sequential(
+            nn.Conv2d(3, channels, 5, stride=2, padding=2), nn.ReLU(),
+            nn.Conv2d(channels, channels, 3, stride=2, padding=1), nn.ReLU(),
+            nn.Conv2d(channels, channels, 3, padding=1), nn.ReLU())
+        h, w = image_hw
+        self.keypoints = SpatialSoftmax(channels, keypoints, ((h + 3) // 4, (w + 3) // 4))
+        self.project = nn.Sequential(nn.Linear(2 * keypoints + state_dim, cond_dim), nn.Mish(),
+                                     nn.Linear(cond_dim, cond_dim))
+        self.register_buffer("state_low", torch.zeros(state_dim))
+        self.register_buffer("state_high", torch.ones(state_dim))
+
+    def forward(self, state, image):
+        state_n = (state - self.state_low) / (self.state_high - self.state_low) * 2 - 1
+        points = self.keypoints(self.cnn(image - 0.5)).flatten(1)
+        return self.project(torch.cat([points, state_n], dim=1))

@@ -49,6 +49,22 @@ class RsimNoise:
         return out
 
 
+def ddim_chunk(encoder, denoiser, state, image, seed, shape, train_steps=100, inference_steps=10):
+    """The chunk rsim's policy call should produce: encode, DDIM (eta 0, leading spacing, the
+    squared-cosine schedule, clip 1) from RsimNoise(seed), in the normalised action space."""
+    scheduler = DDIMScheduler(num_train_timesteps=train_steps, beta_schedule="squaredcos_cap_v2",
+                              clip_sample=True, set_alpha_to_one=True, prediction_type="epsilon",
+                              timestep_spacing="leading")
+    scheduler.set_timesteps(inference_steps)
+    with torch.no_grad():
+        cond = encoder(state, image)
+        sample = torch.from_numpy(RsimNoise(seed).fill(int(np.prod(shape)))).reshape(1, *shape)
+        for t in scheduler.timesteps:
+            eps = denoiser(sample, torch.tensor([int(t)]), cond)
+            sample = scheduler.step(eps, t, sample).prev_sample
+    return sample[0].numpy()
+
+
 def model(t, x):
     """The analytic stand-in for a denoiser; the C++ test computes the same."""
     i = np.arange(x.size, dtype=np.float64)

@@ -15,11 +15,10 @@ from pathlib import Path
 import numpy as np
 import onnx
 import torch
-from diffusers import DDIMScheduler
 from torch import nn
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from make_diffusion_reference import RsimNoise  # noqa: E402
+from make_diffusion_reference import ddim_chunk  # noqa: E402
 
 OUT = Path(__file__).resolve().parents[2] / "tests" / "testdata" / "onnx_skills"
 CHUNK, N_DOF, COND = 16, 2, 16
@@ -89,17 +88,8 @@ def main():
     onnx.save(proto, str(path))
 
     # The expected chunk: DDIM from rsim's noise for episode seed 1000 (no per-step noise).
-    scheduler = DDIMScheduler(num_train_timesteps=100, beta_schedule="squaredcos_cap_v2",
-                              clip_sample=True, set_alpha_to_one=True, prediction_type="epsilon",
-                              timestep_spacing="leading")
-    scheduler.set_timesteps(10)
-    with torch.no_grad():
-        cond = encoder(state, image_f)
-        sample = torch.from_numpy(RsimNoise(1000).fill(CHUNK * N_DOF)).reshape(1, CHUNK, N_DOF)
-        for t in scheduler.timesteps:
-            eps = denoiser(sample, torch.tensor([int(t)]), cond)
-            sample = scheduler.step(eps, t, sample).prev_sample
-    action = sample[0].numpy() * np.array(SCALE, np.float32) + np.array(OFFSET, np.float32)
+    sample = ddim_chunk(encoder, denoiser, state, image_f, 1000, (CHUNK, N_DOF))
+    action = sample * np.array(SCALE, np.float32) + np.array(OFFSET, np.float32)
     np.save(OUT / "tiny_diffusion.observation.state.npy", state.numpy())
     np.save(OUT / "tiny_diffusion.observation.image.npy", image.numpy())
     np.save(OUT / "tiny_diffusion.action_seed1000.npy", action.astype(np.float32))

@@ -2,19 +2,24 @@
 exports it as the encoder + denoiser pair rsim samples in C++.
 
     python policies/export/train_diffusion.py --data data/pusht_96x96 \
-        --out policies/export/runs/diffusion_pusht --steps 20000
+        --out policies/export/runs/diffusion_pusht --steps 20000 --lr 5e-4 --noise-samples 2
     python policies/export/train_diffusion.py --data data/pusht_96x96 \
-        --out policies/export/runs/diffusion_pusht --export rskills/diffusion-pusht
+        --out policies/export/runs/diffusion_pusht_ft --steps 9000 --lr 3e-4 --noise-samples 2 \
+        --seed 1 --init-from policies/export/runs/diffusion_pusht/checkpoint.pt [--export DIR]
+
+(the shipped diffusion-pusht: a first stage, then a second one from its EMA weights.)
 
 Training: epsilon prediction under diffusers' DDPMScheduler (squared-cosine, 100 steps), actions
 normalised to [-1, 1] by the dataset's min/max, an exponential moving average of the weights
 (what is exported). Checkpoints every --checkpoint-every steps and resumes from --out, like
 train_act.py. Export writes encoder.onnx and denoiser.onnx with the schedule, the action scale
-and offset and the provenance in the denoiser's metadata, and provenance.json.
+and offset and the provenance in the denoiser's metadata, provenance.json, and test_io/ (a dataset
+frame and the chunk the PyTorch pipeline samples from it, which rsim's test compares with).
 """
 
 import argparse
 import copy
+import hashlib
 import json
 import sys
 import time
@@ -25,16 +30,19 @@ import torch
 from diffusers import DDPMScheduler
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from diffusion_model import ConditionalUnet1D, ObservationEncoder  # noqa: E402
+from diffusion_model import ConditionalUnet1D, KeypointEncoder, ObservationEncoder  # noqa: E402
+from make_diffusion_reference import ddim_chunk  # noqa: E402
 from train_act import learning_rate, load_dataset, save_atomically  # noqa: E402
 
-CONFIG_KEYS = ("data", "horizon", "batch", "lr", "steps", "seed", "camera", "train_steps")
+CONFIG_KEYS = ("data", "horizon", "batch", "lr", "steps", "seed", "camera", "train_steps",
+               "encoder", "noise_samples", "init_from")
+ENCODERS = {"cnn": ObservationEncoder, "keypoints": KeypointEncoder}
 
 
 class Policy(torch.nn.Module):
-    def __init__(self, state_dim, action_dim, image_hw):
+    def __init__(self, state_dim, action_dim, image_hw, encoder="keypoints"):
         super().__init__()
-        self.encoder = ObservationEncoder(state_dim, image_hw)
+        self.encoder = ENCODERS[encoder](state_dim, image_hw)
         self.denoiser = ConditionalUnet1D(action_dim, 128)
 
 
@@ -50,9 +58,14 @@ def main():
     parser.add_argument("--train-steps", type=int, default=100, help="diffusion timesteps")
     parser.add_argument("--inference-steps", type=int, default=10, help="DDIM steps at export")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--encoder", choices=sorted(ENCODERS), default="keypoints")
+    parser.add_argument("--noise-samples", type=int, default=1,
+                        help="noisy copies of each sample's chunk: the encoder runs once for all")
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--checkpoint-every", type=int, default=250)
     parser.add_argument("--stop-after", type=int, default=0)
+    parser.add_argument("--init-from", help="start from another run's checkpoint.pt (its EMA "
+                        "weights; a fresh optimiser and learning-rate schedule)")
     parser.add_argument("--export", help="skill folder: write encoder.onnx + denoiser.onnx there")
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
@@ -67,7 +80,7 @@ def main():
     state_dim, action_dim = all_states.shape[1], all_actions.shape[1]
     image_hw = images[0].shape[1:3]
 
-    policy = Policy(state_dim, action_dim, image_hw)
+    policy = Policy(state_dim, action_dim, image_hw, args.encoder)
     policy.encoder.state_low.copy_(torch.from_numpy(all_states.min(0)))
     policy.encoder.state_high.copy_(torch.from_numpy(np.maximum(all_states.max(0),
                                                                 all_states.min(0) + 1e-3)))
@@ -76,6 +89,12 @@ def main():
     scheduler = DDPMScheduler(num_train_timesteps=args.train_steps,
                               beta_schedule="squaredcos_cap_v2", clip_sample=True,
                               prediction_type="epsilon")
+    if args.init_from:
+        start = torch.load(args.init_from, weights_only=False)
+        policy.load_state_dict(start["ema"])  # the smoother weights the first run exported
+        ema.load_state_dict(start["ema"])
+        config["init_from_sha256"] = hashlib.sha256(Path(args.init_from).read_bytes()).hexdigest()
+        config["init_from_step"] = start["step"]
     rng = np.random.default_rng(args.seed)
     torch.manual_seed(args.seed)
     step = 0
@@ -95,7 +114,8 @@ def main():
         print(f"resuming {out} at step {step}/{args.steps}", flush=True)
 
     if args.export:
-        export(ema, args, config, step, action_low, action_high, checkpoint_path, image_hw)
+        export(ema, args, config, step, action_low, action_high, checkpoint_path, image_hw,
+               (states[0][0], images[0][0]))
         return
 
     def checkpoint_now():
@@ -122,11 +142,12 @@ def main():
                 future = actions[e][t:t + args.horizon]
                 target[i, :len(future)] = future
                 target[i, len(future):] = future[-1]
-            x0 = (torch.from_numpy(target) - low) / span * 2 - 1
+            x0 = ((torch.from_numpy(target) - low) / span * 2 - 1).repeat(args.noise_samples, 1, 1)
             noise = torch.randn_like(x0)
-            k = torch.from_numpy(rng.integers(0, args.train_steps, args.batch))
+            k = torch.from_numpy(rng.integers(0, args.train_steps, len(x0)))
             noisy = scheduler.add_noise(x0, noise, k)
-            predicted = policy.denoiser(noisy, k, policy.encoder(state, image))
+            cond = policy.encoder(state, image).repeat(args.noise_samples, 1)
+            predicted = policy.denoiser(noisy, k, cond)
             loss = torch.nn.functional.mse_loss(predicted, noise)
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
@@ -154,8 +175,9 @@ def main():
     print(f"done: {checkpoint_path}", flush=True)
 
 
-def export(ema, args, config, step, action_low, action_high, checkpoint_path, image_hw):
-    import hashlib
+def export(ema, args, config, step, action_low, action_high, checkpoint_path, image_hw, sample):
+    """Writes the two ONNX files, provenance.json and test_io/: the first frame of the dataset
+    and the chunk the Python pipeline samples from it for episode seed 1000 (the C++ test)."""
     import onnx
     folder = Path(args.export)
     folder.mkdir(parents=True, exist_ok=True)
@@ -206,6 +228,17 @@ def export(ema, args, config, step, action_low, action_high, checkpoint_path, im
     for name in ("encoder.onnx", "denoiser.onnx"):
         provenance[f"{name}_sha256"] = hashlib.sha256((folder / name).read_bytes()).hexdigest()
     (folder / "provenance.json").write_text(json.dumps(provenance, indent=2) + "\n")
+
+    test_io = folder / "test_io"
+    test_io.mkdir(exist_ok=True)
+    state_np, image_np = sample
+    state = torch.from_numpy(state_np).unsqueeze(0)
+    image = torch.from_numpy(image_np).permute(2, 0, 1).unsqueeze(0).float() / 255.0
+    chunk = ddim_chunk(ema.encoder, ema.denoiser, state, image, 1000, (args.horizon, action_dim),
+                       args.train_steps, args.inference_steps)
+    np.save(test_io / "observation.state.npy", state.numpy())
+    np.save(test_io / f"{image_key}.npy", image_np)
+    np.save(test_io / "action_seed1000.npy", (chunk * scale + offset).astype(np.float32))
     print(f"exported step {step} to {folder}")
 
 

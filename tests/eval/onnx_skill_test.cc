@@ -1,12 +1,15 @@
 // A skill whose own policy is an ONNX export (runtime: onnx, weights_uri: local://...onnx): the
 // session loads the model, renders at its image size, checks it against the manifest and the
 // scene bindings before any control, and runs it on rsim's executor; the static gate reports a
-// model that breaks the contract. The models are policies/export/make_act_test_models.py's
-// (tests/testdata/onnx_skills/), with PyTorch's output for a sample input.
+// model that breaks the contract. The models are policies/export/make_act_test_models.py's and
+// make_diffusion_test_models.py's (tests/testdata/onnx_skills/), with PyTorch's output for a
+// sample input, and the shipped diffusion-pusht with its own.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -264,19 +267,12 @@ class DiffusionSkillTest : public OnnxSkillTest {
   }
 };
 
-TEST_F(DiffusionSkillTest, PolicyCallEqualsThePythonPipelineForTheSameSeed) {
-  SessionOptions options = Options(DiffusionSkill("tiny_diffusion_encoder.onnx"));
-  const auto session = Session::Open(ws_, options);
-  EXPECT_EQ(session->policy().name, "onnx_diffusion");
-  EXPECT_EQ(session->render().width, 96);
-  EXPECT_EQ(session->rollout().chunks.n_action_steps, 8);
-  auto policy = session->policy().create({session->model(), session->spec(), session->actions(),
-                                          session->onnx_model(), &session->onnx_contract(),
-                                          session->onnx_encoder()});
-
-  const nn::Tensor state = nn::ReadNpy(kModels / "tiny_diffusion.observation.state.npy");
-  const nn::Tensor image = nn::ReadNpy(kModels / "tiny_diffusion.observation.image.npy");
-  const nn::Tensor expected = nn::ReadNpy(kModels / "tiny_diffusion.action_seed1000.npy");
+// One policy call on a PushT observation read from .npy files (state float32 [1, 2], image uint8
+// [96, 96, 3]), for episode seed `seed`.
+policies::ActionChunk CallOnce(policies::Policy& policy, const fs::path& state_file,
+                               const fs::path& image_file, std::uint64_t seed) {
+  const nn::Tensor state = nn::ReadNpy(state_file);
+  const nn::Tensor image = nn::ReadNpy(image_file);
   const std::vector<double> state_values(state.data<float>(), state.data<float>() + 2);
   const std::vector<policies::ImageView> images = {
       {"observation.image", 96, 96,
@@ -285,10 +281,30 @@ TEST_F(DiffusionSkillTest, PolicyCallEqualsThePythonPipelineForTheSameSeed) {
   policies::Observation observation;
   observation.state = state_values;
   observation.images = images;
-
   policies::ActionChunk chunk;
-  policy->Reset(1000);
-  policy->Act(observation, chunk);
+  policy.Reset(seed);
+  policy.Act(observation, chunk);
+  return chunk;
+}
+
+std::unique_ptr<policies::Policy> OwnPolicy(const Session& session) {
+  return session.policy().create({session.model(), session.spec(), session.actions(),
+                                  session.onnx_model(), &session.onnx_contract(),
+                                  session.onnx_encoder()});
+}
+
+TEST_F(DiffusionSkillTest, PolicyCallEqualsThePythonPipelineForTheSameSeed) {
+  SessionOptions options = Options(DiffusionSkill("tiny_diffusion_encoder.onnx"));
+  const auto session = Session::Open(ws_, options);
+  EXPECT_EQ(session->policy().name, "onnx_diffusion");
+  EXPECT_EQ(session->render().width, 96);
+  EXPECT_EQ(session->rollout().chunks.n_action_steps, 8);
+  auto policy = OwnPolicy(*session);
+
+  const fs::path state = kModels / "tiny_diffusion.observation.state.npy";
+  const fs::path image = kModels / "tiny_diffusion.observation.image.npy";
+  const nn::Tensor expected = nn::ReadNpy(kModels / "tiny_diffusion.action_seed1000.npy");
+  const policies::ActionChunk chunk = CallOnce(*policy, state, image, 1000);
   ASSERT_EQ(chunk.rows, 16);
   ASSERT_EQ(chunk.dim, 2);
   for (int i = 0; i < 32; ++i) {
@@ -296,18 +312,39 @@ TEST_F(DiffusionSkillTest, PolicyCallEqualsThePythonPipelineForTheSameSeed) {
         << "value " << i;  // actions span hundreds of PushT units: 1e-5 relative
   }
   // The noise comes from the episode seed: the same seed repeats the chunk, another does not.
-  policies::ActionChunk again, other;
-  policy->Reset(1000);
-  policy->Act(observation, again);
-  EXPECT_EQ(again.values, chunk.values);
-  policy->Reset(1001);
-  policy->Act(observation, other);
-  EXPECT_NE(other.values, chunk.values);
+  EXPECT_EQ(CallOnce(*policy, state, image, 1000).values, chunk.values);
+  EXPECT_NE(CallOnce(*policy, state, image, 1001).values, chunk.values);
 
   Worker worker(*session);
   const EpisodeResult result = worker.Run(1000);
   EXPECT_EQ(result.outcome, Outcome::kCompleted) << result.detail;
   EXPECT_EQ(result.policy_calls, 1);  // 6 steps, 8 executed per chunk
+}
+
+// The in-tree diffusion-pusht as it ships: train_diffusion.py's export wrote a dataset frame and
+// the chunk the PyTorch pipeline (encoder, ten DDIM steps from rsim's noise for seed 1000,
+// unnormalisation) samples from it.
+TEST_F(DiffusionSkillTest, ShippedDiffusionPushtEqualsThePythonPipeline) {
+  const fs::path skill = kRoot / "rskills" / "diffusion-pusht";
+  const auto session = Session::Open(ws_, Options(skill / "rskill.yaml"));
+  ASSERT_EQ(session->policy().name, "onnx_diffusion");
+  EXPECT_TRUE(session->policy_is_skills_own());
+  EXPECT_EQ(session->render().width, 96);
+  auto policy = OwnPolicy(*session);
+  const nn::Tensor expected = nn::ReadNpy(skill / "test_io" / "action_seed1000.npy");
+  const policies::ActionChunk chunk = CallOnce(*policy, skill / "test_io" / "observation.state.npy",
+                                               skill / "test_io" / "observation.image.npy", 1000);
+  ASSERT_EQ(chunk.rows, 16);
+  ASSERT_EQ(chunk.dim, 2);
+  ASSERT_EQ(expected.size(), 32);
+  double max_error = 0, max_value = 0;
+  for (int i = 0; i < 32; ++i) {
+    const double want = expected.data<float>()[i];
+    max_error = std::max(max_error, std::abs(chunk.values[static_cast<std::size_t>(i)] - want));
+    max_value = std::max(max_value, std::abs(want));
+  }
+  EXPECT_LE(max_error / max_value, 1e-4) << "max abs error " << max_error << " PushT units";
+  RecordProperty("relative_error", std::to_string(max_error / max_value));
 }
 
 TEST_F(DiffusionSkillTest, EncoderMustBeAnOnnxFileInsideTheSkill) {
