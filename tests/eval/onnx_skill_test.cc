@@ -326,7 +326,10 @@ TEST_F(DiffusionSkillTest, PolicyCallEqualsThePythonPipelineForTheSameSeed) {
 // unnormalisation) samples from it.
 TEST_F(DiffusionSkillTest, ShippedDiffusionPushtEqualsThePythonPipeline) {
   const fs::path skill = kRoot / "rskills" / "diffusion-pusht";
-  const auto session = Session::Open(ws_, Options(skill / "rskill.yaml"));
+  // The source tree itself (read only): its suites are the manifest's benchmarks keys.
+  Workspace tree;
+  tree.root = kRoot;
+  const auto session = Session::Open(tree, Options(skill / "rskill.yaml"));
   ASSERT_EQ(session->policy().name, "onnx_diffusion");
   EXPECT_TRUE(session->policy_is_skills_own());
   EXPECT_EQ(session->render().width, 96);
