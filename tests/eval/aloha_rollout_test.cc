@@ -15,6 +15,7 @@
 #include "policies/policy.h"
 #include "sim/scene.h"
 #include "sim/task.h"
+#include "tests/temp_path.h"
 
 namespace rsim::eval {
 namespace {
@@ -102,7 +103,7 @@ TEST(RunCommandTest, SkillsOwnPolicyThatCannotRunIsExplained) {
 }
 
 TEST(RunCommandTest, EmbodimentRunWritesJsonWithEveryEpisode) {
-  const std::string json = (std::filesystem::temp_directory_path() / "rsim_run_hold.json").string();
+  const std::string json = rsim::testing::UniqueTempPath("rsim_run_hold").string() + ".json";
   const CliRun run = Rsim({"run", "--embodiment", "aloha", "--task", "transfer_cube", "--policy",
                            "hold", "--episodes", "2", "--seed", "7", "--json", json});
   ASSERT_EQ(run.code, kExitOk) << run.err;
@@ -116,6 +117,7 @@ TEST(RunCommandTest, EmbodimentRunWritesJsonWithEveryEpisode) {
   EXPECT_EQ(j["episodes"][0]["steps"], 400);
   EXPECT_EQ(j["summary"]["success_rate"], 0.0);
   EXPECT_EQ(j["provenance"]["mujoco_version"], "3.17.0");
+  std::filesystem::remove(json);
 }
 
 TEST(RunCommandTest, UnknownPolicyAndTaskNameTheChoices) {

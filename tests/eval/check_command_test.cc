@@ -6,9 +6,11 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "eval/cli.h"
 #include "tests/manifest/test_util.h"
+#include "tests/temp_path.h"
 
 namespace rsim::eval {
 namespace {
@@ -35,11 +37,14 @@ actions: [transfer]
 class CheckTest : public ::testing::Test {
  protected:
   std::string Write(const std::string& yaml) {
-    const auto dir =
-        std::filesystem::temp_directory_path() / ("rsim_check_" + std::to_string(n_++));
+    const std::filesystem::path dir = rsim::testing::UniqueTempPath("rsim_check");
     std::filesystem::create_directories(dir);
+    dirs_.push_back(dir);
     std::ofstream(dir / "rskill.yaml") << yaml;
     return (dir / "rskill.yaml").string();
+  }
+  void TearDown() override {
+    for (const auto& dir : dirs_) std::filesystem::remove_all(dir);
   }
   // Runs `rsim check` on `yaml`; returns {exit code, report text}.
   std::pair<int, std::string> Check(const std::string& yaml) {
@@ -49,7 +54,7 @@ class CheckTest : public ::testing::Test {
     const int code = CheckCommand(Workspace::Discover(), options, out);
     return {code, out.str()};
   }
-  int n_ = 0;
+  std::vector<std::filesystem::path> dirs_;
 };
 
 TEST_F(CheckTest, InTreeActAlohaPasses) {

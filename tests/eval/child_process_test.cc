@@ -27,6 +27,7 @@
 #include "eval/results.h"
 #include "eval/watchdog.h"
 #include "eval/writeback.h"
+#include "tests/temp_path.h"
 
 namespace rsim::eval {
 namespace {
@@ -66,16 +67,7 @@ nlohmann::json WithoutTimings(nlohmann::json j) {
 class ChildProcessTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("rsim_child_test_" +
-             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(root_);
-    fs::create_directories(root_ / "eval" / "suites");
-    fs::create_directories(root_ / "rskills");
-    fs::create_directory_symlink(kRoot / "scenes", root_ / "scenes");
-    for (const auto& e : fs::directory_iterator(kRoot / "eval" / "suites")) {
-      fs::copy_file(e.path(), root_ / "eval" / "suites" / e.path().filename());
-    }
+    root_ = rsim::testing::MakeTempWorkspace("rsim_child_test", true);
     std::ofstream(root_ / "eval" / "suites" / (std::string(kSuite) + ".yaml"))
         << "id: " << kSuite
         << "\ndescription: Short transfer-cube suite for tests.\nembodiment: aloha\n"

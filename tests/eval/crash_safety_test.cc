@@ -23,6 +23,7 @@
 #include "eval/results.h"
 #include "eval/writeback.h"
 #include "manifest/error.h"
+#include "tests/temp_path.h"
 
 namespace rsim::eval {
 namespace {
@@ -70,16 +71,7 @@ int Leftovers(const fs::path& dir) {
 class CrashSafetyTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("rsim_crash_test_" +
-             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(root_);
-    fs::create_directories(root_ / "eval" / "suites");
-    fs::create_directories(root_ / "rskills");
-    fs::create_directory_symlink(kRoot / "scenes", root_ / "scenes");
-    for (const auto& e : fs::directory_iterator(kRoot / "eval" / "suites")) {
-      fs::copy_file(e.path(), root_ / "eval" / "suites" / e.path().filename());
-    }
+    root_ = rsim::testing::MakeTempWorkspace("rsim_crash_test", true);
     std::ofstream(root_ / "eval" / "suites" / "rsim_test_transfer.yaml")
         << "id: rsim_test_transfer\ndescription: Short transfer-cube suite for tests.\n"
            "embodiment: aloha\ntasks: [transfer_cube]\nepisodes: 6\nbase_seed: 2000\nmax_steps: "
@@ -225,7 +217,7 @@ TEST(FaultInjectionTest, LongStepNameIsTruncatedNotOverread) {
 }
 
 TEST(JournalTest, MalformedLineInTheMiddleIsAnErrorWithItsLine) {
-  const fs::path dir = fs::temp_directory_path() / "rsim_journal_middle";
+  const fs::path dir = rsim::testing::UniqueTempPath("rsim_journal_middle");
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "journal.jsonl") << "{\"journal\":1}\n{\"task\": oops\n{\"journal\":1}\n";

@@ -16,6 +16,7 @@
 #include "eval/results.h"
 #include "eval/writeback.h"
 #include "manifest/error.h"
+#include "tests/temp_path.h"
 
 namespace rsim::eval {
 namespace {
@@ -30,16 +31,7 @@ const fs::path kRoot = RSIM_SOURCE_DIR;
 class EvalTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("rsim_eval_test_" +
-             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(root_);
-    fs::create_directories(root_ / "eval" / "suites");
-    fs::create_directories(root_ / "rskills");
-    fs::create_directory_symlink(kRoot / "scenes", root_ / "scenes");
-    for (const auto& e : fs::directory_iterator(kRoot / "eval" / "suites")) {
-      fs::copy_file(e.path(), root_ / "eval" / "suites" / e.path().filename());
-    }
+    root_ = rsim::testing::MakeTempWorkspace("rsim_eval_test", true);
     std::ofstream(root_ / "eval" / "suites" / "rsim_test_transfer.yaml")
         << "id: rsim_test_transfer\ndescription: Short transfer-cube suite for tests.\n"
            "embodiment: aloha\ntasks: [transfer_cube]\nepisodes: 6\nbase_seed: 2000\nmax_steps: "

@@ -12,6 +12,7 @@
 
 #include "eval/check_command.h"
 #include "eval/cli.h"
+#include "tests/temp_path.h"
 
 namespace rsim::eval {
 namespace {
@@ -44,7 +45,8 @@ TEST(MatrixTest, EveryVerdictAndReasonAsWrittenByHand) {
 }
 
 TEST(MatrixTest, CheckAllExitsOneWhenAVerdictDiffers) {
-  const fs::path wrong = fs::temp_directory_path() / "rsim_wrong_matrix.yaml";
+  const fs::path wrong =
+      fs::path(rsim::testing::UniqueTempPath("rsim_wrong_matrix").string() + ".yaml");
   std::ifstream in(kRoot / "tests/testdata/compatibility_matrix.yaml");
   std::stringstream text;
   text << in.rdbuf();
@@ -57,6 +59,7 @@ TEST(MatrixTest, CheckAllExitsOneWhenAVerdictDiffers) {
       out.str(),
       AllOf(HasSubstr("MISMATCH diffusion-pusht on aloha: incompatible, expected compatible"),
             HasSubstr("MISMATCH diffusion-pusht on pusht: compatible, expected incompatible")));
+  fs::remove(wrong);
 }
 
 std::pair<int, std::string> CheckCustom(const std::string& manifest,
@@ -97,7 +100,7 @@ TEST(CustomRigTest, EachFaultIsNamed) {
 }
 
 TEST(CustomRigTest, TheRobotFileIsVerifiedAgainstTheUserScene) {
-  const fs::path dir = fs::temp_directory_path() / "rsim_custom_robot";
+  const fs::path dir = rsim::testing::UniqueTempPath("rsim_custom_robot");
   fs::create_directories(dir);
   fs::copy_file(kCustom / "arm.xml", dir / "arm.xml", fs::copy_options::overwrite_existing);
   std::ifstream in(kCustom / "arm_robot.yaml");
@@ -111,6 +114,7 @@ TEST(CustomRigTest, TheRobotFileIsVerifiedAgainstTheUserScene) {
   EXPECT_THAT(report,
               AllOf(HasSubstr("FAIL robot file: actuator yaw serves group 3 (joint_position)"),
                     HasSubstr("found MJCF group 2")));
+  fs::remove_all(dir);
 }
 
 }  // namespace

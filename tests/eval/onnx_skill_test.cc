@@ -21,6 +21,7 @@
 #include "nn/executor.h"
 #include "nn/model.h"
 #include "nn/npy.h"
+#include "tests/temp_path.h"
 
 namespace rsim::eval {
 namespace {
@@ -62,13 +63,7 @@ evaluated_tasks: [transfer_cube]
 class OnnxSkillTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("rsim_onnx_skill_test_" +
-             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(root_);
-    fs::create_directories(root_ / "rskills");
-    fs::create_directories(root_ / "eval" / "suites");
-    fs::create_directory_symlink(kRoot / "scenes", root_ / "scenes");
+    root_ = rsim::testing::MakeTempWorkspace("rsim_onnx_skill_test", false);
     ws_.root = root_;
   }
   void TearDown() override { fs::remove_all(root_); }

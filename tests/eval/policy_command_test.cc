@@ -8,6 +8,7 @@
 
 #include "eval/cli.h"
 #include "nn/npy.h"
+#include "tests/temp_path.h"
 
 namespace rsim::eval {
 namespace {
@@ -57,7 +58,8 @@ TEST(PolicyCommandTest, InspectRefusesABadFileWithExitTwo) {
 }
 
 TEST(PolicyCommandTest, RunWritesOutputsThatMatchPyTorch) {
-  const std::filesystem::path out = std::filesystem::temp_directory_path() / "rsim_policy_run.npy";
+  const std::filesystem::path out =
+      std::filesystem::path(rsim::testing::UniqueTempPath("rsim_policy_run").string() + ".npy");
   const CliRun run =
       Rsim({"policy", "run", (kData / "mlp.onnx").string(), "--input",
             "obs=" + (kData / "mlp_b3_input.npy").string(), "--output", "action=" + out.string()});

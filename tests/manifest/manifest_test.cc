@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "tests/manifest/test_util.h"
+#include "tests/temp_path.h"
 
 namespace rsim::manifest {
 namespace {
@@ -179,7 +180,7 @@ TEST(ManifestTest, WeightsUriSchemesAndConfinement) {
 }
 
 TEST(ManifestTest, LocalWeightsResolveInsideTheSkillFolder) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rsim_local_weights";
+  const std::filesystem::path dir = rsim::testing::UniqueTempPath("rsim_local_weights");
   std::filesystem::create_directories(dir / "weights");
   std::ofstream(dir / "weights" / "model.onnx") << "x";
   ManifestContext context = TestContext();
@@ -193,6 +194,7 @@ TEST(ManifestTest, LocalWeightsResolveInsideTheSkillFolder) {
       WithKey(kValid, "weights_uri", "weights_uri: local://weights/no.onnx");
   EXPECT_THAT(ErrorOf(missing, context),
               AllOf(HasSubstr("weights_uri: local weights not found"), HasSubstr("no.onnx")));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ManifestTest, EmbodimentTags) {

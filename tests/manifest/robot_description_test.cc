@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "tests/manifest/test_util.h"
+#include "tests/temp_path.h"
 
 namespace rsim::manifest {
 namespace {
@@ -30,10 +31,11 @@ state: {group: 1}
 class RobotDescriptionTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / "rsim_robot_test";
+    dir_ = rsim::testing::UniqueTempPath("rsim_robot_test");
     std::filesystem::create_directories(dir_);
     std::ofstream(dir_ / "robot.xml") << "<mujoco/>";
   }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
   LoadedRobot Parse(const std::string& yaml) {
     return ParseRobot(LoadYamlString(yaml, (dir_ / "robot.yaml").string()));
   }

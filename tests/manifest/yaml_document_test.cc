@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "tests/manifest/test_util.h"
+#include "tests/temp_path.h"
 
 namespace rsim::manifest {
 namespace {
@@ -99,7 +100,8 @@ TEST(YamlDocumentTest, AliasBombIsRefusedByTheExpansionLimit) {
 }
 
 TEST(YamlDocumentTest, HugeFileIsRefusedBeforeReading) {
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "rsim_10mb.yaml";
+  const std::filesystem::path file =
+      std::filesystem::path(rsim::testing::UniqueTempPath("rsim_10mb").string() + ".yaml");
   {
     std::ofstream out(file);
     const std::string line = "key_" + std::string(90, 'x') + ": 1\n";

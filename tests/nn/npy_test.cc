@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "manifest/error.h"
+#include "tests/temp_path.h"
 
 namespace rsim::nn {
 namespace {
@@ -57,7 +58,8 @@ TEST(NpyTest, RoundTripsEveryTypeAndRank) {
               std::string(reinterpret_cast<const char*>(t.raw()), t.bytes()));
   }
   // through a file
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "rsim_npy_test.npy";
+  const std::filesystem::path file =
+      std::filesystem::path(rsim::testing::UniqueTempPath("rsim_npy_test").string() + ".npy");
   WriteNpy(file, tensors[0]);
   const Tensor read = ReadNpy(file);
   EXPECT_EQ(read.values<float>()[0], 1.5f);
