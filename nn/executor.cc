@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <unordered_map>
 
 #include "nn/proto_tensor.h"
@@ -61,7 +62,7 @@ Attributes ReadAttributes(const onnx::NodeProto& node, const std::string& node_n
 
 Executor::~Executor() = default;
 
-Executor::Executor(const Model& model)
+Executor::Executor(const Model& model, const ExecutorOptions& options)
     : origin_(model.origin()), inputs_(model.inputs()), outputs_(model.outputs()) {
   const onnx::GraphProto& graph = model.proto().graph();
   std::vector<Diagnostic> problems;
@@ -199,8 +200,87 @@ Executor::Executor(const Model& model)
     problem("graph", "the graph has a cycle through nodes " + stuck, "an acyclic graph");
   }
 
+  // for fusion: which nodes read each value (once per use), and which values leave the graph
+  std::vector<std::vector<int>> readers(slot_of.size());
+  for (int n = 0; n < node_count; ++n) {
+    for (const std::string& in : graph.node(n).input()) {
+      const auto it = slot_of.find(in);
+      if (!in.empty() && it != slot_of.end()) readers[it->second].push_back(n);
+    }
+  }
+  std::vector<bool> leaves_graph(slot_of.size(), false);
+  for (const ValueInfo& output : outputs_) {
+    const auto it = slot_of.find(output.name);
+    if (it != slot_of.end()) leaves_graph[it->second] = true;
+  }
+  std::vector<bool> absorbed(node_count, false);  // computed by the kernel of an earlier node
+
+  // The NodeInfo of node n; its constant_inputs point at values known at load.
+  auto node_info = [&](int n, int version) {
+    const onnx::NodeProto& node = graph.node(n);
+    NodeInfo info;
+    info.name = node_names[n];
+    info.op = node.op_type();
+    info.version = version;
+    for (const std::string& in : node.input()) {
+      info.inputs.push_back(in);
+      const bool is_known = !in.empty() && known[slot_of.at(in)];
+      info.constant_inputs.push_back(is_known ? current_[slot_of.at(in)] : nullptr);
+    }
+    for (const std::string& out : node.output()) info.outputs.push_back(out);
+    info.attributes = ReadAttributes(node, info.name);
+    return info;
+  };
+
+  // Offers `step`'s kernel the node that alone reads its output, again and again while it takes
+  // them: MatMul + bias Add + Relu become one step. A node is offered only if rsim could run it
+  // on its own (default domain, a version in the registry's range) and all its other inputs are
+  // constants, so dropping it changes neither the order nor what is computed.
+  auto fuse_followers = [&](Step& step) {
+    if (!options.fuse) return;
+    while (step.outputs.size() == 1) {
+      const int slot = step.outputs[0];
+      if (leaves_graph[slot] || readers[slot].size() != 1) return;
+      const int next = readers[slot][0];
+      const onnx::NodeProto& node = graph.node(next);
+      if (absorbed[next] || !IsDefaultDomain(node.domain()) || node.output_size() != 1 ||
+          node.output(0).empty()) {
+        return;
+      }
+      const OpEntry* entry = FindOp(node.op_type());
+      const int version = OpSchemaVersion(node.op_type(), model.opset());
+      if (entry == nullptr || version < entry->first_version || version > entry->last_version) {
+        return;
+      }
+      std::size_t at = 0;
+      for (int i = 0; i < node.input_size(); ++i) {
+        const std::string& in = node.input(i);
+        if (in.empty()) continue;
+        const auto found = slot_of.find(in);
+        if (found == slot_of.end()) return;  // an undefined input: reported with the node
+        if (found->second == slot) {
+          at = static_cast<std::size_t>(i);
+        } else if (!known[found->second]) {
+          return;
+        }
+      }
+      try {
+        if (!step.kernel->Absorb(node_info(next, version), at)) return;
+      } catch (const Error&) {
+        return;  // a malformed attribute: the node is reported when it is compiled on its own
+      }
+      absorbed[next] = true;
+      const int out = slot_of.at(node.output(0));
+      step.outputs[0] = out;
+      current_[out] = &values_[out];
+      produced[out] = true;
+      step.op += "+" + node.op_type();
+    }
+  };
+
   // resolve each node's kernel; fold nodes whose inputs are all known at load
   for (int n : order) {
+    if (absorbed[n]) continue;
     const onnx::NodeProto& node = graph.node(n);
     const std::string& name = node_names[n];
     const std::string where = "node '" + name + "'";
@@ -229,30 +309,19 @@ Executor::Executor(const Model& model)
                   std::to_string(entry->last_version));
       continue;
     }
-    NodeInfo info;
-    info.name = name;
-    info.op = node.op_type();
-    info.version = version;
     bool inputs_known = true;
     bool inputs_present = true;
     for (const std::string& in : node.input()) {
-      info.inputs.push_back(in);
-      if (in.empty()) {
-        info.constant_inputs.push_back(nullptr);
-        continue;
-      }
+      if (in.empty()) continue;
       const int slot = slot_of.at(in);
-      info.constant_inputs.push_back(known[slot] ? current_[slot] : nullptr);
       if (!known[slot]) inputs_known = false;
       if (current_[slot] == nullptr && !known[slot] && !produced[slot]) inputs_present = false;
     }
-    for (const std::string& out : node.output()) info.outputs.push_back(out);
     Step step;
     step.name = name;
     step.op = node.op_type();
     try {
-      info.attributes = ReadAttributes(node, name);
-      step.kernel = entry->create(info);
+      step.kernel = entry->create(node_info(n, version));
     } catch (const UnsupportedError& e) {
       problem(where, std::string("unsupported ") + node.op_type() + "-" + std::to_string(version) +
                          ": " + e.what());
@@ -287,6 +356,7 @@ Executor::Executor(const Model& model)
         continue;
       }
     }
+    fuse_followers(step);
     steps_.push_back(std::move(step));
   }
 
@@ -299,6 +369,7 @@ Executor::Executor(const Model& model)
     output_slots_.push_back(it->second);
   }
   if (!problems.empty()) throw InputError(std::move(problems));
+  ShareBuffers();
 
   std::size_t max_in = 0, max_out = 0;
   for (const Step& s : steps_) {
@@ -307,6 +378,63 @@ Executor::Executor(const Model& model)
   }
   scratch_in_.resize(max_in);
   scratch_out_.resize(max_out);
+}
+
+void Executor::ShareBuffers() {
+  constexpr std::size_t kNever = std::numeric_limits<std::size_t>::max();
+  const std::size_t slots = values_.size();
+  // the last step reading each value; graph outputs are read after the last step
+  std::vector<std::size_t> last_read(slots, kNever);
+  std::vector<bool> read(slots, false);
+  for (std::size_t s = 0; s < steps_.size(); ++s) {
+    for (int in : steps_[s].inputs) {
+      if (in < 0) continue;
+      last_read[static_cast<std::size_t>(in)] = s;
+      read[static_cast<std::size_t>(in)] = true;
+    }
+  }
+  std::vector<bool> exclusive(slots, false);
+  for (int slot : output_slots_) exclusive[static_cast<std::size_t>(slot)] = true;
+  // Greedy, in execution order: an output takes the buffer freed last (the one most likely
+  // still in cache), and a value's buffer is freed after the step that reads it last. A step's
+  // outputs never share with its own inputs: they are freed only once the step has run.
+  std::vector<int> buffer_of(slots, -1);
+  std::vector<int> free_buffers;
+  int buffer_count = 0;
+  for (std::size_t s = 0; s < steps_.size(); ++s) {
+    const Step& step = steps_[s];
+    for (int out : step.outputs) {
+      if (free_buffers.empty()) {
+        buffer_of[static_cast<std::size_t>(out)] = buffer_count++;
+      } else {
+        buffer_of[static_cast<std::size_t>(out)] = free_buffers.back();
+        free_buffers.pop_back();
+      }
+    }
+    for (int in : step.inputs) {
+      if (in < 0) continue;
+      const std::size_t slot = static_cast<std::size_t>(in);
+      if (buffer_of[slot] >= 0 && last_read[slot] == s && !exclusive[slot]) {
+        free_buffers.push_back(buffer_of[slot]);
+        last_read[slot] = kNever;  // an input read twice by this step is freed once
+      }
+    }
+    for (int out : step.outputs) {
+      const std::size_t slot = static_cast<std::size_t>(out);
+      if (!read[slot] && !exclusive[slot]) free_buffers.push_back(buffer_of[slot]);
+    }
+  }
+  buffers_.resize(static_cast<std::size_t>(buffer_count));
+  for (std::size_t slot = 0; slot < slots; ++slot) {
+    if (buffer_of[slot] >= 0) current_[slot] = &buffers_[static_cast<std::size_t>(buffer_of[slot])];
+  }
+  for (Step& step : steps_) {
+    step.output_tensors.clear();
+    for (int out : step.outputs) {
+      step.output_tensors.push_back(
+          &buffers_[static_cast<std::size_t>(buffer_of[static_cast<std::size_t>(out)])]);
+    }
+  }
 }
 
 std::optional<std::size_t> Executor::FindInput(std::string_view name) const {
@@ -380,7 +508,7 @@ void Executor::Run(std::span<const Tensor* const> inputs) {
       scratch_in_[i] = step.inputs[i] < 0 ? nullptr : current_[step.inputs[i]];
     }
     for (std::size_t i = 0; i < n_out; ++i) {
-      scratch_out_[i] = &values_[step.outputs[i]];
+      scratch_out_[i] = step.output_tensors[i];
     }
     using Clock = std::chrono::steady_clock;
     const Clock::time_point start = profiling_ ? Clock::now() : Clock::time_point{};
@@ -436,6 +564,7 @@ std::map<std::string, Tensor> Executor::Run(const std::map<std::string, Tensor>&
 std::size_t Executor::buffer_bytes() const {
   std::size_t total = 0;
   for (const Tensor& t : values_) total += t.capacity_bytes();
+  for (const Tensor& t : buffers_) total += t.capacity_bytes();
   return total;
 }
 

@@ -15,17 +15,25 @@
 
 namespace rsim::nn {
 
+struct ExecutorOptions {
+  // Fuse a node into the one before it where that kernel can compute both in one pass (a linear
+  // layer's bias Add and Relu, a Relu after a Conv). Results are the same bits either way; off
+  // only to compare the two.
+  bool fuse = true;
+};
+
 // A model compiled for execution: nodes in topological order, each with its kernel from the op
-// registry, initializers and constant subgraphs evaluated once, one buffer per intermediate value.
-// Single-threaded by design (one executor per worker; kernels use one thread), so results do not
-// depend on how many workers run. Not thread-safe: give each thread its own Executor.
+// registry, initializers and constant subgraphs evaluated once, one buffer per intermediate value,
+// and a bias Add or Relu fused into the kernel before it where that kernel can apply it as it
+// stores. Single-threaded by design (one executor per worker; kernels use one thread), so results
+// do not depend on how many workers run. Not thread-safe: give each thread its own Executor.
 class Executor {
  public:
   // Compiles `model` (which may be destroyed afterwards). Throws InputError listing EVERY node
   // rsim cannot run (unknown op, op version outside the registry's range, unsupported attribute
   // or input combination, other domains), one diagnostic per node with its name; and InputError
   // for a malformed graph (a value used but never produced, a cycle, a missing graph output).
-  explicit Executor(const Model& model);
+  explicit Executor(const Model& model, const ExecutorOptions& options = {});
   ~Executor();
   Executor(const Executor&) = delete;
   Executor& operator=(const Executor&) = delete;
@@ -49,7 +57,8 @@ class Executor {
   // out by name. Throws as above.
   std::map<std::string, Tensor> Run(const std::map<std::string, Tensor>& inputs);
 
-  // Nodes in execution order (constant-folded ones excluded), and how many were folded at load.
+  // Steps in execution order (constant-folded nodes excluded, a fused group counted once), and
+  // how many nodes were folded at load.
   std::size_t node_count() const { return steps_.size(); }
   std::size_t folded_count() const { return folded_; }
   // Bytes currently held by intermediate and output buffers (for the buffer-reuse tests).
@@ -70,8 +79,9 @@ class Executor {
     std::string name;
     std::string op;
     std::unique_ptr<Kernel> kernel;
-    std::vector<int> inputs;   // value slots; -1 for an absent optional input
-    std::vector<int> outputs;  // value slots (unused outputs get a hidden one)
+    std::vector<int> inputs;              // value slots; -1 for an absent optional input
+    std::vector<int> outputs;             // value slots (unused outputs get a hidden one)
+    std::vector<Tensor*> output_tensors;  // where each output is written (a shared buffer)
     double profiled_ms = 0;
     long profiled_calls = 0;
   };
@@ -80,6 +90,10 @@ class Executor {
     std::vector<int> dim_symbols;  // per dimension: a symbol id, or -1 for a fixed / unknown one
   };
   void CheckInputs(std::span<const Tensor* const> inputs);
+  // Gives each value the steps compute a buffer from buffers_, shared between values whose
+  // lifetimes do not overlap (graph outputs keep theirs), and points current_ and the steps at
+  // them: the working set stays small enough to stay in cache.
+  void ShareBuffers();
 
   std::string origin_;
   std::vector<ValueInfo> inputs_;
@@ -87,7 +101,8 @@ class Executor {
   std::vector<InputBinding> input_bindings_;
   std::vector<std::string> symbols_;
   std::vector<std::int64_t> symbol_values_;  // per call, reused
-  std::vector<Tensor> values_;               // one per value slot
+  std::vector<Tensor> values_;               // per value slot: initializers, folded constants
+  std::vector<Tensor> buffers_;              // what the steps write, shared (ShareBuffers)
   std::vector<const Tensor*> current_;       // slot -> the tensor holding it in this call
   std::vector<int> output_slots_;
   std::vector<Step> steps_;

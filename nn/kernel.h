@@ -82,6 +82,17 @@ class Kernel {
   // bad data (wrong type, out-of-range index, incompatible shapes); the executor prefixes the
   // node's name.
   virtual void Run(std::span<const Tensor* const> inputs, std::span<Tensor* const> outputs) = 0;
+
+  // Fusion, at load. `next` is the one node that reads this kernel's output 0 (the output is not
+  // a graph output, and every other input of `next` is a constant); `input` is the index at
+  // which `next` reads it. A kernel that can compute next's result as part of its own (a bias
+  // Add or a Relu applied as it stores its output) takes it over and returns true; the executor
+  // then drops `next` and writes its output here. The fused result must equal, bit for bit, what
+  // the two kernels give apart. By default a kernel takes nothing.
+  virtual bool Absorb(const NodeInfo& next, std::size_t input) {
+    (void)next, (void)input;
+    return false;
+  }
 };
 
 // Builds the kernel of one node. Throws UnsupportedError for what it does not implement and

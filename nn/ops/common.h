@@ -74,37 +74,17 @@ class BroadcastLoop {
     }
   }
 
+  // f(out_index, offsets) for every element, in row-major order.
   template <typename F>
   void Run(F&& f) const {
-    if (total_ == 0) return;
-    if (rank_ == 0) {
-      std::array<std::int64_t, N> zero{};
-      f(std::int64_t{0}, zero);
-      return;
-    }
-    std::array<std::int64_t, kMaxRank> counter{};
-    std::array<std::int64_t, N> base{};
-    const std::size_t last = rank_ - 1;
-    const std::int64_t inner = dims_[last];
-    std::int64_t o = 0;
-    while (true) {
+    RunRows([&](std::int64_t o, const std::array<std::int64_t, N>& base, std::int64_t length,
+                const std::array<std::int64_t, N>& steps) {
       std::array<std::int64_t, N> off = base;
-      for (std::int64_t j = 0; j < inner; ++j) {
-        f(o++, off);
-        for (std::size_t k = 0; k < N; ++k) off[k] += strides_[k][last];
+      for (std::int64_t j = 0; j < length; ++j) {
+        f(o + j, off);
+        for (std::size_t k = 0; k < N; ++k) off[k] += steps[k];
       }
-      // carry into the outer dimensions
-      std::size_t d = last;
-      while (true) {
-        if (d == 0) return;
-        --d;
-        ++counter[d];
-        for (std::size_t k = 0; k < N; ++k) base[k] += strides_[k][d];
-        if (counter[d] < dims_[d]) break;
-        for (std::size_t k = 0; k < N; ++k) base[k] -= strides_[k][d] * dims_[d];
-        counter[d] = 0;
-      }
-    }
+    });
   }
 
  private:

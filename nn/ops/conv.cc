@@ -1,8 +1,9 @@
 // Conv and ConvTranspose on 1 to 3 spatial dimensions, with groups (depthwise included),
-// strides, dilations, pads and auto_pad. Conv is im2col followed by one Eigen GEMM per image and
-// group; ConvTranspose is a GEMM followed by col2im. The weight is read in place (its ONNX
-// layout is already the GEMM's row-major operand), and the column buffer lives in the kernel, so
-// a call with unchanged shapes allocates nothing.
+// strides, dilations, pads and auto_pad. Float32 Conv on an AVX2 CPU is one packed sgemm per
+// image and group, its im2col matrix built strip by strip as the product reads it, bias and an
+// absorbed Relu applied as it stores; otherwise Conv is im2col followed by one Eigen GEMM.
+// ConvTranspose is a GEMM followed by col2im. Buffers live in the kernel, so a call with
+// unchanged shapes allocates nothing.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include "nn/ops/common.h"
 #include "nn/ops/ops.h"
 #include "nn/ops/sgemm.h"
+#include "nn/ops/vector_math.h"
 #include "nn/ops/window.h"
 
 namespace rsim::nn::ops {
@@ -75,6 +77,93 @@ void Im2Col(const T* x, std::int64_t channels, const Window& w, T* col) {
     }
   }
 }
+
+// Where one kernel column kw reads along the input row: input column ow * stride + offset, inside
+// the row for the outputs ow in [lo, hi).
+struct TapRange {
+  std::int64_t offset, lo, hi;
+};
+
+// The tap ranges of every kernel column of `w` (the divisions once per call, not per strip).
+void ResolveTaps(const Window& w, std::vector<TapRange>& taps) {
+  taps.resize(static_cast<std::size_t>(w.kernel[2]));
+  for (std::int64_t kw = 0; kw < w.kernel[2]; ++kw) {
+    TapRange& t = taps[static_cast<std::size_t>(kw)];
+    t.offset = kw * w.dilation[2] - w.pad_begin[2];
+    ValidRange(t.offset, w.stride[2], w.in[2], w.out[2], t.lo, t.hi);
+  }
+}
+
+// Im2Col's matrix for the sgemm, built strip by strip as the product reads it, so the whole
+// matrix (75 x 3072 floats for act-aloha's stem) is never written out and read back; stride-2
+// rows are gathered eight at a time (CopyEveryOther). Together that took the stem's im2col from
+// longer than its product to a fraction of it.
+class Im2ColStrips final : public StripSource {
+ public:
+  Im2ColStrips(const float* x, std::int64_t channels, const Window& w,
+               const std::vector<TapRange>& taps)
+      : x_(x), channels_(channels), w_(w), taps_(taps) {}
+
+  void Fill(std::int64_t j0, std::int64_t cols, std::int64_t width, float* strip) const override {
+    const Window& w = w_;
+    const std::int64_t ow_n = w.out[2];
+    const std::int64_t out_hw = w.out[1] * ow_n;
+    const std::int64_t plane = w.in_size();
+    const std::int64_t stride = w.stride[2];
+    // the strip's columns, one output row segment (od, oh, ow0 .. ow0 + len) at a time
+    for (std::int64_t j = j0; j < j0 + cols;) {
+      const std::int64_t od = j / out_hw;
+      const std::int64_t oh = j % out_hw / ow_n;
+      const std::int64_t ow0 = j % ow_n;
+      const std::int64_t len = std::min(ow_n - ow0, j0 + cols - j);
+      float* dst = strip + (j - j0);
+      for (std::int64_t c = 0; c < channels_; ++c) {
+        const float* xc = x_ + c * plane;
+        for (std::int64_t kd = 0; kd < w.kernel[0]; ++kd) {
+          const std::int64_t id = od * w.stride[0] - w.pad_begin[0] + kd * w.dilation[0];
+          for (std::int64_t kh = 0; kh < w.kernel[1]; ++kh) {
+            const std::int64_t ih = oh * w.stride[1] - w.pad_begin[1] + kh * w.dilation[1];
+            if (id < 0 || id >= w.in[0] || ih < 0 || ih >= w.in[1]) {
+              for (std::int64_t kw = 0; kw < w.kernel[2]; ++kw, dst += width) {
+                std::fill(dst, dst + len, 0.0f);
+              }
+              continue;
+            }
+            const float* row = xc + (id * w.in[1] + ih) * w.in[2];
+            for (const TapRange& tap : taps_) {
+              const std::int64_t lo = std::clamp(tap.lo, ow0, ow0 + len);
+              const std::int64_t hi = std::clamp(tap.hi, lo, ow0 + len);
+              const float* src = row + tap.offset + lo * stride;
+              std::fill(dst, dst + (lo - ow0), 0.0f);
+              if (stride == 1) {
+                std::copy(src, src + (hi - lo), dst + (lo - ow0));
+              } else if (stride == 2) {
+                CopyEveryOther(src, dst + (lo - ow0), hi - lo);
+              } else {
+                for (std::int64_t o = 0; o < hi - lo; ++o) dst[lo - ow0 + o] = src[o * stride];
+              }
+              std::fill(dst + (hi - ow0), dst + len, 0.0f);
+              dst += width;
+            }
+          }
+        }
+      }
+      j += len;
+    }
+    if (cols < width) {
+      const std::int64_t depth = channels_ * w.kernel_size();
+      for (std::int64_t p = 0; p < depth; ++p) {
+        std::fill(strip + p * width + cols, strip + (p + 1) * width, 0.0f);
+      }
+    }
+  }
+
+ private:
+  const float* x_;
+  std::int64_t channels_;
+  const Window& w_;
+  const std::vector<TapRange>& taps_;
+};
 
 // The inverse scatter of Im2Col: adds each column entry to the output position its tap
 // reaches, for ConvTranspose (rows (m, kd, kh, kw), columns the input positions (id, ih, iw)).
@@ -160,6 +249,14 @@ class ConvKernel final : public Kernel {
     }
   }
 
+  // A Relu after the convolution is applied as the product stores its output (float32 on the
+  // sgemm only: the Eigen path would need its own pass anyway).
+  bool Absorb(const NodeInfo& next, std::size_t) override {
+    if (next.op != "Relu" || relu_ || !packed_at_load_) return false;
+    relu_ = true;
+    return true;
+  }
+
   void Run(Inputs in, Outputs out) override {
     const Tensor& x = RequireInput(in, 0);
     const Tensor& weight = RequireInput(in, 1);
@@ -213,17 +310,30 @@ class ConvKernel final : public Kernel {
     const std::int64_t cols = w_.out_size();
     const bool pointwise = w_.kernel_size() == 1 && w_.in == w_.out &&
                            w_.pad_begin == std::array<std::int64_t, kMaxSpatial>{};
-    if (!pointwise) {
-      const std::array<std::int64_t, 2> col_shape = {rows, cols};
-      col_.Reset(DTypeOf<T>(), col_shape);
-    }
     const std::int64_t in_plane = w_.in_size();
-    bool packed = false;
     if constexpr (std::is_same_v<T, float>) {
       if (PackedSgemm::Available()) {
         if (!packed_at_load_) PackWeight(weight, m, rows);
-        packed = true;
+        ResolveTaps(w_, taps_);
+        for (std::int64_t b = 0; b < n; ++b) {
+          for (std::int64_t g = 0; g < group_; ++g) {
+            const float* xg = x + (b * group_ + g) * cg * in_plane;
+            const Epilogue epilogue{bias == nullptr ? nullptr : bias + g * mg, nullptr, relu_};
+            float* yg = y + (b * m + g * mg) * cols;
+            const PackedSgemm& pack = packs_[static_cast<std::size_t>(g)];
+            if (pointwise) {  // a 1x1 kernel with unit stride reads the input as it is
+              pack.Multiply(RowMajorStrips(xg, rows, cols), cols, epilogue, yg, cols, strip_);
+            } else {
+              pack.Multiply(Im2ColStrips(xg, cg, w_, taps_), cols, epilogue, yg, cols, strip_);
+            }
+          }
+        }
+        return;
       }
+    }
+    if (!pointwise) {
+      const std::array<std::int64_t, 2> col_shape = {rows, cols};
+      col_.Reset(DTypeOf<T>(), col_shape);
     }
     for (std::int64_t b = 0; b < n; ++b) {
       for (std::int64_t g = 0; g < group_; ++g) {
@@ -234,13 +344,6 @@ class ConvKernel final : public Kernel {
           col = col_.data<T>();
         }
         T* yg = y + (b * m + g * mg) * cols;
-        if constexpr (std::is_same_v<T, float>) {
-          if (packed) {
-            packs_[static_cast<std::size_t>(g)].Multiply(
-                col, cols, cols, bias == nullptr ? nullptr : bias + g * mg, yg, cols, strip_);
-            continue;
-          }
-        }
         const ConstMatrixMap<T> wm(weight + g * mg * rows, mg, rows);
         const ConstMatrixMap<T> cm(col, rows, cols);
         MatrixMap<T> ym(yg, mg, cols);
@@ -258,6 +361,8 @@ class ConvKernel final : public Kernel {
   // float32 on AVX2: the weight packed per group (at load when it is a constant), B's strips
   std::vector<PackedSgemm> packs_;
   bool packed_at_load_ = false;
+  bool relu_ = false;  // an absorbed Relu (only with packed_at_load_)
+  std::vector<TapRange> taps_;
   std::vector<float> strip_;
 };
 

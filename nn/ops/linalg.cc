@@ -68,7 +68,7 @@ class MatMulKernel final : public Kernel {
         if (n >= kMinSgemmColumns && PackedSgemm::Available()) {
           loop.Run([&](std::int64_t o, const std::array<std::int64_t, 2>& off) {
             right_.PackB(pb + off[1] * k * n, k, n, n);
-            right_.Multiply(pa + off[0] * m * k, m, k, py + o * m * n, n);
+            right_.Multiply(pa + off[0] * m * k, m, k, Epilogue{}, py + o * m * n, n);
           });
           return;
         }
@@ -89,12 +89,31 @@ class MatMulKernel final : public Kernel {
 
 // x [..., k] times a constant weight W [k, n] (every linear layer torch exports): W is packed
 // once, at load, and x is read in place. Eigen's SSE product left the transformer policies'
-// linear layers about 2.5x behind ONNX Runtime.
+// linear layers about 2.5x behind ONNX Runtime. The linear layer's bias Add and a Relu after it
+// are fused into the product's store (Absorb), saving a pass over the output each.
 class ConstantWeightMatMulKernel final : public Kernel {
  public:
   explicit ConstantWeightMatMulKernel(const Tensor& weight)
       : k_(weight.shape()[0]), n_(weight.shape()[1]) {
     packed_.PackB(weight.data<float>(), k_, n_, n_);
+  }
+
+  bool Absorb(const NodeInfo& next, std::size_t input) override {
+    if (next.op == "Relu" && !relu_) {
+      relu_ = true;
+      return true;
+    }
+    // + bias [n]: the output keeps its shape. The bias goes before any ReLU, as in the graph.
+    if (next.op != "Add" || relu_ || !bias_.empty() || next.constant_inputs.size() != 2) {
+      return false;
+    }
+    const Tensor* bias = next.constant_inputs[1 - input];
+    if (bias == nullptr || bias->dtype() != DType::kFloat32 || bias->rank() != 1 ||
+        bias->dim(0) != n_) {
+      return false;
+    }
+    bias_.assign(bias->data<float>(), bias->data<float>() + n_);
+    return true;
   }
 
   void Run(Inputs in, Outputs out) override {
@@ -114,12 +133,15 @@ class ConstantWeightMatMulKernel final : public Kernel {
     out[0]->Reset(DType::kFloat32, out_shape_);
     const std::int64_t rows = a.size() / k_;
     if (rows == 0) return;
-    packed_.Multiply(a.data<float>(), rows, k_, out[0]->data<float>(), n_);
+    const Epilogue epilogue{nullptr, bias_.empty() ? nullptr : bias_.data(), relu_};
+    packed_.Multiply(a.data<float>(), rows, k_, epilogue, out[0]->data<float>(), n_);
   }
 
  private:
   std::int64_t k_, n_;
   RightPackedSgemm packed_;
+  std::vector<float> bias_;  // an absorbed Add's [n] bias, or empty
+  bool relu_ = false;        // an absorbed Relu
   std::vector<std::int64_t> out_shape_;
 };
 

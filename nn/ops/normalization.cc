@@ -117,6 +117,17 @@ class LayerNormKernel final : public Kernel {
       T* py = out[0]->data<T>();
       for (std::int64_t o = 0; o < outer; ++o) {
         const T* row = px + o * inner;
+        if constexpr (std::is_same_v<T, float>) {
+          // AVX2: a [65, 128] LayerNorm went from 17-19 us (scalar doubles, one add chain) to ~9
+          if (VectorMathAvailable()) {
+            double mean = 0.0, inv = 0.0;
+            LayerNormRow(row, inner, scale_.data(), bias != nullptr ? bias_.data() : nullptr,
+                         static_cast<double>(epsilon_), py + o * inner, mean, inv);
+            if (mean_out != nullptr) mean_out[o] = static_cast<T>(mean);
+            if (inv_out != nullptr) inv_out[o] = static_cast<T>(inv);
+            continue;
+          }
+        }
         double sum = 0.0;
         for (std::int64_t j = 0; j < inner; ++j) sum += static_cast<double>(row[j]);
         const double mean = inner > 0 ? sum / static_cast<double>(inner) : 0.0;

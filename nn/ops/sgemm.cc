@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "nn/ops/vector_math.h"
+
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
 #define RSIM_SGEMM_AVX2 1
@@ -27,10 +29,32 @@ bool HasAvx512() {
 }
 
 #ifdef RSIM_SGEMM_AVX2
-// C tile [rows, cols] = A [6 rows][k] * B strip [k][16] (+ bias per row), rows <= 6, cols <= 16.
+// The epilogue of one tile: row_bias from the tile's first row, column_bias from its first column.
+struct TileEpilogue {
+  const float* row_bias;
+  const float* column_bias;
+  bool relu;
+};
+
+// Stores a tile kept in `tile` (rows of `stride` floats) into C with the epilogue, for the
+// partial tiles of the AVX2 and AVX-512 paths. ReLU as the Relu op computes it: NaN stays NaN.
+void StoreTile(const float* tile, std::int64_t stride, const TileEpilogue& e, float* c,
+               std::int64_t ldc, std::int64_t rows, std::int64_t cols) {
+  for (std::int64_t i = 0; i < rows; ++i) {
+    const float add = e.row_bias == nullptr ? 0.0f : e.row_bias[i];
+    float* row = c + i * ldc;
+    for (std::int64_t j = 0; j < cols; ++j) {
+      float v = tile[i * stride + j] + add;
+      if (e.column_bias != nullptr) v += e.column_bias[j];
+      row[j] = e.relu && v < 0.0f ? 0.0f : v;
+    }
+  }
+}
+
+// C tile [rows, cols] = A [6 rows][k] * B strip [k][16] with the epilogue, rows <= 6, cols <= 16.
 // Row i of A is a[i][0], a[i][step], ...: a packed panel (step 6) or a row-major matrix (step 1).
 __attribute__((target("avx2,fma"))) void Tile(const float* const* a_rows, std::int64_t step,
-                                              const float* b, std::int64_t k, const float* bias,
+                                              const float* b, std::int64_t k, const TileEpilogue& e,
                                               float* c, std::int64_t ldc, std::int64_t rows,
                                               std::int64_t cols) {
   const float *a0 = a_rows[0], *a1 = a_rows[1], *a2 = a_rows[2];
@@ -76,17 +100,17 @@ __attribute__((target("avx2,fma"))) void Tile(const float* const* a_rows, std::i
   _mm256_store_ps(tile[4] + 8, c41);
   _mm256_store_ps(tile[5], c50);
   _mm256_store_ps(tile[5] + 8, c51);
-  for (std::int64_t i = 0; i < rows; ++i) {
-    const float add = bias == nullptr ? 0.0f : bias[i];
-    float* row = c + i * ldc;
-    for (std::int64_t j = 0; j < cols; ++j) row[j] = tile[i][j] + add;
-  }
+  // StoreTile is SSE code: clear the upper register state first. GCC 12 emits no vzeroupper
+  // before this call or the return after it, and the dirty state then made every later SSE
+  // instruction slow (libm's log1pf in diffusion-pusht's Softplus ran 10x slower).
+  _mm256_zeroupper();
+  StoreTile(tile[0], kCols, e, c, ldc, rows, cols);
 }
 
 __attribute__((target("avx512f"))) void Tile512(const float* const* a_rows, std::int64_t step,
-                                                const float* b, std::int64_t k, const float* bias,
-                                                float* c, std::int64_t ldc, std::int64_t rows,
-                                                std::int64_t cols) {
+                                                const float* b, std::int64_t k,
+                                                const TileEpilogue& e, float* c, std::int64_t ldc,
+                                                std::int64_t rows, std::int64_t cols) {
   __m512 acc[kRows512][2];
   for (auto& row : acc) row[0] = row[1] = _mm512_setzero_ps();
   const float* a[kRows512];
@@ -102,10 +126,29 @@ __attribute__((target("avx512f"))) void Tile512(const float* const* a_rows, std:
     }
   }
   if (cols == kCols512) {
+    const __m512 zero = _mm512_setzero_ps();
+    __m512 col0 = zero, col1 = zero;
+    if (e.column_bias != nullptr) {
+      col0 = _mm512_loadu_ps(e.column_bias);
+      col1 = _mm512_loadu_ps(e.column_bias + 16);
+    }
     for (std::int64_t i = 0; i < rows; ++i) {
-      const __m512 add = _mm512_set1_ps(bias == nullptr ? 0.0f : bias[i]);
-      _mm512_storeu_ps(c + i * ldc, _mm512_add_ps(acc[i][0], add));
-      _mm512_storeu_ps(c + i * ldc + 16, _mm512_add_ps(acc[i][1], add));
+      const __m512 add = _mm512_set1_ps(e.row_bias == nullptr ? 0.0f : e.row_bias[i]);
+      __m512 v0 = _mm512_add_ps(acc[i][0], add);
+      __m512 v1 = _mm512_add_ps(acc[i][1], add);
+      if (e.column_bias != nullptr) {
+        v0 = _mm512_add_ps(v0, col0);
+        v1 = _mm512_add_ps(v1, col1);
+      }
+      if (e.relu) {
+        // max(0, v) returns v when v is NaN or -0, as the Relu op does. (The maskz form with all
+        // lanes set: GCC 12 warns that plain _mm512_max_ps's undefined source is uninitialised.)
+        const __mmask16 all = 0xFFFF;
+        v0 = _mm512_maskz_max_ps(all, zero, v0);
+        v1 = _mm512_maskz_max_ps(all, zero, v1);
+      }
+      _mm512_storeu_ps(c + i * ldc, v0);
+      _mm512_storeu_ps(c + i * ldc + 16, v1);
     }
     return;
   }
@@ -114,24 +157,15 @@ __attribute__((target("avx512f"))) void Tile512(const float* const* a_rows, std:
     _mm512_store_ps(tile[i], acc[i][0]);
     _mm512_store_ps(tile[i] + 16, acc[i][1]);
   }
-  for (std::int64_t i = 0; i < rows; ++i) {
-    const float add = bias == nullptr ? 0.0f : bias[i];
-    float* row = c + i * ldc;
-    for (std::int64_t j = 0; j < cols; ++j) row[j] = tile[i][j] + add;
-  }
+  _mm256_zeroupper();  // as in Tile: StoreTile is SSE code
+  StoreTile(tile[0], kCols512, e, c, ldc, rows, cols);
 }
 #endif
 
 }  // namespace
 
-bool PackedSgemm::Available() {
-#ifdef RSIM_SGEMM_AVX2
-  static const bool available = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return available;
-#else
-  return false;
-#endif
-}
+// One CPU probe for every AVX2/FMA path (vector_math.h).
+bool PackedSgemm::Available() { return VectorMathAvailable(); }
 
 void PackedSgemm::PackA(const float* a, std::int64_t m, std::int64_t k, std::int64_t lda) {
   m_ = m;
@@ -151,8 +185,8 @@ void PackedSgemm::PackA(const float* a, std::int64_t m, std::int64_t k, std::int
   }
 }
 
-void PackedSgemm::Multiply(const float* b, std::int64_t n, std::int64_t ldb, const float* bias,
-                           float* c, std::int64_t ldc, std::vector<float>& scratch) const {
+void PackedSgemm::Multiply(const StripSource& b, std::int64_t n, const Epilogue& epilogue, float* c,
+                           std::int64_t ldc, std::vector<float>& scratch) const {
 #ifdef RSIM_SGEMM_AVX2
   const std::int64_t rows = wide_ ? kRows512 : kRows;
   const std::int64_t width = wide_ ? kCols512 : kCols;
@@ -161,25 +195,31 @@ void PackedSgemm::Multiply(const float* b, std::int64_t n, std::int64_t ldb, con
   scratch.resize(static_cast<std::size_t>(k_ * width));
   for (std::int64_t j0 = 0; j0 < n; j0 += width) {
     const std::int64_t cols = std::min(width, n - j0);
-    // the strip of B, k rows of `width` columns, zero beyond n
     float* strip = scratch.data();
-    for (std::int64_t p = 0; p < k_; ++p) {
-      const float* src = b + p * ldb + j0;
-      float* dst = strip + p * width;
-      std::copy(src, src + cols, dst);
-      std::fill(dst + cols, dst + width, 0.0f);
-    }
+    b.Fill(j0, cols, width, strip);
     for (std::int64_t panel = 0; panel < panels; ++panel) {
       const std::int64_t i0 = panel * rows;
       const float* a_rows[kRows512];
       for (std::int64_t i = 0; i < rows; ++i) a_rows[i] = packed_.data() + panel * k_ * rows + i;
-      tile(a_rows, rows, strip, k_, bias == nullptr ? nullptr : bias + i0, c + i0 * ldc + j0, ldc,
-           std::min(rows, m_ - i0), cols);
+      const TileEpilogue e{epilogue.row_bias == nullptr ? nullptr : epilogue.row_bias + i0,
+                           epilogue.column_bias == nullptr ? nullptr : epilogue.column_bias + j0,
+                           epilogue.relu};
+      tile(a_rows, rows, strip, k_, e, c + i0 * ldc + j0, ldc, std::min(rows, m_ - i0), cols);
     }
   }
 #else
-  (void)b, (void)n, (void)ldb, (void)bias, (void)c, (void)ldc, (void)scratch;
+  (void)b, (void)n, (void)epilogue, (void)c, (void)ldc, (void)scratch;
 #endif
+}
+
+void RowMajorStrips::Fill(std::int64_t j0, std::int64_t cols, std::int64_t width,
+                          float* strip) const {
+  for (std::int64_t p = 0; p < k_; ++p) {
+    const float* src = b_ + p * ldb_ + j0;
+    float* dst = strip + p * width;
+    std::copy(src, src + cols, dst);
+    std::fill(dst + cols, dst + width, 0.0f);
+  }
 }
 
 void RightPackedSgemm::PackB(const float* b, std::int64_t k, std::int64_t n, std::int64_t ldb) {
@@ -188,19 +228,16 @@ void RightPackedSgemm::PackB(const float* b, std::int64_t k, std::int64_t n, std
   wide_ = HasAvx512();
   const std::int64_t width = wide_ ? kCols512 : kCols;
   const std::int64_t strips = (n + width - 1) / width;
-  packed_.assign(static_cast<std::size_t>(strips * k * width), 0.0f);
+  packed_.resize(static_cast<std::size_t>(strips * k * width));
+  const RowMajorStrips source(b, k, ldb);
   for (std::int64_t strip = 0; strip < strips; ++strip) {
     const std::int64_t j0 = strip * width;
-    const std::int64_t cols = std::min(width, n - j0);
-    for (std::int64_t p = 0; p < k; ++p) {
-      std::copy(b + p * ldb + j0, b + p * ldb + j0 + cols,
-                packed_.begin() + (strip * k + p) * width);
-    }
+    source.Fill(j0, std::min(width, n - j0), width, packed_.data() + strip * k * width);
   }
 }
 
-void RightPackedSgemm::Multiply(const float* a, std::int64_t m, std::int64_t lda, float* c,
-                                std::int64_t ldc) const {
+void RightPackedSgemm::Multiply(const float* a, std::int64_t m, std::int64_t lda,
+                                const Epilogue& epilogue, float* c, std::int64_t ldc) const {
 #ifdef RSIM_SGEMM_AVX2
   const std::int64_t rows = wide_ ? kRows512 : kRows;
   const std::int64_t width = wide_ ? kCols512 : kCols;
@@ -210,12 +247,15 @@ void RightPackedSgemm::Multiply(const float* a, std::int64_t m, std::int64_t lda
     const float* a_rows[kRows512];
     for (std::int64_t i = 0; i < rows; ++i) a_rows[i] = a + std::min(i0 + i, m - 1) * lda;
     for (std::int64_t j0 = 0, strip = 0; j0 < n_; j0 += width, ++strip) {
-      tile(a_rows, 1, packed_.data() + strip * k_ * width, k_, nullptr, c + i0 * ldc + j0, ldc,
+      const TileEpilogue e{epilogue.row_bias == nullptr ? nullptr : epilogue.row_bias + i0,
+                           epilogue.column_bias == nullptr ? nullptr : epilogue.column_bias + j0,
+                           epilogue.relu};
+      tile(a_rows, 1, packed_.data() + strip * k_ * width, k_, e, c + i0 * ldc + j0, ldc,
            std::min(rows, m - i0), std::min(width, n_ - j0));
     }
   }
 #else
-  (void)a, (void)m, (void)lda, (void)c, (void)ldc;
+  (void)a, (void)m, (void)lda, (void)epilogue, (void)c, (void)ldc;
 #endif
 }
 

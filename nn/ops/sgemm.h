@@ -1,22 +1,54 @@
 #pragma once
 
-// A float32 matrix product for the convolutions, C = A * B (+ a bias per row of C), with A packed
-// once ahead of time (a conv's weight) and B packed strip by strip as it is read. Its inner
-// kernel uses AVX-512, or else AVX2 and FMA, chosen at run time: rsim is built for baseline x86-64,
-// where Eigen's products use SSE only, which left Conv 3.6x behind ONNX Runtime. On a CPU without
-// AVX2 and FMA (or a non-x86 build) Available() is false and callers use Eigen.
+// Float32 matrix products on AVX-512, or else AVX2 and FMA, chosen at run time: rsim is built for
+// baseline x86-64, where Eigen's products use SSE only, which left Conv 3.6x behind ONNX Runtime
+// and the transformers' linear layers 2.5x. On a CPU without AVX2 and FMA (or a non-x86 build)
+// PackedSgemm::Available() is false and callers use Eigen.
 //
-// Single-threaded; each C element is one dot product summed in k order, so results do not depend
-// on how many threads the program runs.
+// Both products run a register tile over B in column strips of the tile's width, and store each
+// C element as one dot product summed in k order plus the Epilogue, so results do not depend on
+// how many threads the program runs, and a fused bias or ReLU gives the bits the separate op
+// would. Single-threaded.
 
 #include <cstdint>
 #include <vector>
 
 namespace rsim::nn::ops {
 
+// What a product applies to each element of C as it stores it, in this order: a bias per row
+// (a conv's output channel), a bias per column (a linear layer's output feature), then ReLU.
+struct Epilogue {
+  const float* row_bias = nullptr;     // [m], or null
+  const float* column_bias = nullptr;  // [n], or null
+  bool relu = false;
+};
+
+// Produces B strip by strip for PackedSgemm: Fill writes columns [j0, j0 + cols) of B, k rows of
+// `width` floats each, into `strip`, zero in the columns past `cols`. Lets a caller build B as it
+// is read (Conv's im2col) instead of materialising it.
+class StripSource {
+ public:
+  virtual void Fill(std::int64_t j0, std::int64_t cols, std::int64_t width, float* strip) const = 0;
+
+ protected:
+  ~StripSource() = default;
+};
+
+// A row-major B [k, n] with leading dimension ldb, read in place.
+class RowMajorStrips final : public StripSource {
+ public:
+  RowMajorStrips(const float* b, std::int64_t k, std::int64_t ldb) : b_(b), k_(k), ldb_(ldb) {}
+  void Fill(std::int64_t j0, std::int64_t cols, std::int64_t width, float* strip) const override;
+
+ private:
+  const float* b_;
+  std::int64_t k_, ldb_;
+};
+
+// C = A * B with A packed once ahead of time (a conv's weight) and B produced strip by strip.
 class PackedSgemm {
  public:
-  // True when this CPU runs the AVX2/FMA kernel.
+  // True when this CPU runs the AVX2/FMA (or AVX-512) kernels.
   static bool Available();
 
   // Packs row-major A [m, k] (leading dimension lda) into this object's panel layout. Allocates
@@ -26,10 +58,9 @@ class PackedSgemm {
   std::int64_t m() const { return m_; }
   std::int64_t k() const { return k_; }
 
-  // C [m, n] (leading dimension ldc) = A * B, B row-major [k, n] (leading dimension ldb), plus
-  // bias[i] on row i when bias is not null. `scratch` holds B's packed strips between calls.
-  // Requires Available() and a packed A.
-  void Multiply(const float* b, std::int64_t n, std::int64_t ldb, const float* bias, float* c,
+  // C [m, n] (leading dimension ldc) = A * B with `epilogue`, B given by `b` (k rows).
+  // `scratch` holds one strip between calls (allocated once). Requires Available() and a packed A.
+  void Multiply(const StripSource& b, std::int64_t n, const Epilogue& epilogue, float* c,
                 std::int64_t ldc, std::vector<float>& scratch) const;
 
  private:
@@ -40,8 +71,7 @@ class PackedSgemm {
 };
 
 // C = A * B with B packed once ahead of time (a MatMul's constant weight) and A read in place,
-// row-major: no transpose and no packing per call. Same kernels, availability and summation
-// order as PackedSgemm.
+// row-major: no transpose and no packing per call.
 class RightPackedSgemm {
  public:
   // Packs row-major B [k, n] (leading dimension ldb) into column strips.
@@ -50,9 +80,10 @@ class RightPackedSgemm {
   std::int64_t k() const { return k_; }
   std::int64_t n() const { return n_; }
 
-  // C [m, n] (leading dimension ldc) = A [m, k] (row-major, leading dimension lda) * B. Requires
-  // PackedSgemm::Available() and a packed B. Allocates nothing.
-  void Multiply(const float* a, std::int64_t m, std::int64_t lda, float* c, std::int64_t ldc) const;
+  // C [m, n] (leading dimension ldc) = A [m, k] (row-major, leading dimension lda) * B with
+  // `epilogue`. Requires PackedSgemm::Available() and a packed B. Allocates nothing.
+  void Multiply(const float* a, std::int64_t m, std::int64_t lda, const Epilogue& epilogue,
+                float* c, std::int64_t ldc) const;
 
  private:
   std::int64_t k_ = 0;

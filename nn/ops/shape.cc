@@ -32,8 +32,40 @@ void CopyReshaped(const Tensor& x, std::span<const std::int64_t> shape, Tensor& 
   if (x.bytes() > 0) std::memcpy(y.raw(), x.raw(), x.bytes());
 }
 
+// StridedCopy for elements of type E (an unsigned integer of the element's size): typed loops
+// the compiler unrolls and vectorises, where a memcpy per element or per run of 16 floats (an
+// attention head's transpose) was a library call each.
+template <typename E>
+void StridedCopyOf(const E* src, std::int64_t base, std::span<const std::int64_t> shape,
+                   std::span<const std::int64_t> strides, E* dst) {
+  std::array<std::int64_t, kMaxRank> counter{};
+  const std::size_t last = shape.size() - 1;
+  const std::int64_t inner = shape[last];
+  const std::int64_t inner_stride = strides[last];
+  std::int64_t offset = base;
+  while (true) {
+    const E* from = src + offset;
+    if (inner_stride == 1) {
+      for (std::int64_t j = 0; j < inner; ++j) dst[j] = from[j];
+    } else {
+      for (std::int64_t j = 0; j < inner; ++j) dst[j] = from[j * inner_stride];
+    }
+    dst += inner;
+    std::size_t d = last;
+    while (true) {
+      if (d == 0) return;
+      --d;
+      ++counter[d];
+      offset += strides[d];
+      if (counter[d] < shape[d]) break;
+      offset -= strides[d] * shape[d];
+      counter[d] = 0;
+    }
+  }
+}
+
 // dst[o] = src[base + sum_d c_d * strides[d]] for every coordinate c of `shape` (row-major o),
-// with element size `elem`. Strides may be zero or negative.
+// with element size `elem` (1, 4 or 8). Strides may be zero or negative.
 void StridedCopy(const std::byte* src, std::int64_t base, std::span<const std::int64_t> shape,
                  std::span<const std::int64_t> strides, std::byte* dst, std::size_t elem) {
   const std::size_t rank = shape.size();
@@ -48,33 +80,19 @@ void StridedCopy(const std::byte* src, std::int64_t base, std::span<const std::i
     throw Error("rank " + std::to_string(rank) + " exceeds rsim's limit of " +
                 std::to_string(kMaxRank));
   }
-  std::array<std::int64_t, kMaxRank> counter{};
-  const std::size_t last = rank - 1;
-  const std::int64_t inner = shape[last];
-  const std::int64_t inner_stride = strides[last];
-  const std::int64_t e = static_cast<std::int64_t>(elem);
-  std::int64_t offset = base;
-  std::int64_t o = 0;
-  while (true) {
-    if (inner_stride == 1) {
-      std::memcpy(dst + o * e, src + offset * e, static_cast<std::size_t>(inner * e));
-      o += inner;
-    } else {
-      std::int64_t off = offset;
-      for (std::int64_t j = 0; j < inner; ++j, ++o, off += inner_stride) {
-        std::memcpy(dst + o * e, src + off * e, elem);
-      }
-    }
-    std::size_t d = last;
-    while (true) {
-      if (d == 0) return;
-      --d;
-      ++counter[d];
-      offset += strides[d];
-      if (counter[d] < shape[d]) break;
-      offset -= strides[d] * shape[d];
-      counter[d] = 0;
-    }
+  // Tensor storage is aligned for every element type, so the typed views are valid.
+  switch (elem) {
+    case 1:
+      return StridedCopyOf(reinterpret_cast<const std::uint8_t*>(src), base, shape, strides,
+                           reinterpret_cast<std::uint8_t*>(dst));
+    case 4:
+      return StridedCopyOf(reinterpret_cast<const std::uint32_t*>(src), base, shape, strides,
+                           reinterpret_cast<std::uint32_t*>(dst));
+    case 8:
+      return StridedCopyOf(reinterpret_cast<const std::uint64_t*>(src), base, shape, strides,
+                           reinterpret_cast<std::uint64_t*>(dst));
+    default:
+      throw Error("element size " + std::to_string(elem) + " is not one rsim computes with");
   }
 }
 

@@ -26,9 +26,10 @@ namespace {
 // exp(x) for x <= 0: x = m ln2 + r with |r| <= ln2 / 2, exp(r) by Cephes' degree-6 polynomial
 // (coefficients from the Cephes library's expf), times 2^m built in the exponent bits. Below
 // -87.3 the result would be denormal; the clamp at -87.3 and m >= -126 keep it a normal float
-// that the caller's sum makes negligible, never a NaN.
+// that the caller's sum makes negligible. A NaN stays NaN (max_ps returns its second operand
+// when either is NaN), so a NaN in a row makes the whole row NaN, as in ONNX's reference.
 __attribute__((target("avx2,fma"))) inline __m256 ExpNonPositive(__m256 x) {
-  x = _mm256_max_ps(x, _mm256_set1_ps(-87.3f));
+  x = _mm256_max_ps(_mm256_set1_ps(-87.3f), x);
   const __m256 m = _mm256_round_ps(_mm256_mul_ps(x, _mm256_set1_ps(1.44269504088896341f)),
                                    _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
   __m256 r = _mm256_fnmadd_ps(m, _mm256_set1_ps(0.693359375f), x);
@@ -91,8 +92,89 @@ __attribute__((target("avx2,fma"))) void SoftmaxRowAvx2(const float* x, float* y
   for (std::int64_t i = full; i < n; ++i) y[i] *= inv;
 }
 
+// Eight outputs per two loads: shuffle_ps keeps the even lanes of each 128-bit half of a and
+// b, the 64-bit permute puts the halves in order.
+__attribute__((target("avx2,fma"))) void CopyEveryOtherAvx2(const float* x, float* y,
+                                                            std::int64_t n) {
+  std::int64_t i = 0;
+  // A block reads x[2i .. 2i + 15]; in the last full block x[2i + 15] = x[2n - 1] is past the
+  // last element the contract allows (x[2n - 2]), so that lane is masked off, never read.
+  const __m256i all_but_last = _mm256_setr_epi32(-1, -1, -1, -1, -1, -1, -1, 0);
+  for (; i + 8 <= n; i += 8) {
+    const __m256 a = _mm256_loadu_ps(x + 2 * i);
+    const __m256 b = i + 8 < n ? _mm256_loadu_ps(x + 2 * i + 8)
+                               : _mm256_maskload_ps(x + 2 * i + 8, all_but_last);
+    const __m256 even = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0));
+    _mm256_storeu_ps(y + i, _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(even),
+                                                                   _MM_SHUFFLE(3, 1, 2, 0))));
+  }
+  for (; i < n; ++i) y[i] = x[2 * i];
+}
+
+__attribute__((target("avx2,fma"))) double HorizontalSum(__m256d v) {
+  const __m128d h = _mm_add_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
+  return _mm_cvtsd_f64(_mm_add_sd(h, _mm_unpackhi_pd(h, h)));
+}
+
+__attribute__((target("avx2,fma"))) void LayerNormRowAvx2(const float* x, std::int64_t n,
+                                                          const double* scale, const double* bias,
+                                                          double epsilon, float* y, double& mean,
+                                                          double& inv) {
+  const std::int64_t full = n - n % 4;
+  __m256d sum4 = _mm256_setzero_pd();
+  for (std::int64_t i = 0; i < full; i += 4) {
+    sum4 = _mm256_add_pd(sum4, _mm256_cvtps_pd(_mm_loadu_ps(x + i)));
+  }
+  double sum = HorizontalSum(sum4);
+  for (std::int64_t i = full; i < n; ++i) sum += static_cast<double>(x[i]);
+  mean = n > 0 ? sum / static_cast<double>(n) : 0.0;
+  const __m256d mean4 = _mm256_set1_pd(mean);
+  __m256d var4 = _mm256_setzero_pd();
+  for (std::int64_t i = 0; i < full; i += 4) {
+    const __m256d d = _mm256_sub_pd(_mm256_cvtps_pd(_mm_loadu_ps(x + i)), mean4);
+    var4 = _mm256_add_pd(var4, _mm256_mul_pd(d, d));
+  }
+  double var = HorizontalSum(var4);
+  for (std::int64_t i = full; i < n; ++i) {
+    const double d = static_cast<double>(x[i]) - mean;
+    var += d * d;
+  }
+  var = n > 0 ? var / static_cast<double>(n) : 0.0;
+  inv = 1.0 / std::sqrt(var + epsilon);
+  // ((x - mean) * inv) * scale + bias, each step rounded as the scalar loop rounds it (no FMA)
+  const __m256d inv4 = _mm256_set1_pd(inv);
+  for (std::int64_t i = 0; i < full; i += 4) {
+    const __m256d d = _mm256_sub_pd(_mm256_cvtps_pd(_mm_loadu_ps(x + i)), mean4);
+    __m256d v = _mm256_mul_pd(_mm256_mul_pd(d, inv4), _mm256_loadu_pd(scale + i));
+    if (bias != nullptr) v = _mm256_add_pd(v, _mm256_loadu_pd(bias + i));
+    _mm_storeu_ps(y + i, _mm256_cvtpd_ps(v));
+  }
+  for (std::int64_t i = full; i < n; ++i) {
+    double v = (static_cast<double>(x[i]) - mean) * inv * scale[i];
+    if (bias != nullptr) v += bias[i];
+    y[i] = static_cast<float>(v);
+  }
+}
+
 }  // namespace
 #endif
+
+void LayerNormRow(const float* x, std::int64_t n, const double* scale, const double* bias,
+                  double epsilon, float* y, double& mean, double& inv) {
+#ifdef RSIM_VECTOR_MATH_AVX2
+  LayerNormRowAvx2(x, n, scale, bias, epsilon, y, mean, inv);
+#else
+  (void)x, (void)n, (void)scale, (void)bias, (void)epsilon, (void)y, (void)mean, (void)inv;
+#endif
+}
+
+void CopyEveryOther(const float* x, float* y, std::int64_t n) {
+#ifdef RSIM_VECTOR_MATH_AVX2
+  CopyEveryOtherAvx2(x, y, n);
+#else
+  for (std::int64_t i = 0; i < n; ++i) y[i] = x[2 * i];
+#endif
+}
 
 void SoftmaxRow(const float* x, float* y, std::int64_t n) {
 #ifdef RSIM_VECTOR_MATH_AVX2

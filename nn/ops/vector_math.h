@@ -9,12 +9,24 @@
 
 namespace rsim::nn::ops {
 
-// True when this CPU runs the AVX2/FMA loops below.
+// True when this CPU runs the AVX2/FMA loops below (and the sgemm's, which asks here).
 bool VectorMathAvailable();
 
 // y = softmax(x) over n contiguous floats: exp(x - max) by a Cephes-style polynomial (relative
 // error below 2e-7 for arguments in [-87.3, 0]; smaller ones give exp(-87.3), about 1e-38), summed
-// in 8 lanes in a fixed order, times 1 / sum. x and y may alias. Requires VectorMathAvailable().
+// in 8 lanes in a fixed order, times 1 / sum. x and y may alias. A NaN in x makes the row NaN.
+// Requires VectorMathAvailable().
 void SoftmaxRow(const float* x, float* y, std::int64_t n);
+
+// LayerNormalization of one row of n floats, in double as the scalar kernel computes it: mean and
+// variance summed in 4 lanes in a fixed order (for floats of one row's range the mean's sum is
+// exact either way), y = (x - mean) * inv * scale + bias rounded to float, inv = 1 / sqrt(var +
+// epsilon). `bias` may be null. Requires VectorMathAvailable().
+void LayerNormRow(const float* x, std::int64_t n, const double* scale, const double* bias,
+                  double epsilon, float* y, double& mean, double& inv);
+
+// y[i] = x[2 i] for i in [0, n): a stride-2 convolution's im2col rows. Reads nothing past
+// x[2 (n - 1)]. Runs without AVX2 too (a scalar loop).
+void CopyEveryOther(const float* x, float* y, std::int64_t n);
 
 }  // namespace rsim::nn::ops

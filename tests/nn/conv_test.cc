@@ -1,5 +1,5 @@
 // Hand-computed cases for the convolution-family kernels (nn/ops/conv.cc, pool.cc, batch_norm.cc,
-// resize.cc, spatial.cc, sgemm.cc), each run as a one-node ONNX model through the executor, and
+// resize.cc, spatial.cc), each run as a one-node ONNX model through the executor, and
 // the messages of bad nodes (they must name the node and the bad value).
 
 #include <gmock/gmock.h>
@@ -8,12 +8,10 @@
 
 #include <cmath>
 #include <functional>
-#include <random>
 
 #include "manifest/error.h"
 #include "nn/executor.h"
 #include "nn/model.h"
-#include "nn/ops/sgemm.h"
 
 namespace rsim::nn {
 namespace {
@@ -493,71 +491,6 @@ TEST(SpatialTest, DepthToSpaceAndBack) {
   const Tensor depth = s2d.Run()[0];
   EXPECT_EQ(depth.shape(), (std::vector<std::int64_t>{1, 4, 1, 2}));
   EXPECT_THAT(Values(depth), ElementsAreArray({1.0f, 3.0f, 2.0f, 4.0f, 5.0f, 7.0f, 6.0f, 8.0f}));
-}
-
-TEST(PackedSgemmTest, MatchesANaiveProductAtRaggedSizes) {
-  if (!ops::PackedSgemm::Available()) GTEST_SKIP() << "this CPU has no AVX2/FMA";
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<float> dist(-1.0f, 1.0f);
-  for (const auto& [m, k, n] :
-       std::vector<std::array<std::int64_t, 3>>{{7, 5, 19}, {1, 1, 1}, {12, 33, 32}, {6, 0, 3}}) {
-    std::vector<float> a(static_cast<std::size_t>(m * k)), b(static_cast<std::size_t>(k * n)),
-        bias(static_cast<std::size_t>(m));
-    for (float& v : a) v = dist(rng);
-    for (float& v : b) v = dist(rng);
-    for (float& v : bias) v = dist(rng);
-    ops::PackedSgemm gemm;
-    gemm.PackA(a.data(), m, k, k);
-    std::vector<float> c(static_cast<std::size_t>(m * n), 99.0f), scratch;
-    gemm.Multiply(b.data(), n, n, bias.data(), c.data(), n, scratch);
-    for (std::int64_t i = 0; i < m; ++i) {
-      for (std::int64_t j = 0; j < n; ++j) {
-        double want = bias[static_cast<std::size_t>(i)];
-        for (std::int64_t p = 0; p < k; ++p) {
-          want += static_cast<double>(a[static_cast<std::size_t>(i * k + p)]) *
-                  static_cast<double>(b[static_cast<std::size_t>(p * n + j)]);
-        }
-        EXPECT_NEAR(c[static_cast<std::size_t>(i * n + j)], want, 1e-5)
-            << "m=" << m << " k=" << k << " n=" << n << " at " << i << "," << j;
-      }
-    }
-  }
-}
-
-// The MatMul-by-a-constant path: A read in place (leading dimension wider than k), rows and
-// columns that leave ragged tiles, and nothing written past C's rows or its leading dimension.
-TEST(PackedSgemmTest, RightPackedMatchesANaiveProductAtRaggedSizes) {
-  if (!ops::PackedSgemm::Available()) GTEST_SKIP() << "this CPU has no AVX2/FMA";
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<float> dist(-1.0f, 1.0f);
-  for (const auto& [m, k, n] : std::vector<std::array<std::int64_t, 3>>{
-           {7, 5, 19}, {1, 1, 1}, {65, 128, 256}, {9, 33, 32}, {6, 0, 3}, {50, 256, 14}}) {
-    const std::int64_t lda = k + 3, ldc = n + 2;
-    std::vector<float> a(static_cast<std::size_t>(m * lda)), b(static_cast<std::size_t>(k * n));
-    for (float& v : a) v = dist(rng);
-    for (float& v : b) v = dist(rng);
-    ops::RightPackedSgemm gemm;
-    gemm.PackB(b.data(), k, n, n);
-    std::vector<float> c(static_cast<std::size_t>(m * ldc + 1), 99.0f);
-    gemm.Multiply(a.data(), m, lda, c.data(), ldc);
-    for (std::int64_t i = 0; i < m; ++i) {
-      for (std::int64_t j = 0; j < ldc; ++j) {
-        const float got = c[static_cast<std::size_t>(i * ldc + j)];
-        if (j >= n) {
-          EXPECT_EQ(got, 99.0f) << "wrote past column " << n << " at " << i << "," << j;
-          continue;
-        }
-        double want = 0;
-        for (std::int64_t p = 0; p < k; ++p) {
-          want += static_cast<double>(a[static_cast<std::size_t>(i * lda + p)]) *
-                  static_cast<double>(b[static_cast<std::size_t>(p * n + j)]);
-        }
-        EXPECT_NEAR(got, want, 1e-4)
-            << "m=" << m << " k=" << k << " n=" << n << " at " << i << "," << j;
-      }
-    }
-    EXPECT_EQ(c.back(), 99.0f) << "wrote past the last row";
-  }
 }
 
 TEST(ConvTest, RepeatedRunsReuseBuffersAndRepeatResults) {

@@ -1,14 +1,16 @@
 // The model loader, the executor and the op registry on small graphs built here with the ONNX
 // protobuf API: load errors, the listing of unsupported ops, broadcasting, dynamic batch, input
-// checks, constant folding, kernel errors, buffer reuse, the constant-weight MatMul path, Relu's
-// special values, per-node profiling.
+// checks, constant folding, fusion, kernel errors, buffer reuse, the constant-weight MatMul path,
+// Relu's special values, per-node profiling.
 
 #include <onnx/onnx_pb.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -17,6 +19,7 @@
 #include "nn/executor.h"
 #include "nn/kernel.h"
 #include "nn/model.h"
+#include "nn/ops/sgemm.h"
 
 namespace rsim::nn {
 namespace {
@@ -363,6 +366,45 @@ TEST(ExecutorTest, ReusesBuffersForRepeatedShapes) {
 // A MatMul by a constant 2-D weight (a linear layer) takes the sgemm path where the CPU has
 // AVX2; either path must give numpy's matmul, for a batched and for a 1-D left operand, with K
 // and N off the kernel's tile sizes.
+// Values whose lifetimes do not overlap share a buffer; a value still to be read, or a graph
+// output, is never overwritten by a later step.
+TEST(ExecutorTest, SharesBuffersOnlyBetweenValuesThatAreNotAliveTogether) {
+  constexpr int kN = 1000;
+  GraphBuilder chain;
+  chain.Input("x", onnx::TensorProto::FLOAT, {kN}).Output("y");
+  chain.Node("Neg", {"x"}, {"a"});
+  chain.Node("Neg", {"a"}, {"b"});
+  chain.Node("Neg", {"b"}, {"c"});
+  chain.Node("Neg", {"c"}, {"d"});
+  chain.Node("Neg", {"d"}, {"y"});
+  const Model chain_model = chain.Build();
+  Executor chained(chain_model);
+  std::vector<float> xv(kN);
+  for (int i = 0; i < kN; ++i) xv[i] = static_cast<float>(i);
+  const Tensor x = Tensor::From<float>({kN}, std::span<const float>(xv));
+  const Tensor* inputs[] = {&x};
+  chained.Run(inputs);
+  EXPECT_EQ(chained.output(0).data<float>()[7], -7.0f);
+  // a..d alternate between two buffers, y has its own: 3 buffers of kN floats, not 5
+  EXPECT_LT(chained.buffer_bytes(), 4u * kN * sizeof(float));
+
+  GraphBuilder b;
+  b.Input("x", onnx::TensorProto::FLOAT, {kN}).Output("kept").Output("y");
+  b.Node("Relu", {"x"}, {"kept"});  // a graph output, computed first
+  b.Node("Neg", {"x"}, {"long"});   // read again at the end
+  b.Node("Neg", {"long"}, {"t1"});
+  b.Node("Neg", {"t1"}, {"t2"});
+  b.Node("Neg", {"t2"}, {"t3"});
+  b.Node("Add", {"t3", "long"}, {"y"});  // x + (-x) = 0 only if `long` survived
+  const Model model = b.Build();
+  Executor executor(model);
+  executor.Run(inputs);
+  for (int i = 0; i < kN; ++i) {
+    ASSERT_EQ(executor.output(0).data<float>()[i], xv[i]) << "the graph output was overwritten";
+    ASSERT_EQ(executor.output(1).data<float>()[i], 0.0f) << "a live value was overwritten";
+  }
+}
+
 TEST(ExecutorTest, MatMulByAConstantWeightIsNumpysMatmul) {
   constexpr int kK = 37, kN = 19;
   std::vector<float> w(kK * kN);
@@ -455,6 +497,154 @@ TEST(ExecutorTest, FoldsConstantSubgraphsAtLoad) {
   const Executor executor(model);
   EXPECT_EQ(executor.folded_count(), 3u);
   EXPECT_EQ(executor.node_count(), 2u);
+}
+
+// Values in [-1, 1) that leave about half of each product negative, for the fused Relu.
+std::vector<float> Wave(std::size_t n, float phase) {
+  std::vector<float> v(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = std::sin(0.7f * static_cast<float>(i) + phase);
+  return v;
+}
+
+// Runs `model` fused and unfused on x; returns {fused steps, unfused steps} and checks that the
+// output is the same bits both ways.
+std::pair<std::size_t, std::size_t> FusedAndUnfused(const Model& model, const Tensor& x,
+                                                    std::vector<std::string>* fused_ops = nullptr) {
+  Executor fused(model);
+  Executor unfused(model, ExecutorOptions{.fuse = false});
+  const Tensor* inputs[] = {&x};
+  fused.Run(inputs);
+  unfused.Run(inputs);
+  const Tensor& a = fused.output(0);
+  const Tensor& b = unfused.output(0);
+  EXPECT_EQ(a.shape(), b.shape());
+  EXPECT_EQ(std::memcmp(a.raw(), b.raw(), std::min(a.bytes(), b.bytes())), 0)
+      << "the fused result differs from the unfused one";
+  if (fused_ops != nullptr) {
+    fused.set_profiling(true);
+    for (const Executor::NodeTime& t : fused.node_times()) fused_ops->push_back(t.op);
+  }
+  return {fused.node_count(), unfused.node_count()};
+}
+
+TEST(ExecutorTest, FusesALinearLayersBiasAndReluIntoTheProduct) {
+  if (!ops::PackedSgemm::Available()) GTEST_SKIP() << "fusion rides on the AVX2/FMA sgemm";
+  constexpr int kK = 37, kN = 19;
+  GraphBuilder b;
+  b.Input("x", onnx::TensorProto::FLOAT, {-1, kK}, {"rows"})
+      .FloatInitializer("w", {kK, kN}, Wave(kK * kN, 0.0f))
+      .FloatInitializer("bias", {kN}, Wave(kN, 1.0f))
+      .Output("y");
+  b.Node("MatMul", {"x", "w"}, {"xw"});
+  b.Node("Add", {"bias", "xw"}, {"z"});  // bias first, as torch exports it
+  b.Node("Relu", {"z"}, {"y"});
+  const Model model = b.Build();
+  const Tensor x = Tensor::From<float>({5, kK}, Wave(5 * kK, 2.0f));
+  std::vector<std::string> ops;
+  EXPECT_EQ(FusedAndUnfused(model, x, &ops), std::make_pair(std::size_t{1}, std::size_t{3}));
+  EXPECT_EQ(ops, std::vector<std::string>{"MatMul+Add+Relu"});
+  // and the values are the product's: relu(x w + bias), with some zeros
+  Executor executor(model);
+  const Tensor* inputs[] = {&x};
+  executor.Run(inputs);
+  const std::vector<float> w = Wave(kK * kN, 0.0f), bias = Wave(kN, 1.0f);
+  const std::vector<float> xv = Wave(5 * kK, 2.0f);
+  int zeros = 0;
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < kN; ++j) {
+      double want = bias[j];
+      for (int p = 0; p < kK; ++p) want += double{xv[i * kK + p]} * double{w[p * kN + j]};
+      want = std::max(want, 0.0);
+      zeros += want == 0.0;
+      EXPECT_NEAR(executor.output(0).data<float>()[i * kN + j], want, 1e-4) << i << "," << j;
+    }
+  }
+  EXPECT_GT(zeros, 10) << "the test should exercise the ReLU";
+}
+
+TEST(ExecutorTest, FusesAReluIntoTheConvolutionBeforeIt) {
+  if (!ops::PackedSgemm::Available()) GTEST_SKIP() << "fusion rides on the AVX2/FMA sgemm";
+  GraphBuilder b;
+  b.Input("x", onnx::TensorProto::FLOAT, {1, 2, 9, 11})
+      .FloatInitializer("w", {4, 2, 3, 3}, Wave(4 * 2 * 9, 0.5f))
+      .FloatInitializer("bias", {4}, Wave(4, 3.0f))
+      .Output("y");
+  onnx::NodeProto& conv = b.Node("Conv", {"x", "w", "bias"}, {"c"});
+  onnx::AttributeProto* strides = conv.add_attribute();
+  strides->set_name("strides");
+  strides->set_type(onnx::AttributeProto::INTS);
+  strides->add_ints(2);
+  strides->add_ints(2);
+  onnx::AttributeProto* pads = conv.add_attribute();
+  pads->set_name("pads");
+  pads->set_type(onnx::AttributeProto::INTS);
+  for (int p : {1, 1, 1, 1}) pads->add_ints(p);
+  b.Node("Relu", {"c"}, {"y"});
+  std::vector<std::string> ops;
+  EXPECT_EQ(FusedAndUnfused(b.Build(), Tensor::From<float>({1, 2, 9, 11}, Wave(198, 1.5f)), &ops),
+            std::make_pair(std::size_t{1}, std::size_t{2}));
+  EXPECT_EQ(ops, std::vector<std::string>{"Conv+Relu"});
+}
+
+// Fusion must not change what the graph computes or exposes: an intermediate that is a graph
+// output or read twice stays, a non-constant or reshaping addend stays a node, and a bias Add
+// after the Relu is not moved before it.
+TEST(ExecutorTest, DoesNotFuseWhereTheGraphNeedsTheNodesApart) {
+  if (!ops::PackedSgemm::Available()) GTEST_SKIP() << "fusion rides on the AVX2/FMA sgemm";
+  constexpr int kK = 8, kN = 16;
+  const Tensor x = Tensor::From<float>({3, kK}, Wave(3 * kK, 0.3f));
+  auto graph = [&](const std::vector<std::int64_t>& bias_dims) {
+    GraphBuilder b;
+    b.Input("x", onnx::TensorProto::FLOAT, {3, kK})
+        .FloatInitializer("w", {kK, kN}, Wave(kK * kN, 0.0f))
+        .FloatInitializer("bias", bias_dims, Wave(kN, 1.0f))
+        .Output("y");
+    b.Node("MatMul", {"x", "w"}, {"xw"});
+    return b;
+  };
+  using Steps = std::pair<std::size_t, std::size_t>;
+  {  // the product is also a graph output
+    GraphBuilder b = graph({kN});
+    b.Node("Add", {"xw", "bias"}, {"y"});
+    b.Output("xw");
+    EXPECT_EQ(FusedAndUnfused(b.Build(), x), Steps(2, 2));
+  }
+  {  // read by two nodes
+    GraphBuilder b = graph({kN});
+    b.Node("Add", {"xw", "bias"}, {"z"});
+    b.Node("Mul", {"xw", "z"}, {"y"});
+    EXPECT_EQ(FusedAndUnfused(b.Build(), x), Steps(3, 3));
+  }
+  {  // a bias of rank 2 (would broadcast the output's rank up)
+    GraphBuilder b = graph({1, kN});
+    b.Node("Add", {"xw", "bias"}, {"y"});
+    EXPECT_EQ(FusedAndUnfused(b.Build(), x), Steps(2, 2));
+  }
+  {  // Relu first: it fuses, the Add after it does not
+    GraphBuilder b = graph({kN});
+    b.Node("Relu", {"xw"}, {"r"});
+    b.Node("Add", {"r", "bias"}, {"y"});
+    std::vector<std::string> ops;
+    EXPECT_EQ(FusedAndUnfused(b.Build(), x, &ops), Steps(2, 3));
+    EXPECT_EQ(ops, (std::vector<std::string>{"MatMul+Relu", "Add"}));
+  }
+  {  // the addend is defined nowhere: the graph is refused, not fused (a fuzzer found this)
+    GraphBuilder b = graph({kN});
+    b.Node("Add", {"xw", "nowhere"}, {"y"}, "add");
+    EXPECT_THAT(InputErrorOf([&] { Executor executor(b.Build()); }),
+                AllOf(HasSubstr("node 'add'"), HasSubstr("input 'nowhere' is not a graph input")));
+  }
+  {  // the addend is a graph input, not a constant
+    GraphBuilder b;
+    b.Input("x", onnx::TensorProto::FLOAT, {3, kK})
+        .Input("t", onnx::TensorProto::FLOAT, {kN})
+        .FloatInitializer("w", {kK, kN}, Wave(kK * kN, 0.0f))
+        .Output("y");
+    b.Node("MatMul", {"x", "w"}, {"xw"});
+    b.Node("Add", {"xw", "t"}, {"y"});
+    const Model model = b.Build();
+    EXPECT_EQ(Executor(model).node_count(), 2u);
+  }
 }
 
 TEST(ExecutorTest, KernelErrorsNameTheNode) {

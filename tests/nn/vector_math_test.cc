@@ -1,10 +1,11 @@
-// The AVX2 softmax row against a double-precision reference.
+// The AVX2 loops (nn/ops/vector_math.cc) against double-precision references.
 
 #include "nn/ops/vector_math.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -53,6 +54,51 @@ TEST(VectorMathTest, SoftmaxRowInPlaceAndOfEqualValues) {
   std::vector<float> x(13, 42.0f);
   SoftmaxRow(x.data(), x.data(), 13);
   for (float v : x) EXPECT_FLOAT_EQ(v, 1.0f / 13);
+}
+
+TEST(VectorMathTest, SoftmaxRowWithANanIsNan) {
+  if (!VectorMathAvailable()) GTEST_SKIP() << "this CPU has no AVX2/FMA";
+  for (const std::int64_t n : {5, 40}) {
+    std::vector<float> x(static_cast<std::size_t>(n), 1.0f);
+    x[3] = std::nanf("");
+    std::vector<float> y(x.size());
+    SoftmaxRow(x.data(), y.data(), n);
+    for (std::size_t i = 0; i < y.size(); ++i)
+      EXPECT_TRUE(std::isnan(y[i])) << "n=" << n << " at " << i;
+  }
+}
+
+// The AVX2 LayerNorm row against the scalar formula in double.
+TEST(VectorMathTest, LayerNormRowMatchesTheScalarFormula) {
+  if (!VectorMathAvailable()) GTEST_SKIP() << "this CPU has no AVX2/FMA";
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<float> dist(-4.0f, 4.0f);
+  for (const std::int64_t n : {1, 3, 4, 7, 128}) {
+    std::vector<float> x(static_cast<std::size_t>(n));
+    std::vector<double> scale(x.size()), bias(x.size());
+    for (float& v : x) v = dist(rng);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      scale[i] = dist(rng);
+      bias[i] = dist(rng);
+    }
+    double sum = 0, var = 0;
+    for (float v : x) sum += v;
+    const double mean = sum / static_cast<double>(n);
+    for (float v : x) var += (v - mean) * (v - mean);
+    const double inv = 1.0 / std::sqrt(var / static_cast<double>(n) + 1e-5);
+    for (const bool with_bias : {false, true}) {
+      std::vector<float> y(x.size());
+      double got_mean = 0, got_inv = 0;
+      LayerNormRow(x.data(), n, scale.data(), with_bias ? bias.data() : nullptr, 1e-5, y.data(),
+                   got_mean, got_inv);
+      EXPECT_NEAR(got_mean, mean, 1e-12) << "n=" << n;
+      EXPECT_NEAR(got_inv, inv, 1e-9 * inv) << "n=" << n;
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        const double want = (x[i] - mean) * inv * scale[i] + (with_bias ? bias[i] : 0.0);
+        EXPECT_NEAR(y[i], want, 1e-6 * std::abs(want) + 1e-6) << "n=" << n << " at " << i;
+      }
+    }
+  }
 }
 
 }  // namespace
