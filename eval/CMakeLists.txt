@@ -1,13 +1,16 @@
 # rsim::eval — the rsim command line and (later) rollouts, evaluation, results and gates.
-execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse --short=12 HEAD
-                OUTPUT_VARIABLE RSIM_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT RSIM_GIT_REVISION)
-  set(RSIM_GIT_REVISION "unknown")
-endif()
+
+# The commit the binary is built from, refreshed at every build (cmake/GitRevision.cmake).
+set(RSIM_GIT_REVISION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/eval/git_revision.h)
+add_custom_target(rsim_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${RSIM_GIT_REVISION_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${RSIM_GIT_REVISION_HEADER}
+  VERBATIM)
 
 add_library(rsim_eval
   bench_command.cc
+  build_info.cc
   check_command.cc
   collect_command.cc
   cli.cc
@@ -36,10 +39,11 @@ target_link_libraries(rsim_eval PRIVATE ${OpenCV_LIBS} HDF5::HDF5)
 target_include_directories(rsim_eval SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(rsim_eval PUBLIC rsim::manifest rsim::sim rsim::policies PRIVATE CLI11::CLI11 OpenSSL::Crypto)
 target_link_libraries(rsim_eval PUBLIC rsim::nn)
+add_dependencies(rsim_eval rsim_git_revision)
+target_include_directories(rsim_eval PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(rsim_eval PRIVATE
   RSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  RSIM_VERSION="${PROJECT_VERSION}"
-  RSIM_GIT_REVISION="${RSIM_GIT_REVISION}")
+  RSIM_VERSION="${PROJECT_VERSION}")
 
 add_executable(rsim main.cc)
 rsim_target_defaults(rsim)

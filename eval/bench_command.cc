@@ -16,6 +16,7 @@
 #include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
 
+#include "eval/build_info.h"
 #include "eval/results.h"
 #include "eval/session.h"
 #include "nn/executor.h"
@@ -25,13 +26,6 @@
 #include "sim/mujoco_errors.h"
 #include "sim/mujoco_ptr.h"
 #include "sim/renderer.h"
-
-#ifndef RSIM_VERSION
-#define RSIM_VERSION "0.0.0"
-#endif
-#ifndef RSIM_GIT_REVISION
-#define RSIM_GIT_REVISION "unknown"
-#endif
 
 namespace rsim::eval {
 namespace {
@@ -112,10 +106,10 @@ json Machine() {
 json Revision(const Workspace& ws) {
   const std::string git = "git -C " + ShellQuote(ws.root.string()) + " ";
   std::string head = FirstLine(git + "rev-parse --short=12 HEAD 2>/dev/null");
-  if (head.empty()) head = RSIM_GIT_REVISION;
+  if (head.empty()) head = BuildRevision();
   const bool dirty =
       !FirstLine(git + "status --porcelain --untracked-files=no 2>/dev/null").empty();
-  return {{"git_revision", head}, {"dirty", dirty}, {"built_from", RSIM_GIT_REVISION}};
+  return {{"git_revision", head}, {"dirty", dirty}, {"built_from", BuildRevision()}};
 }
 
 // --- Physics -------------------------------------------------------------------------------
@@ -528,7 +522,7 @@ int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream&
   }
   report["command"] = options.command_line;
   report["quick"] = options.quick;
-  report["rsim_version"] = RSIM_VERSION;
+  report["rsim_version"] = RsimVersion();
   report["revision"] = Revision(ws);
   report["mujoco_version"] = sim::MujocoVersion();
   report["machine"] = Machine();

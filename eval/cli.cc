@@ -7,6 +7,7 @@
 #include <iomanip>
 
 #include "eval/bench_command.h"
+#include "eval/build_info.h"
 #include "eval/check_command.h"
 #include "eval/collect_command.h"
 #include "eval/eval_command.h"
@@ -147,8 +148,8 @@ int Schema(const Workspace& ws, const std::string& what, std::ostream& out) {
 
 int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   CLI::App app{"rsim: simulation and benchmarking harness for robot-learning policies", "rsim"};
-  app.set_version_flag("--version",
-                       std::string("rsim ") + RSIM_VERSION + " (git " + RSIM_GIT_REVISION + ")");
+  app.set_version_flag("--version", "rsim " + std::string(RsimVersion()) + " (git " +
+                                        std::string(BuildRevision()) + ")");
   app.require_subcommand(1);
 
   ValidateOptions validate;

@@ -15,6 +15,7 @@
 
 #include <openssl/evp.h>
 
+#include "eval/build_info.h"
 #include "eval/writeback.h"
 #include "manifest/error.h"
 #include "sim/mujoco_errors.h"
@@ -225,8 +226,8 @@ nlohmann::json BaseProvenance(const std::string& command) {
   const std::time_t now = std::time(nullptr);
   char stamp[32];
   std::strftime(stamp, sizeof(stamp), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return {{"rsim_version", RSIM_VERSION},
-          {"git_revision", RSIM_GIT_REVISION},
+  return {{"rsim_version", RsimVersion()},
+          {"git_revision", BuildRevision()},
           {"mujoco_version", sim::MujocoVersion()},
           {"command", command},
           {"created_utc", stamp},

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -43,6 +44,24 @@ TEST(CliTest, VersionAndHelp) {
   }
   EXPECT_EQ(Rsim({}).code, kExitBadInput);
   EXPECT_EQ(Rsim({"frobnicate"}).code, kExitBadInput);
+}
+
+// The provenance rsim records (results, bench files, --version) names the commit the binary was
+// built from, refreshed at every build: a revision read at configure time named a commit long
+// gone. This test runs right after a build of the checked-out tree, as .ci/run does.
+TEST(CliTest, VersionNamesTheCommitTheBinaryWasBuiltFrom) {
+  const std::string command =
+      "git -C '" + kRoot.string() + "' rev-parse --short=12 HEAD 2>/dev/null";
+  std::FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  char line[64] = {};
+  const bool read = std::fgets(line, sizeof(line), pipe) != nullptr;
+  pclose(pipe);
+  if (!read) GTEST_SKIP() << "the source tree is not a git checkout";
+  std::string head(line);
+  while (!head.empty() && (head.back() == '\n' || head.back() == '\r')) head.pop_back();
+  EXPECT_THAT(Rsim({"--version"}).out, HasSubstr("(git " + head + ")"))
+      << "rebuild after committing: the binary predates HEAD";
 }
 
 TEST(CliTest, ValidateEveryInTreeFile) {
