@@ -1,5 +1,6 @@
 #include "eval/gate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -74,6 +75,34 @@ PairedVerdict ComparePaired(const std::vector<bool>& recorded, const std::vector
       << " better; one-sided exact McNemar p = " << v.p_value << " (fails below " << alpha / 2
       << "); Wilson 95% recorded [" << r.low << ", " << r.high << "], fresh [" << f.low << ", "
       << f.high << "]" << (v.wilson_disjoint ? " (disjoint)" : "");
+  v.reason = why.str();
+  return v;
+}
+
+PairedScoreVerdict ComparePairedScores(const std::vector<double>& recorded,
+                                       const std::vector<double>& fresh, double tolerance,
+                                       double alpha) {
+  PairedScoreVerdict v;
+  v.pairs = static_cast<int>(std::min(recorded.size(), fresh.size()));
+  if (v.pairs == 0) {
+    v.reason = "no paired episodes";
+    return v;
+  }
+  for (int i = 0; i < v.pairs; ++i) {
+    v.recorded_mean += recorded[i];
+    v.fresh_mean += fresh[i];
+    v.worse += fresh[i] < recorded[i] - tolerance;
+    v.better += fresh[i] > recorded[i] + tolerance;
+  }
+  v.recorded_mean /= v.pairs;
+  v.fresh_mean /= v.pairs;
+  v.p_value = McNemarOneSidedP(v.worse, v.better);
+  v.regression = v.p_value < alpha;
+  std::ostringstream why;
+  why << "average max reward recorded " << v.recorded_mean << ", fresh " << v.fresh_mean << " over "
+      << v.pairs << " paired episodes; " << v.worse << " lower by more than " << tolerance << ", "
+      << v.better << " higher; one-sided exact sign test p = " << v.p_value << " (fails below "
+      << alpha << ")";
   v.reason = why.str();
   return v;
 }

@@ -135,22 +135,39 @@ void DynamicCases(const Workspace& ws, const GateOptions& options, const fs::pat
         c.message = "baseline not comparable: " + stale + "; re-record with rsim eval --skill " +
                     skill + " --suite " + eval.suite + " --record";
       } else {
-        // Pair by (task, index): the fresh run may cover only the first N episodes.
-        std::map<std::pair<std::string, int>, bool> old_outcomes;
+        // Pair by (task, index): the fresh run may cover only the first N episodes. The suite's
+        // score decides what is compared: successes, or per-episode max rewards.
+        const bool by_reward =
+            recorded["summary"].value("score_metric", "success_rate") == "avg_max_reward";
+        std::map<std::pair<std::string, int>, const nlohmann::json*> old_episodes;
         for (const auto& e : recorded["episodes"]) {
-          old_outcomes[{e["task"].get<std::string>(), e["index"].get<int>()}] =
-              e["success"].get<bool>();
+          old_episodes[{e["task"].get<std::string>(), e["index"].get<int>()}] = &e;
         }
         std::vector<bool> a, b;
+        std::vector<double> a_reward, b_reward;
         for (const auto& e : fresh["episodes"]) {
-          auto it = old_outcomes.find({e["task"].get<std::string>(), e["index"].get<int>()});
-          if (it == old_outcomes.end()) continue;
-          a.push_back(it->second);
+          auto it = old_episodes.find({e["task"].get<std::string>(), e["index"].get<int>()});
+          if (it == old_episodes.end()) continue;
+          a.push_back((*it->second)["success"].get<bool>());
           b.push_back(e["success"].get<bool>());
+          if (by_reward) {
+            a_reward.push_back((*it->second)["max_reward"].get<double>());
+            b_reward.push_back(e["max_reward"].get<double>());
+          }
         }
-        const PairedVerdict v = ComparePaired(a, b);
-        c.passed = !v.regression;
-        c.message = (v.regression ? "statistically real drop: " : "no real drop: ") + v.reason;
+        bool regression = false;
+        std::string reason;
+        if (by_reward) {
+          const PairedScoreVerdict v = ComparePairedScores(a_reward, b_reward);
+          regression = v.regression;
+          reason = v.reason;
+        } else {
+          const PairedVerdict v = ComparePaired(a, b);
+          regression = v.regression;
+          reason = v.reason;
+        }
+        c.passed = !regression;
+        c.message = (regression ? "statistically real drop: " : "no real drop: ") + reason;
       }
     } catch (const std::exception& e) {
       c.passed = false;

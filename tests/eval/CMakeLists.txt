@@ -57,8 +57,9 @@ else()
 endif()
 
 # The regression gates CI runs on every commit: static for every in-tree skill, and a small
-# dynamic gate of the scripted skills and of the trained act-aloha (its ONNX policy, rendered)
-# against their recorded baselines (same seeds).
+# dynamic gate of the scripted skills and of the trained act-aloha and diffusion-pusht (their
+# ONNX policies, rendered) against their recorded baselines (same seeds); diffusion-pusht's
+# suite is scored by coverage, so its gate compares per-episode max coverage.
 add_test(NAME gate_static_all
          COMMAND rsim gate --all --junit ${CMAKE_BINARY_DIR}/gate_static.xml)
 add_test(NAME gate_dynamic_scripted_transfer_cube
@@ -70,8 +71,12 @@ add_test(NAME gate_dynamic_scripted_insertion
 add_test(NAME gate_dynamic_act_aloha
          COMMAND rsim gate --skill act-aloha --dynamic --episodes 10 --jobs 2
                  --junit ${CMAKE_BINARY_DIR}/gate_dynamic_act_aloha.xml)
+add_test(NAME gate_dynamic_diffusion_pusht
+         COMMAND rsim gate --skill diffusion-pusht --dynamic --episodes 10 --jobs 2
+                 --junit ${CMAKE_BINARY_DIR}/gate_dynamic_diffusion_pusht.xml)
 set_tests_properties(gate_static_all gate_dynamic_scripted_transfer_cube
                      gate_dynamic_scripted_insertion gate_dynamic_act_aloha
+                     gate_dynamic_diffusion_pusht
                      PROPERTIES LABELS "gate" TIMEOUT 300)
 
 # The compatibility matrix as users run it: exit 1 if any verdict differs from the expectation.

@@ -3,15 +3,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
 
-#include <unistd.h>
-
 #include "eval/eval_command.h"
 #include "eval/gate_command.h"
+#include "tests/temp_path.h"
 
 namespace rsim::eval {
 namespace {
@@ -79,6 +79,108 @@ TEST(GateStatisticsTest, PowerAgainstATwentyFivePointDropAtFiftyPairedEpisodes) 
   EXPECT_GE(power, 0.99);
 }
 
+// Per-episode max rewards in [0, 1] of a policy whose episodes vary around `mean`, and a fresh
+// run of the same seeds: the same episode plus its own noise of `spread`, shifted by `shift`.
+std::pair<std::vector<double>, std::vector<double>> SimulateRewards(std::mt19937_64& rng, int n,
+                                                                    double mean, double spread,
+                                                                    double shift) {
+  std::normal_distribution<double> episode(mean, 0.2), noise(0.0, spread);
+  std::vector<double> a(n), b(n);
+  for (int i = 0; i < n; ++i) {
+    const double base = episode(rng);
+    a[i] = std::clamp(base + noise(rng), 0.0, 1.0);
+    b[i] = std::clamp(base + noise(rng) + shift, 0.0, 1.0);
+  }
+  return {a, b};
+}
+
+TEST(GateStatisticsTest, RewardSignTestIgnoresTiesAndNamesTheNumbers) {
+  const std::vector<double> recorded = {0.9, 0.8, 0.7, 0.95, 0.6};
+  const PairedScoreVerdict same = ComparePairedScores(recorded, recorded);
+  EXPECT_FALSE(same.regression);
+  EXPECT_EQ(same.worse, 0);
+  EXPECT_EQ(same.p_value, 1.0);
+  // within the tolerance: ties, not drops
+  std::vector<double> nudged = recorded;
+  for (double& r : nudged) r -= 0.5 * kScoreTolerance;
+  EXPECT_EQ(ComparePairedScores(recorded, nudged).worse, 0);
+  // every episode 0.2 lower: 5 of 5 worse, p = 1/32 < 0.05
+  std::vector<double> dropped = recorded;
+  for (double& r : dropped) r -= 0.2;
+  const PairedScoreVerdict v = ComparePairedScores(recorded, dropped);
+  EXPECT_TRUE(v.regression);
+  EXPECT_EQ(v.worse, 5);
+  EXPECT_DOUBLE_EQ(v.p_value, 1.0 / 32);
+  EXPECT_THAT(v.reason, AllOf(HasSubstr("average max reward recorded 0.79, fresh 0.59"),
+                              HasSubstr("5 lower by more than 0.01, 0 higher"),
+                              HasSubstr("sign test p = 0.03125")));
+}
+
+TEST(GateStatisticsTest, RewardFalseAlarmRateIsAtMostAlphaAndADropIsFound) {
+  std::mt19937_64 rng(4242);
+  const int runs = 2000;
+  for (const double spread : {0.0, 0.05, 0.2}) {
+    int alarms = 0;
+    for (int r = 0; r < runs; ++r) {
+      auto [a, b] = SimulateRewards(rng, 50, 0.7, spread, 0.0);
+      alarms += ComparePairedScores(a, b).regression;
+    }
+    const double rate = static_cast<double>(alarms) / runs;
+    EXPECT_LE(rate, kGateAlpha) << "spread " << spread;
+    std::cout << "reward false alarms, noise " << spread << ": " << rate << '\n';
+  }
+  // a policy 0.1 worse per episode, with episode noise of 0.1: found nearly always at 50 pairs
+  int detected = 0;
+  for (int r = 0; r < runs; ++r) {
+    auto [a, b] = SimulateRewards(rng, 50, 0.7, 0.1, -0.1);
+    detected += ComparePairedScores(a, b).regression;
+  }
+  const double power = static_cast<double>(detected) / runs;
+  std::cout << "reward power against a 0.1 drop at 50 paired episodes: " << power << '\n';
+  EXPECT_GE(power, 0.95);
+}
+
+// A suite scored by coverage (rsim_pusht) is gated on per-episode max coverage: diffusion-pusht's
+// recorded baseline against a policy that holds still (lower on every seed) and against the
+// scripted expert (higher on every seed), in a workspace of their own.
+TEST(GateRewardTest, CoverageSuiteIsGatedOnPerEpisodeMaxCoverage) {
+  const fs::path src = RSIM_SOURCE_DIR;
+  // not MakeTempWorkspace: the recorded scene hashes are keyed by the scene files' paths in the
+  // workspace, which a link to the source tree's scenes would change
+  const fs::path root = rsim::testing::UniqueTempPath("rsim_gate_reward");
+  fs::create_directories(root / "eval" / "suites");
+  fs::create_directories(root / "rskills");
+  fs::create_directories(root / "scenes");
+  fs::copy(src / "scenes" / "pusht", root / "scenes" / "pusht", fs::copy_options::recursive);
+  fs::copy(src / "eval" / "suites" / "rsim_pusht.yaml",
+           root / "eval" / "suites" / "rsim_pusht.yaml");
+  fs::copy(src / "rskills" / "diffusion-pusht", root / "rskills" / "diffusion-pusht",
+           fs::copy_options::recursive);
+  Workspace ws;
+  ws.root = root;
+  auto gate = [&](const std::string& policy) {
+    GateOptions o;
+    o.skill = "diffusion-pusht";
+    o.dynamic = true;
+    o.episodes = 6;
+    o.policy = policy;
+    o.jobs = 2;
+    std::ostringstream out, err;
+    const int code = GateCommand(ws, o, out, err);
+    return std::make_pair(code, out.str() + err.str());
+  };
+  const auto [held, held_report] = gate("hold");
+  EXPECT_EQ(held, 1) << held_report;
+  EXPECT_THAT(held_report, AllOf(HasSubstr("FAIL diffusion-pusht  dynamic: rsim_pusht"),
+                                 HasSubstr("statistically real drop: average max reward recorded"),
+                                 HasSubstr("6 lower by more than 0.01, 0 higher"),
+                                 HasSubstr("sign test p = 0.015625")));
+  const auto [expert, expert_report] = gate("scripted");
+  EXPECT_EQ(expert, 0) << expert_report;
+  EXPECT_THAT(expert_report, HasSubstr("0 lower by more than 0.01, 6 higher"));
+  fs::remove_all(root);
+}
+
 TEST(GateTest, JunitXmlListsCasesAndFailures) {
   const std::string xml = JunitXml({{"a", "static: manifest valid", true, false, ""},
                                     {"a", "dynamic: s", false, false, "drop <50%>"}});
@@ -99,11 +201,7 @@ class GateEndToEndTest : public ::testing::Test {
   }
   static void MakeWorkspace() {
     const fs::path src = RSIM_SOURCE_DIR;
-    root_ = fs::temp_directory_path() / ("rsim_gate_test_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_ / "eval" / "suites");
-    fs::create_directories(root_ / "rskills");
-    fs::create_directory_symlink(src / "scenes", root_ / "scenes");
+    root_ = rsim::testing::MakeTempWorkspace("rsim_gate_test", false);
     std::ofstream(root_ / "eval" / "suites" / "rsim_gate_transfer.yaml")
         << "id: rsim_gate_transfer\ndescription: Gate test suite.\nembodiment: aloha\n"
            "tasks: [transfer_cube]\nepisodes: 40\nbase_seed: 3000\nmax_steps: 300\n";
