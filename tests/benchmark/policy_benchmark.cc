@@ -1,13 +1,18 @@
-// The ONNX policy call: one forward pass of the in-tree ACT (rskills/act-aloha/act.onnx, top
-// camera 128x96 + 14-D state -> a 50x14 chunk) through rsim's executor, on the sample input
-// export_act.py wrote beside it (test_io/). Single-threaded, like every rsim worker.
-// `rsim bench` reports the same call against ONNX Runtime (onnx_vs_onnxruntime).
+// The ONNX policy calls of the two trained in-tree skills, single-threaded like every rsim worker,
+// on the sample inputs their export wrote beside them (test_io/):
+// - one forward pass of act-aloha (act.onnx: top camera 128x96 + 14-D state -> a 50x14 chunk)
+//   through rsim's executor; `rsim bench` reports the same call against ONNX Runtime
+//   (onnx_vs_onnxruntime);
+// - one chunk of diffusion-pusht as rsim runs it: the encoder once, then the C++ DDIM sampler's
+//   ten denoiser calls (96x96 image + 2-D state -> a 16x2 chunk). No peer runs this pipeline;
+//   the number is there to catch slowdowns (a missing vzeroupper once made it 10x slower).
 
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 #include <vector>
 
+#include "eval/session.h"
 #include "nn/executor.h"
 #include "nn/model.h"
 #include "nn/npy.h"
@@ -15,7 +20,10 @@
 namespace rsim {
 namespace {
 
-const std::filesystem::path kSkill = std::filesystem::path(RSIM_SOURCE_DIR) / "rskills/act-aloha";
+namespace fs = std::filesystem;
+
+const fs::path kSource = RSIM_SOURCE_DIR;
+const fs::path kSkill = kSource / "rskills/act-aloha";
 
 void BM_ActAlohaOnnxCall(benchmark::State& state) {
   const nn::Model model = nn::Model::Load(kSkill / "act.onnx");
@@ -32,6 +40,37 @@ void BM_ActAlohaOnnxCall(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ActAlohaOnnxCall)->Unit(benchmark::kMillisecond);
+
+void BM_DiffusionPushtChunk(benchmark::State& state) {
+  const fs::path skill = kSource / "rskills/diffusion-pusht";
+  eval::Workspace tree;
+  tree.root = kSource;
+  eval::SessionOptions options;
+  options.skill = (skill / "rskill.yaml").string();
+  const auto session = eval::Session::Open(tree, options);
+  const auto policy = session->policy().create(
+      {session->model(), session->spec(), session->actions(), session->onnx_model(),
+       &session->onnx_contract(), session->onnx_encoder()});
+  const nn::Tensor joints = nn::ReadNpy(skill / "test_io/observation.state.npy");
+  const nn::Tensor image = nn::ReadNpy(skill / "test_io/observation.image.npy");
+  const std::vector<double> state_values(joints.data<float>(),
+                                         joints.data<float>() + joints.size());
+  const std::vector<policies::ImageView> images = {
+      {"observation.image", 96, 96,
+       std::span<const std::uint8_t>(image.data<std::uint8_t>(),
+                                     static_cast<std::size_t>(image.size()))}};
+  policies::Observation observation;
+  observation.state = state_values;
+  observation.images = images;
+  policies::ActionChunk chunk;
+  policy->Reset(1000);
+  policy->Act(observation, chunk);  // warm-up
+  for (auto _ : state) {
+    policy->Act(observation, chunk);
+    benchmark::DoNotOptimize(chunk.values.data());
+  }
+}
+BENCHMARK(BM_DiffusionPushtChunk)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace rsim
