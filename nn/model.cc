@@ -4,6 +4,7 @@
 #include <onnx/onnx_pb.h>
 #include <onnx/shape_inference/implementation.h>
 
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -36,6 +37,69 @@ ValueInfo ReadValueInfo(const onnx::ValueInfoProto& proto) {
     info.shape = std::move(dims);
   }
   return info;
+}
+
+std::string IntsString(const onnx::AttributeProto& a) {
+  std::string text = "[";
+  for (int i = 0; i < a.ints_size(); ++i) text += (i > 0 ? ", " : "") + std::to_string(a.ints(i));
+  return text + "]";
+}
+
+// libonnx 1.12 (Debian 12's) divides by some attribute and dimension values in its shape
+// inference without checking them: a zero there is a SIGFPE inside the library, not an
+// exception, so the values it divides by are checked first, in subgraphs too. The fuzzer found
+// a Conv with strides [0, 2]; the others are the same division in other ops: pooling strides,
+// SpaceToDepth's blocksize, Split by its output count, a Reshape (allowzero=1) to a shape
+// holding both 0 and -1. The ONNX spec forbids each of them.
+void CheckWhatShapeInferenceDividesBy(const onnx::GraphProto& graph, const std::string& where) {
+  for (const onnx::NodeProto& node : graph.node()) {
+    const std::string name = "node '" + node.name() + "' (" + node.op_type() + ")";
+    for (const onnx::AttributeProto& a : node.attribute()) {
+      if (a.has_g()) CheckWhatShapeInferenceDividesBy(a.g(), where);
+      for (const onnx::GraphProto& g : a.graphs()) CheckWhatShapeInferenceDividesBy(g, where);
+    }
+    if (!IsDefaultDomain(node.domain())) continue;
+    if (node.output_size() == 0) Fail(where, name + " has no outputs", "at least one output");
+    for (const onnx::AttributeProto& a : node.attribute()) {
+      if (a.name() != "strides" && a.name() != "dilations" && a.name() != "kernel_shape" &&
+          a.name() != "blocksize") {
+        continue;
+      }
+      bool positive = !a.has_i() || a.i() > 0;
+      for (std::int64_t v : a.ints()) positive = positive && v > 0;
+      if (!positive) {
+        Fail(where, name + ": attribute " + a.name() + " has an entry below 1",
+             "every entry positive", a.has_i() ? std::to_string(a.i()) : IntsString(a));
+      }
+    }
+    bool allow_zero = false;
+    for (const onnx::AttributeProto& a : node.attribute()) {
+      if (a.name() == "allowzero") allow_zero = a.i() != 0;
+    }
+    // (with allowzero 0, a 0 copies the input's dimension, which is 0 only in an empty tensor)
+    if (node.op_type() == "Reshape" && allow_zero && node.input_size() > 1) {
+      for (const onnx::TensorProto& init : graph.initializer()) {
+        if (init.name() != node.input(1) || init.data_type() != onnx::TensorProto::INT64) continue;
+        bool zero = false, minus_one = false;
+        const auto see = [&](std::int64_t v) {
+          zero = zero || v == 0;
+          minus_one = minus_one || v == -1;
+        };
+        for (std::int64_t v : init.int64_data()) see(v);
+        const std::string& raw = init.raw_data();
+        for (std::size_t i = 0; i + sizeof(std::int64_t) <= raw.size(); i += sizeof(std::int64_t)) {
+          std::int64_t v = 0;
+          std::memcpy(&v, raw.data() + i, sizeof v);
+          see(v);
+        }
+        if (zero && minus_one) {
+          Fail(where,
+               name + ": with allowzero=1 the shape '" + init.name() + "' holds both 0 and -1",
+               "a shape with at most one of them (-1 cannot be inferred next to a 0)");
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -165,6 +229,7 @@ Model Model::FromBytes(std::string_view bytes, std::string origin) {
   // Shape inference: fills value_info and the output shapes. Node-level problems are left to
   // the executor (an unsupported op is reported there, with every other); a contradiction
   // between declared and inferred shapes is an error of the file.
+  CheckWhatShapeInferenceDividesBy(graph, where);
   try {
     onnx::shape_inference::InferShapes(proto);
   } catch (const std::exception& e) {

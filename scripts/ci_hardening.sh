@@ -2,7 +2,8 @@
 # Reliability checks CI runs after the normal tests (docs/reliability.md):
 #   1. libFuzzer over the manifest layer (manifest_fuzzer, robot_fuzzer, suite_fuzzer) and the
 #      ONNX layer (npy_fuzzer, onnx_model_fuzzer), each for RSIM_FUZZ_SECONDS (default 45) from
-#      the committed seeds (tests/fuzz/corpus/<target>);
+#      the committed seeds (tests/fuzz/corpus/<target>), with libFuzzer seed RSIM_FUZZ_SEED
+#      (default 1, so that a commit's CI run repeats; 0 draws a new one, as nightly does);
 #   2. the manifest unit tests under ASan+UBSan (same clang tree as the fuzzers), and with
 #      RSIM_HARDENING_FULL=1 (nightly) the whole ctest suite (benchmarks aside): that needs the
 #      whole project built with ASan, too slow for every commit on a 2-core runner;
@@ -10,10 +11,11 @@
 #      latency/watchdog tests (LatencyTest.*, a watchdog thread beside the rollout) under TSan.
 # Only the targets these checks need are built. Any sanitizer report, crash or failing test
 # fails the script. Findings land in build-asan/fuzz-artifacts/.
-# Nightly: RSIM_FUZZ_SECONDS=3600 RSIM_HARDENING_FULL=1 scripts/ci_hardening.sh
+# Nightly: RSIM_FUZZ_SECONDS=3600 RSIM_FUZZ_SEED=0 RSIM_HARDENING_FULL=1 scripts/ci_hardening.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${RSIM_FUZZ_SECONDS:-45}
+fuzz_seed=${RSIM_FUZZ_SEED:-1}
 cc=${RSIM_CLANG:-clang-14}
 cxx=${RSIM_CLANGXX:-clang++-14}
 jobs=$(nproc)
@@ -55,8 +57,9 @@ mkdir -p "$artifacts"
 for f in "${fuzzers[@]}"; do
   work=$asan/fuzz-corpus/$f  # grows here; the committed seeds stay as they are
   mkdir -p "$work"
-  "$asan/tests/fuzz/${f}_fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -print_final_stats=1 -artifact_prefix="$artifacts/${f}-" "$work" "tests/fuzz/corpus/$f" \
+  "$asan/tests/fuzz/${f}_fuzzer" -max_total_time="$seconds" -seed="$fuzz_seed" -timeout=10 \
+    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/${f}-" \
+    "$work" "tests/fuzz/corpus/$f" \
     >"$artifacts/${f}.log" 2>&1 || {
     tail -n 60 "$artifacts/${f}.log"
     echo "ci_hardening: ${f}_fuzzer found a problem; reproduce with" \

@@ -153,6 +153,44 @@ TEST(ModelTest, LoadErrorsNameTheFileAndTheProblem) {
               HasSubstr("duplicate metadata_props key; got 'schedule'"));
 }
 
+// Values ONNX's own shape inference (libonnx 1.12) would divide by are refused first, with the
+// node and the value: a zero stride was a SIGFPE inside the library (a fuzzer find, now in
+// tests/fuzz/corpus/onnx_model/regress_conv_zero_stride.onnx).
+TEST(ModelTest, WhatShapeInferenceDividesByIsCheckedFirst) {
+  GraphBuilder conv;
+  conv.Input("x", onnx::TensorProto::FLOAT, {1, 1, 8, 8}).Output("y");
+  conv.FloatInitializer("w", {1, 1, 3, 3}, std::vector<float>(9, 1.0f));
+  onnx::NodeProto& node = conv.Node("Conv", {"x", "w"}, {"y"}, "stem");
+  onnx::AttributeProto* strides = node.add_attribute();
+  strides->set_name("strides");
+  strides->set_type(onnx::AttributeProto::INTS);
+  strides->add_ints(0);
+  strides->add_ints(2);
+  EXPECT_THAT(InputErrorOf([&] { conv.Build(); }),
+              AllOf(HasSubstr("test.onnx: error: node 'stem' (Conv): attribute strides has an "
+                              "entry below 1"),
+                    HasSubstr("got [0, 2]; expected every entry positive")));
+
+  GraphBuilder split;
+  split.Input("x", onnx::TensorProto::FLOAT, {4}).Output("x");
+  split.Node("Split", {"x"}, {}, "nowhere");
+  EXPECT_THAT(InputErrorOf([&] { split.Build(); }),
+              HasSubstr("node 'nowhere' (Split) has no outputs; expected at least one output"));
+
+  GraphBuilder reshape;
+  reshape.Input("x", onnx::TensorProto::FLOAT, {4}).Output("y").Int64Initializer("s", {0, -1});
+  onnx::NodeProto& r = reshape.Node("Reshape", {"x", "s"}, {"y"}, "flat");
+  onnx::AttributeProto* allow = r.add_attribute();
+  allow->set_name("allowzero");
+  allow->set_type(onnx::AttributeProto::INT);
+  allow->set_i(1);
+  EXPECT_THAT(InputErrorOf([&] { reshape.Build(); }),
+              HasSubstr("node 'flat' (Reshape): with allowzero=1 the shape 's' holds both 0 and "
+                        "-1"));
+  r.mutable_attribute(0)->set_i(0);  // a 0 that copies the input's dimension is fine
+  EXPECT_NO_THROW(reshape.Build());
+}
+
 TEST(ModelTest, ExposesInputsOutputsMetadataAndHistogram) {
   GraphBuilder b;
   b.Input("obs", onnx::TensorProto::FLOAT, {-1, 3}, {"batch"})
