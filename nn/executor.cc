@@ -397,13 +397,26 @@ void Executor::ShareBuffers() {
   for (int slot : output_slots_) exclusive[static_cast<std::size_t>(slot)] = true;
   // Greedy, in execution order: an output takes the buffer freed last (the one most likely
   // still in cache), and a value's buffer is freed after the step that reads it last. A step's
-  // outputs never share with its own inputs: they are freed only once the step has run.
+  // outputs never share with its own inputs (they are freed only once the step has run), except
+  // that a kernel that runs in place (a Reshape) takes over input 0's buffer for output 0 when
+  // this step is input 0's only remaining reader.
   std::vector<int> buffer_of(slots, -1);
   std::vector<int> free_buffers;
   int buffer_count = 0;
   for (std::size_t s = 0; s < steps_.size(); ++s) {
     const Step& step = steps_[s];
+    if (step.kernel->RunsInPlace() && !step.inputs.empty() && step.inputs[0] >= 0 &&
+        !step.outputs.empty()) {
+      const std::size_t in = static_cast<std::size_t>(step.inputs[0]);
+      const bool read_once_here =
+          std::count(step.inputs.begin(), step.inputs.end(), step.inputs[0]) == 1;
+      if (buffer_of[in] >= 0 && last_read[in] == s && !exclusive[in] && read_once_here) {
+        buffer_of[static_cast<std::size_t>(step.outputs[0])] = buffer_of[in];
+        last_read[in] = kNever;  // handed over, not freed
+      }
+    }
     for (int out : step.outputs) {
+      if (buffer_of[static_cast<std::size_t>(out)] >= 0) continue;  // taken over in place
       if (free_buffers.empty()) {
         buffer_of[static_cast<std::size_t>(out)] = buffer_count++;
       } else {

@@ -93,6 +93,11 @@ class Kernel {
     (void)next, (void)input;
     return false;
   }
+
+  // True when Run gives the same result with outputs[0] and inputs[0] the same tensor (a Reshape,
+  // which only relabels the shape). The executor then hands input 0's buffer to output 0 where
+  // nothing reads input 0 later, and the copy disappears. By default a kernel needs its own.
+  virtual bool RunsInPlace() const { return false; }
 };
 
 // Builds the kernel of one node. Throws UnsupportedError for what it does not implement and
@@ -117,17 +122,24 @@ const OpEntry* FindOp(std::string_view op);
 template <typename Fn>
 class LambdaKernel final : public Kernel {
  public:
-  explicit LambdaKernel(Fn fn) : fn_(std::move(fn)) {}
+  LambdaKernel(Fn fn, bool in_place) : fn_(std::move(fn)), in_place_(in_place) {}
   void Run(std::span<const Tensor* const> inputs, std::span<Tensor* const> outputs) override {
     fn_(inputs, outputs);
   }
+  bool RunsInPlace() const override { return in_place_; }
 
  private:
   Fn fn_;
+  bool in_place_;
 };
 template <typename Fn>
 std::unique_ptr<Kernel> MakeKernel(Fn fn) {
-  return std::make_unique<LambdaKernel<Fn>>(std::move(fn));
+  return std::make_unique<LambdaKernel<Fn>>(std::move(fn), false);
+}
+// The same, for a callable that accepts outputs[0] == inputs[0] (see Kernel::RunsInPlace).
+template <typename Fn>
+std::unique_ptr<Kernel> MakeInPlaceKernel(Fn fn) {
+  return std::make_unique<LambdaKernel<Fn>>(std::move(fn), true);
 }
 
 // Shared checks for kernels; each throws rsim::Error with the reason.

@@ -160,7 +160,8 @@ void Tensor::Reset(DType dtype, std::span<const std::int64_t> shape) {
   if (bytes > storage_.size()) storage_.resize(bytes);
   if (storage_.empty()) storage_.resize(sizeof(std::uint64_t));
   dtype_ = dtype;
-  shape_.assign(shape.begin(), shape.end());
+  // Reset(t.dtype(), t.shape()) on t itself (a kernel run in place) keeps the shape it names
+  if (shape.data() != shape_.data()) shape_.assign(shape.begin(), shape.end());
   size_ = count;
 }
 

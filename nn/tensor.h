@@ -114,7 +114,9 @@ class Tensor {
   const std::byte* raw() const { return storage_.data(); }
 
   // Gives the tensor a new type and shape, keeping its storage when it is large enough. The
-  // contents are unspecified afterwards (not zeroed). Throws rsim::Error on an invalid shape.
+  // contents are unspecified afterwards (not zeroed; in practice a Reset to no more bytes leaves
+  // them, which kernels that run in place rely on). `shape` may be this tensor's own shape().
+  // Throws rsim::Error on an invalid shape.
   void Reset(DType dtype, std::span<const std::int64_t> shape);
   void Reset(DType dtype, std::initializer_list<std::int64_t> shape) {
     Reset(dtype, std::span<const std::int64_t>(shape.begin(), shape.size()));

@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "nn/ops/common.h"
@@ -32,10 +33,11 @@ void CheckSameType(const Tensor& a, const Tensor& b) {
   }
 }
 
-// y = f(x) for the element types Ts; the output has x's type.
+// y = f(x) for the element types Ts; the output has x's type. Runs in place: each y[i] is
+// written after x[i] is read.
 template <typename... Ts, typename F>
 std::unique_ptr<Kernel> Unary(F f) {
-  return MakeKernel([f](Inputs in, Outputs out) {
+  return MakeInPlaceKernel([f](Inputs in, Outputs out) {
     const Tensor& x = RequireInput(in, 0);
     VisitDType<Ts...>(x.dtype(), "input 0", [&](auto tag) {
       using T = decltype(tag);
@@ -48,14 +50,24 @@ std::unique_ptr<Kernel> Unary(F f) {
 }
 
 // y = f(a, b) with broadcasting; a and b share a type among Ts; the result type is R, or the
-// inputs' type when R is void.
+// inputs' type when R is void. With R void it runs in place on a (a residual Add, a scale): each
+// y element is written after the a element at the same index is read; an a that broadcasts
+// (smaller than y) is first copied aside.
 template <typename R, typename... Ts, typename F>
 std::unique_ptr<Kernel> Binary(F f) {
-  return MakeKernel([f, shape = std::vector<std::int64_t>()](Inputs in, Outputs out) mutable {
-    const Tensor& a = RequireInput(in, 0);
+  auto run = [f, shape = std::vector<std::int64_t>(), aside = Tensor()](Inputs in,
+                                                                        Outputs out) mutable {
+    const Tensor* a_in = &RequireInput(in, 0);
     const Tensor& b = RequireInput(in, 1);
-    CheckSameType(a, b);
-    BroadcastShapes(a.shape(), b.shape(), shape);
+    CheckSameType(*a_in, b);
+    BroadcastShapes(a_in->shape(), b.shape(), shape);
+    if (a_in == out[0] &&
+        !std::equal(shape.begin(), shape.end(), a_in->shape().begin(), a_in->shape().end())) {
+      aside.Reset(a_in->dtype(), a_in->shape());
+      if (a_in->bytes() > 0) std::memcpy(aside.raw(), a_in->raw(), a_in->bytes());
+      a_in = &aside;
+    }
+    const Tensor& a = *a_in;
     VisitDType<Ts...>(a.dtype(), "inputs", [&](auto tag) {
       using T = decltype(tag);
       using Out = std::conditional_t<std::is_void_v<R>, T, R>;
@@ -86,7 +98,12 @@ std::unique_ptr<Kernel> Binary(F f) {
         }
       });
     });
-  });
+  };
+  if constexpr (std::is_void_v<R>) {
+    return MakeInPlaceKernel(std::move(run));
+  } else {
+    return MakeKernel(std::move(run));
+  }
 }
 
 // Min, Max, Sum, Mean: any number of inputs of one type, broadcast together.

@@ -1,12 +1,16 @@
 // Matrix products: MatMul (numpy matmul: batched, broadcast, 1-D promotion) and Gemm, on Eigen,
 // which is built without OpenMP here, so every product runs on the calling thread. Float32
-// MatMuls at least kMinSgemmColumns wide run on the AVX2/AVX-512 sgemm instead (sgemm.h).
+// MatMuls at least kMinSgemmColumns wide run on the AVX2/AVX-512 sgemm instead (sgemm.h), and
+// narrower ones by a constant weight on AVX2 dot products (vector_math.h).
+
+#include <algorithm>
 
 #include <Eigen/Core>
 
 #include "nn/ops/common.h"
 #include "nn/ops/ops.h"
 #include "nn/ops/sgemm.h"
+#include "nn/ops/vector_math.h"
 
 namespace rsim::nn::ops {
 namespace {
@@ -145,6 +149,53 @@ class ConstantWeightMatMulKernel final : public Kernel {
   std::vector<std::int64_t> out_shape_;
 };
 
+// x [..., k] times a constant weight W [k, n] narrower than an sgemm tile (a spatial softmax's
+// [h*w, 2] coordinate grid): n dot products per row of x, W stored transposed so that each is
+// two contiguous reads, up to four of them per pass over the row. Eigen's product took 0.2 ms
+// for the in-tree ACT's [16, 12288] x [12288, 2], ten times what reading the operands costs.
+class NarrowConstantWeightMatMulKernel final : public Kernel {
+ public:
+  explicit NarrowConstantWeightMatMulKernel(const Tensor& weight)
+      : k_(weight.shape()[0]), n_(weight.shape()[1]) {
+    transposed_.resize(static_cast<std::size_t>(k_ * n_));
+    const float* w = weight.data<float>();
+    for (std::int64_t i = 0; i < k_; ++i) {
+      for (std::int64_t j = 0; j < n_; ++j) transposed_[j * k_ + i] = w[i * n_ + j];
+    }
+  }
+
+  void Run(Inputs in, Outputs out) override {
+    const Tensor& a = RequireInput(in, 0);
+    if (a.dtype() != DType::kFloat32) {
+      throw Error("input element types differ: " + std::string(DTypeName(a.dtype())) +
+                  " and float32");
+    }
+    if (a.rank() == 0) throw Error("MatMul inputs must have rank >= 1");
+    if (a.shape().back() != k_) {
+      throw Error("inner dimensions differ: " + ShapeString(a.shape()) + " x [" +
+                  std::to_string(k_) + ", " + std::to_string(n_) + "] (" +
+                  std::to_string(a.shape().back()) + " vs " + std::to_string(k_) + ")");
+    }
+    out_shape_.assign(a.shape().begin(), a.shape().end());
+    out_shape_.back() = n_;
+    out[0]->Reset(DType::kFloat32, out_shape_);
+    const std::int64_t rows = a.size() / k_;
+    const float* x = a.data<float>();
+    float* y = out[0]->data<float>();
+    for (std::int64_t r = 0; r < rows; ++r) {
+      for (std::int64_t j = 0; j < n_; j += 4) {
+        DotProducts(x + r * k_, transposed_.data() + j * k_, k_, k_,
+                    static_cast<int>(std::min<std::int64_t>(4, n_ - j)), y + r * n_ + j);
+      }
+    }
+  }
+
+ private:
+  std::int64_t k_, n_;
+  std::vector<float> transposed_;  // [n][k]
+  std::vector<std::int64_t> out_shape_;
+};
+
 class GemmKernel final : public Kernel {
  public:
   explicit GemmKernel(const NodeInfo& node)
@@ -220,11 +271,17 @@ class GemmKernel final : public Kernel {
 
 std::unique_ptr<Kernel> CreateMatMul(const NodeInfo& node) {
   const Tensor* weight = node.constant_inputs.size() > 1 ? node.constant_inputs[1] : nullptr;
-  // Below 16 output columns (a spatial softmax's [h*w, 2] grid) the transposed product fills
-  // under half an sgemm tile and the transposes dominate; Eigen is faster there.
+  // (an empty weight, K or N zero, stays on Eigen, which gives the zeros or the empty result)
   if (weight != nullptr && weight->dtype() == DType::kFloat32 && weight->rank() == 2 &&
-      weight->dim(1) >= kMinSgemmColumns && PackedSgemm::Available()) {
-    return std::make_unique<ConstantWeightMatMulKernel>(*weight);
+      weight->dim(0) > 0 && weight->dim(1) > 0) {
+    // Below 16 output columns (a spatial softmax's [h*w, 2] grid) an sgemm tile would be mostly
+    // padding: dot products instead.
+    if (weight->dim(1) >= kMinSgemmColumns && PackedSgemm::Available()) {
+      return std::make_unique<ConstantWeightMatMulKernel>(*weight);
+    }
+    if (weight->dim(1) < kMinSgemmColumns && VectorMathAvailable()) {
+      return std::make_unique<NarrowConstantWeightMatMulKernel>(*weight);
+    }
   }
   return std::make_unique<MatMulKernel>();
 }

@@ -19,7 +19,8 @@ using Outputs = std::span<Tensor* const>;
 template <bool kLog>
 std::unique_ptr<Kernel> SoftmaxKernel(const NodeInfo& node) {
   const std::int64_t axis_attr = node.attributes.Int("axis", -1);
-  return MakeKernel([axis_attr](Inputs in, Outputs out) {
+  // In place: every path reads a row before it writes it, element by element.
+  return MakeInPlaceKernel([axis_attr](Inputs in, Outputs out) {
     const Tensor& x = RequireInput(in, 0);
     if (x.rank() == 0) throw Error("input must have rank >= 1");
     const std::size_t axis = static_cast<std::size_t>(NormalizeAxis(axis_attr, x.rank(), "axis"));

@@ -17,19 +17,24 @@ namespace {
 using Inputs = std::span<const Tensor* const>;
 using Outputs = std::span<Tensor* const>;
 
+// y = x. In place (the executor gave y x's buffer, Kernel::RunsInPlace) there is nothing to do.
 void CopyTensor(const Tensor& x, Tensor& y) {
+  if (&x == &y) return;
   y.Reset(x.dtype(), x.shape());
   if (x.bytes() > 0) std::memcpy(y.raw(), x.raw(), x.bytes());
 }
 
-// Reshapes x into y (same element count); `shape` is the new shape.
+// Reshapes x into y (same element count); `shape` is the new shape, which must not be x's own
+// shape vector. In place only the shape changes.
 void CopyReshaped(const Tensor& x, std::span<const std::int64_t> shape, Tensor& y) {
-  y.Reset(x.dtype(), shape);
-  if (y.size() != x.size()) {
+  const std::int64_t count = ElementCount(shape);
+  if (count != x.size()) {
     throw Error("cannot reshape " + ShapeString(x.shape()) + " (" + std::to_string(x.size()) +
-                " elements) to " + ShapeString(shape) + " (" + std::to_string(y.size()) + ")");
+                " elements) to " + ShapeString(shape) + " (" + std::to_string(count) + ")");
   }
-  if (x.bytes() > 0) std::memcpy(y.raw(), x.raw(), x.bytes());
+  const bool in_place = &x == &y;
+  y.Reset(x.dtype(), shape);  // in place: same bytes, so the storage and its contents stay
+  if (!in_place && x.bytes() > 0) std::memcpy(y.raw(), x.raw(), x.bytes());
 }
 
 // StridedCopy for elements of type E (an unsigned integer of the element's size): typed loops
@@ -99,7 +104,8 @@ void StridedCopy(const std::byte* src, std::int64_t base, std::span<const std::i
 }  // namespace
 
 std::unique_ptr<Kernel> CreateIdentity(const NodeInfo&) {
-  return MakeKernel([](Inputs in, Outputs out) { CopyTensor(RequireInput(in, 0), *out[0]); });
+  return MakeInPlaceKernel(
+      [](Inputs in, Outputs out) { CopyTensor(RequireInput(in, 0), *out[0]); });
 }
 
 std::unique_ptr<Kernel> CreateDropout(const NodeInfo& node) {
@@ -199,8 +205,8 @@ std::unique_ptr<Kernel> CreateConstantOfShape(const NodeInfo& node) {
 
 std::unique_ptr<Kernel> CreateReshape(const NodeInfo& node) {
   const bool allow_zero = node.attributes.Int("allowzero", 0) != 0;
-  return MakeKernel([allow_zero, dims = std::vector<std::int64_t>()](Inputs in,
-                                                                     Outputs out) mutable {
+  return MakeInPlaceKernel([allow_zero, dims = std::vector<std::int64_t>()](Inputs in,
+                                                                            Outputs out) mutable {
     const Tensor& x = RequireInput(in, 0);
     IndexValues(RequireInput(in, 1), "shape", dims);
     std::int64_t known = 1;
@@ -236,7 +242,7 @@ std::unique_ptr<Kernel> CreateReshape(const NodeInfo& node) {
 
 std::unique_ptr<Kernel> CreateFlatten(const NodeInfo& node) {
   const std::int64_t axis_attr = node.attributes.Int("axis", 1);
-  return MakeKernel([axis_attr](Inputs in, Outputs out) {
+  return MakeInPlaceKernel([axis_attr](Inputs in, Outputs out) {
     const Tensor& x = RequireInput(in, 0);
     const std::int64_t r = static_cast<std::int64_t>(x.rank());
     if (axis_attr < -r || axis_attr > r) {
@@ -252,8 +258,8 @@ std::unique_ptr<Kernel> CreateFlatten(const NodeInfo& node) {
 }
 
 std::unique_ptr<Kernel> CreateUnsqueeze(const NodeInfo&) {
-  return MakeKernel([axes = std::vector<std::int64_t>(), shape = std::vector<std::int64_t>(),
-                     mark = std::vector<bool>()](Inputs in, Outputs out) mutable {
+  return MakeInPlaceKernel([axes = std::vector<std::int64_t>(), shape = std::vector<std::int64_t>(),
+                            mark = std::vector<bool>()](Inputs in, Outputs out) mutable {
     const Tensor& x = RequireInput(in, 0);
     IndexValues(RequireInput(in, 1), "axes", axes);
     const std::size_t rank = x.rank() + axes.size();
@@ -271,8 +277,8 @@ std::unique_ptr<Kernel> CreateUnsqueeze(const NodeInfo&) {
 }
 
 std::unique_ptr<Kernel> CreateSqueeze(const NodeInfo&) {
-  return MakeKernel([axes = std::vector<std::int64_t>(), shape = std::vector<std::int64_t>(),
-                     mark = std::vector<bool>()](Inputs in, Outputs out) mutable {
+  return MakeInPlaceKernel([axes = std::vector<std::int64_t>(), shape = std::vector<std::int64_t>(),
+                            mark = std::vector<bool>()](Inputs in, Outputs out) mutable {
     const Tensor& x = RequireInput(in, 0);
     mark.assign(x.rank(), false);
     if (in.size() > 1 && in[1] != nullptr) {

@@ -156,8 +156,49 @@ __attribute__((target("avx2,fma"))) void LayerNormRowAvx2(const float* x, std::i
   }
 }
 
+template <int kColumns>
+__attribute__((target("avx2,fma"))) void DotProductsAvx2(const float* a, const float* b,
+                                                         std::int64_t ldb, std::int64_t n,
+                                                         float* y) {
+  // two accumulators per column: the FMA's latency, not its throughput, bounds one chain
+  __m256 lo[kColumns], hi[kColumns];
+  for (int j = 0; j < kColumns; ++j) lo[j] = hi[j] = _mm256_setzero_ps();
+  const std::int64_t full = n - n % 16;
+  for (std::int64_t i = 0; i < full; i += 16) {
+    const __m256 a_lo = _mm256_loadu_ps(a + i);
+    const __m256 a_hi = _mm256_loadu_ps(a + i + 8);
+    for (int j = 0; j < kColumns; ++j) {
+      lo[j] = _mm256_fmadd_ps(a_lo, _mm256_loadu_ps(b + j * ldb + i), lo[j]);
+      hi[j] = _mm256_fmadd_ps(a_hi, _mm256_loadu_ps(b + j * ldb + i + 8), hi[j]);
+    }
+  }
+  for (int j = 0; j < kColumns; ++j) {
+    float sum = HorizontalSum(_mm256_add_ps(lo[j], hi[j]));
+    for (std::int64_t i = full; i < n; ++i) sum += a[i] * b[j * ldb + i];
+    y[j] = sum;
+  }
+}
+
 }  // namespace
 #endif
+
+void DotProducts(const float* a, const float* b, std::int64_t ldb, std::int64_t n, int columns,
+                 float* y) {
+#ifdef RSIM_VECTOR_MATH_AVX2
+  switch (columns) {
+    case 1:
+      return DotProductsAvx2<1>(a, b, ldb, n, y);
+    case 2:
+      return DotProductsAvx2<2>(a, b, ldb, n, y);
+    case 3:
+      return DotProductsAvx2<3>(a, b, ldb, n, y);
+    default:
+      return DotProductsAvx2<4>(a, b, ldb, n, y);
+  }
+#else
+  (void)a, (void)b, (void)ldb, (void)n, (void)columns, (void)y;
+#endif
+}
 
 void LayerNormRow(const float* x, std::int64_t n, const double* scale, const double* bias,
                   double epsilon, float* y, double& mean, double& inv) {

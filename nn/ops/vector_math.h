@@ -25,6 +25,13 @@ void SoftmaxRow(const float* x, float* y, std::int64_t n);
 void LayerNormRow(const float* x, std::int64_t n, const double* scale, const double* bias,
                   double epsilon, float* y, double& mean, double& inv);
 
+// y[j] = sum over i < n of a[i] * b[j * ldb + i], for j < columns (1 to 4): four dot products
+// in one pass over a. Each is summed in 16 lanes (two 8-lane halves added at the end), then the
+// last n % 16 terms in order: a fixed order, so the same inputs give the same bits. Requires
+// VectorMathAvailable().
+void DotProducts(const float* a, const float* b, std::int64_t ldb, std::int64_t n, int columns,
+                 float* y);
+
 // y[i] = x[2 i] for i in [0, n): a stride-2 convolution's im2col rows. Reads nothing past
 // x[2 (n - 1)]. Runs without AVX2 too (a scalar loop).
 void CopyEveryOther(const float* x, float* y, std::int64_t n);

@@ -401,9 +401,6 @@ TEST(ExecutorTest, ReusesBuffersForRepeatedShapes) {
   EXPECT_EQ(executor.output(0).data<float>(), before) << "the output buffer moved";
 }
 
-// A MatMul by a constant 2-D weight (a linear layer) takes the sgemm path where the CPU has
-// AVX2; either path must give numpy's matmul, for a batched and for a 1-D left operand, with K
-// and N off the kernel's tile sizes.
 // Values whose lifetimes do not overlap share a buffer; a value still to be read, or a graph
 // output, is never overwritten by a later step.
 TEST(ExecutorTest, SharesBuffersOnlyBetweenValuesThatAreNotAliveTogether) {
@@ -443,32 +440,155 @@ TEST(ExecutorTest, SharesBuffersOnlyBetweenValuesThatAreNotAliveTogether) {
   }
 }
 
+// A Reshape (Flatten, Squeeze, Unsqueeze, Identity) whose input nothing reads afterwards takes
+// that input's buffer and only relabels the shape. An input still to be read, a graph output and
+// a graph input are copied instead, and keep their values.
+TEST(ExecutorTest, ReshapeTakesOverTheBufferOfAnInputNothingReadsLater) {
+  constexpr int kN = 1200;
+  std::vector<float> xv(kN);
+  for (int i = 0; i < kN; ++i) xv[i] = static_cast<float>(i) - 100.0f;
+  const Tensor x = Tensor::From<float>({kN}, std::span<const float>(xv));
+  const Tensor* inputs[] = {&x};
+
+  GraphBuilder chain;
+  chain.Input("x", onnx::TensorProto::FLOAT, {kN}).Output("y");
+  chain.Int64Initializer("s1", {10, -1}).Int64Initializer("axes", {0});
+  chain.Node("Neg", {"x"}, {"a"});
+  chain.Node("Reshape", {"a", "s1"}, {"b"});
+  chain.Node("Unsqueeze", {"b", "axes"}, {"c"});
+  chain.Node("Squeeze", {"c", "axes"}, {"d"});
+  chain.Node("Flatten", {"d"}, {"e"});
+  chain.Node("Identity", {"e"}, {"y"});
+  const Model chain_model = chain.Build();
+  Executor chained(chain_model);
+  chained.Run(inputs);
+  ASSERT_EQ(chained.output(0).shape(), (std::vector<std::int64_t>{10, kN / 10}));
+  for (int i = 0; i < kN; ++i) ASSERT_EQ(chained.output(0).data<float>()[i], -xv[i]) << i;
+  // a..y are one buffer; with copies they alternate between two
+  EXPECT_LT(chained.buffer_bytes(), 2u * kN * sizeof(float));
+  chained.Run(inputs);  // and again, from the relabelled buffer
+  EXPECT_EQ(chained.output(0).data<float>()[kN - 1], -xv[kN - 1]);
+
+  GraphBuilder b;
+  b.Input("x", onnx::TensorProto::FLOAT, {kN}).Output("kept").Output("y").Output("z");
+  b.Int64Initializer("s1", {2, -1}).Int64Initializer("s2", {-1});
+  b.Node("Neg", {"x"}, {"kept"});  // a graph output, reshaped below
+  b.Node("Reshape", {"kept", "s1"}, {"k2"});
+  b.Node("Neg", {"k2"}, {"long"});  // read again at the end
+  b.Node("Reshape", {"long", "s2"}, {"l2"});
+  b.Node("Neg", {"l2"}, {"t"});
+  b.Node("Reshape", {"t", "s1"}, {"t2"});  // t is not read later: in place
+  b.Node("Add", {"t2", "long"}, {"y"});    // -long + long = 0 only if `long` survived
+  b.Node("Reshape", {"x", "s1"}, {"z"});   // the caller's tensor: copied
+  const Model model = b.Build();
+  Executor executor(model);
+  executor.Run(inputs);
+  for (int i = 0; i < kN; ++i) {
+    ASSERT_EQ(executor.output(0).data<float>()[i], -xv[i]) << "the graph output was overwritten";
+    ASSERT_EQ(executor.output(1).data<float>()[i], 0.0f) << "a live value was overwritten";
+    ASSERT_EQ(executor.output(2).data<float>()[i], xv[i]);
+  }
+  EXPECT_EQ(executor.output(0).shape(), (std::vector<std::int64_t>{kN}));
+  EXPECT_EQ(x.shape(), (std::vector<std::int64_t>{kN}));
+
+  // A bad shape is still an error naming both element counts, in place or not.
+  GraphBuilder bad;
+  bad.Input("x", onnx::TensorProto::FLOAT, {kN}).Output("y");
+  bad.Int64Initializer("s", {7, 3});
+  bad.Node("Neg", {"x"}, {"a"});
+  bad.Node("Reshape", {"a", "s"}, {"y"}, "to_7x3");
+  const Model bad_model = bad.Build();
+  Executor refusing(bad_model);
+  try {
+    refusing.Run(inputs);
+    ADD_FAILURE() << "reshaping 1200 elements to [7, 3] was accepted";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("node 'to_7x3' (Reshape): cannot reshape [1200] (1200 "
+                                    "elements) to [7, 3] (21)"));
+  }
+}
+
+// Elementwise ops and Softmax run in place on an input nothing reads later: a chain of them is
+// one buffer. An input 0 that broadcasts to a larger output is copied aside first.
+TEST(ExecutorTest, ElementwiseOpsAndSoftmaxRunInPlaceOnAValueNothingReadsLater) {
+  constexpr int kRows = 4, kN = 300;
+  std::vector<float> xv(kRows * kN);
+  for (std::size_t i = 0; i < xv.size(); ++i) xv[i] = 0.01f * static_cast<float>(i % 97) - 0.3f;
+  const Tensor x = Tensor::From<float>({kRows, kN}, std::span<const float>(xv));
+  GraphBuilder chain;
+  chain.Input("x", onnx::TensorProto::FLOAT, {kRows, kN}).Output("y");
+  chain.FloatInitializer("half", {kRows, 1}, {0.5f, 0.5f, 0.5f, 0.5f});
+  chain.Node("Neg", {"x"}, {"a"});
+  chain.Node("Mul", {"a", "half"}, {"b"});  // a row scale, as a spatial softmax's sharpness
+  chain.Node("Softmax", {"b"}, {"c"});
+  chain.Node("Relu", {"c"}, {"y"});
+  const Model chain_model = chain.Build();
+  Executor chained(chain_model);
+  const Tensor* inputs[] = {&x};
+  chained.Run(inputs);
+  for (int r = 0; r < kRows; ++r) {
+    double sum = 0;
+    for (int j = 0; j < kN; ++j) sum += std::exp(-0.5 * xv[r * kN + j]);
+    for (int j = 0; j < kN; ++j) {
+      ASSERT_NEAR(chained.output(0).data<float>()[r * kN + j],
+                  std::exp(-0.5 * xv[r * kN + j]) / sum, 1e-6)
+          << r << ", " << j;
+    }
+  }
+  EXPECT_LT(chained.buffer_bytes(), 2u * kRows * kN * sizeof(float));
+
+  GraphBuilder b;
+  b.Input("u", onnx::TensorProto::FLOAT, {3}).Input("v", onnx::TensorProto::FLOAT, {2, 3});
+  b.Output("y");
+  b.Node("Neg", {"u"}, {"a"});
+  b.Node("Sub", {"a", "v"}, {"y"});  // a [3] broadcasts to [2, 3]
+  const Model model = b.Build();
+  Executor executor(model);
+  const Tensor u = Tensor::From<float>({3}, {1.0f, 2.0f, 3.0f});
+  const Tensor v = Tensor::From<float>({2, 3}, {10.0f, 20.0f, 30.0f, 40.0f, 50.0f, 60.0f});
+  const Tensor* uv[] = {&u, &v};
+  for (int call = 0; call < 2; ++call) {
+    executor.Run(uv);
+    ASSERT_EQ(executor.output(0).shape(), (std::vector<std::int64_t>{2, 3}));
+    EXPECT_THAT(executor.output(0).values<float>(),
+                ::testing::ElementsAre(-11.0f, -22.0f, -33.0f, -41.0f, -52.0f, -63.0f))
+        << "call " << call;
+  }
+}
+
+// A MatMul by a constant 2-D weight takes the sgemm path where the CPU has AVX2 (a linear layer,
+// N = 19), or dot products four columns at a time when N is under a tile (N = 7: a block of four
+// and one of three; N = 2: a spatial softmax's grid). Every path must give numpy's matmul, for a
+// batched and for a 1-D left operand, with K off the kernels' block sizes.
 TEST(ExecutorTest, MatMulByAConstantWeightIsNumpysMatmul) {
-  constexpr int kK = 37, kN = 19;
-  std::vector<float> w(kK * kN);
-  for (std::size_t i = 0; i < w.size(); ++i) w[i] = 0.125f * static_cast<float>(i % 11) - 0.5f;
-  for (const std::vector<std::int64_t>& shape :
-       {std::vector<std::int64_t>{2, 7, kK}, std::vector<std::int64_t>{kK}}) {
-    GraphBuilder b;
-    b.Input("x", onnx::TensorProto::FLOAT, shape).FloatInitializer("w", {kK, kN}, w).Output("y");
-    b.Node("MatMul", {"x", "w"}, {"y"});
-    const Model model = b.Build();
-    Executor executor(model);
-    std::int64_t rows = 1;
-    for (std::size_t d = 0; d + 1 < shape.size(); ++d) rows *= shape[d];
-    std::vector<float> xv(static_cast<std::size_t>(rows * kK));
-    for (std::size_t i = 0; i < xv.size(); ++i) xv[i] = 0.01f * static_cast<float>(i) - 1.0f;
-    const std::map<std::string, Tensor> out =
-        executor.Run({{"x", Tensor::From<float>(shape, std::span<const float>(xv))}});
-    const Tensor& y = out.at("y");
-    std::vector<std::int64_t> expected_shape = shape;
-    expected_shape.back() = kN;
-    ASSERT_EQ(y.shape(), expected_shape);
-    for (std::int64_t r = 0; r < rows; ++r) {
-      for (int j = 0; j < kN; ++j) {
-        double expect = 0;
-        for (int k = 0; k < kK; ++k) expect += double(xv[r * kK + k]) * w[k * kN + j];
-        EXPECT_NEAR(y.data<float>()[r * kN + j], expect, 1e-5) << "row " << r << " col " << j;
+  constexpr int kK = 37;
+  for (const int kN : {19, 7, 2}) {
+    std::vector<float> w(kK * kN);
+    for (std::size_t i = 0; i < w.size(); ++i) w[i] = 0.125f * static_cast<float>(i % 11) - 0.5f;
+    for (const std::vector<std::int64_t>& shape :
+         {std::vector<std::int64_t>{2, 7, kK}, std::vector<std::int64_t>{kK}}) {
+      GraphBuilder b;
+      b.Input("x", onnx::TensorProto::FLOAT, shape).FloatInitializer("w", {kK, kN}, w).Output("y");
+      b.Node("MatMul", {"x", "w"}, {"y"});
+      const Model model = b.Build();
+      Executor executor(model);
+      std::int64_t rows = 1;
+      for (std::size_t d = 0; d + 1 < shape.size(); ++d) rows *= shape[d];
+      std::vector<float> xv(static_cast<std::size_t>(rows * kK));
+      for (std::size_t i = 0; i < xv.size(); ++i) xv[i] = 0.01f * static_cast<float>(i) - 1.0f;
+      const std::map<std::string, Tensor> out =
+          executor.Run({{"x", Tensor::From<float>(shape, std::span<const float>(xv))}});
+      const Tensor& y = out.at("y");
+      std::vector<std::int64_t> expected_shape = shape;
+      expected_shape.back() = kN;
+      ASSERT_EQ(y.shape(), expected_shape);
+      for (std::int64_t r = 0; r < rows; ++r) {
+        for (int j = 0; j < kN; ++j) {
+          double expect = 0;
+          for (int k = 0; k < kK; ++k) expect += double(xv[r * kK + k]) * w[k * kN + j];
+          EXPECT_NEAR(y.data<float>()[r * kN + j], expect, 1e-5)
+              << "N " << kN << " row " << r << " col " << j;
+        }
       }
     }
   }
