@@ -91,6 +91,27 @@ class MatMulKernel final : public Kernel {
   RightPackedSgemm right_;
 };
 
+// For a product of x [..., k] by a constant float32 weight [k, n] (k > 0): checks x, gives y its
+// shape [..., n] (a 1-D x gives [n]: numpy's promotion and its removal) and returns the number
+// of rows of x. `shape` is the caller's reusable storage.
+std::int64_t StartConstantWeightProduct(const Tensor& x, std::int64_t k, std::int64_t n,
+                                        std::vector<std::int64_t>& shape, Tensor& y) {
+  if (x.dtype() != DType::kFloat32) {
+    throw Error("input element types differ: " + std::string(DTypeName(x.dtype())) +
+                " and float32");
+  }
+  if (x.rank() == 0) throw Error("MatMul inputs must have rank >= 1");
+  if (x.shape().back() != k) {
+    throw Error("inner dimensions differ: " + ShapeString(x.shape()) + " x [" + std::to_string(k) +
+                ", " + std::to_string(n) + "] (" + std::to_string(x.shape().back()) + " vs " +
+                std::to_string(k) + ")");
+  }
+  shape.assign(x.shape().begin(), x.shape().end());
+  shape.back() = n;
+  y.Reset(DType::kFloat32, shape);
+  return x.size() / k;
+}
+
 // x [..., k] times a constant weight W [k, n] (every linear layer torch exports): W is packed
 // once, at load, and x is read in place. Eigen's SSE product left the transformer policies'
 // linear layers about 2.5x behind ONNX Runtime. The linear layer's bias Add and a Relu after it
@@ -122,20 +143,7 @@ class ConstantWeightMatMulKernel final : public Kernel {
 
   void Run(Inputs in, Outputs out) override {
     const Tensor& a = RequireInput(in, 0);
-    if (a.dtype() != DType::kFloat32) {
-      throw Error("input element types differ: " + std::string(DTypeName(a.dtype())) +
-                  " and float32");
-    }
-    if (a.rank() == 0) throw Error("MatMul inputs must have rank >= 1");
-    if (a.shape().back() != k_) {
-      throw Error("inner dimensions differ: " + ShapeString(a.shape()) + " x [" +
-                  std::to_string(k_) + ", " + std::to_string(n_) + "] (" +
-                  std::to_string(a.shape().back()) + " vs " + std::to_string(k_) + ")");
-    }
-    out_shape_.assign(a.shape().begin(), a.shape().end());
-    out_shape_.back() = n_;  // [K] x [K, N] -> [N]: 1-D promotion and its removal
-    out[0]->Reset(DType::kFloat32, out_shape_);
-    const std::int64_t rows = a.size() / k_;
+    const std::int64_t rows = StartConstantWeightProduct(a, k_, n_, out_shape_, *out[0]);
     if (rows == 0) return;
     const Epilogue epilogue{nullptr, bias_.empty() ? nullptr : bias_.data(), relu_};
     packed_.Multiply(a.data<float>(), rows, k_, epilogue, out[0]->data<float>(), n_);
@@ -166,20 +174,7 @@ class NarrowConstantWeightMatMulKernel final : public Kernel {
 
   void Run(Inputs in, Outputs out) override {
     const Tensor& a = RequireInput(in, 0);
-    if (a.dtype() != DType::kFloat32) {
-      throw Error("input element types differ: " + std::string(DTypeName(a.dtype())) +
-                  " and float32");
-    }
-    if (a.rank() == 0) throw Error("MatMul inputs must have rank >= 1");
-    if (a.shape().back() != k_) {
-      throw Error("inner dimensions differ: " + ShapeString(a.shape()) + " x [" +
-                  std::to_string(k_) + ", " + std::to_string(n_) + "] (" +
-                  std::to_string(a.shape().back()) + " vs " + std::to_string(k_) + ")");
-    }
-    out_shape_.assign(a.shape().begin(), a.shape().end());
-    out_shape_.back() = n_;
-    out[0]->Reset(DType::kFloat32, out_shape_);
-    const std::int64_t rows = a.size() / k_;
+    const std::int64_t rows = StartConstantWeightProduct(a, k_, n_, out_shape_, *out[0]);
     const float* x = a.data<float>();
     float* y = out[0]->data<float>();
     for (std::int64_t r = 0; r < rows; ++r) {
