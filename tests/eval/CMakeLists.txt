@@ -10,7 +10,7 @@ rsim_add_test(matrix_test SRCS matrix_test.cc LIBS rsim::eval)
 rsim_add_test(video_writer_test SRCS video_writer_test.cc LIBS rsim::eval)
 # Soak: 200 episodes with rendering in one process (RSS and fd growth). Select it with -R SoakTest.
 rsim_add_test(soak_test SRCS soak_test.cc LIBS rsim::eval)
-rsim_add_test(zero_alloc_test SRCS zero_alloc_test.cc LIBS rsim::eval)
+rsim_add_test(zero_alloc_test SRCS zero_alloc_test.cc ../counting_allocator.cc LIBS rsim::eval)
 # Reliability: latency budget and watchdog, divergence, journal and write-path kill points, and
 # child processes of the built rsim (hang + watchdog + --resume, SIGKILL, SIGINT).
 rsim_add_test(latency_test SRCS latency_test.cc LIBS rsim::eval)

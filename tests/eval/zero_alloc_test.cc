@@ -1,12 +1,11 @@
 // After warm-up episodes, a physics-only control step of EpisodeRunner (state, policy, action,
-// 10 substeps, reward) makes no heap allocation: this binary counts every global operator new.
+// 10 substeps, reward) makes no heap allocation: this binary counts every global operator new
+// (tests/counting_allocator.cc).
 
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <cstdlib>
 #include <filesystem>
-#include <new>
 #include <vector>
 
 #include "eval/rollout.h"
@@ -14,56 +13,7 @@
 #include "policies/policy.h"
 #include "sim/scene.h"
 #include "sim/task.h"
-
-namespace {
-
-std::atomic<long> g_allocations{0};
-
-void* Allocate(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-
-void* AllocateAligned(std::size_t size, std::align_val_t align) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const auto a = static_cast<std::size_t>(align);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-
-}  // namespace
-
-void* operator new(std::size_t size) { return Allocate(size); }
-void* operator new[](std::size_t size) { return Allocate(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return Allocate(size);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return Allocate(size);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new(std::size_t size, std::align_val_t align) {
-  return AllocateAligned(size, align);
-}
-void* operator new[](std::size_t size, std::align_val_t align) {
-  return AllocateAligned(size, align);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#include "tests/counting_allocator.h"
 
 namespace rsim::eval {
 namespace {
@@ -76,10 +26,10 @@ class AllocationProbe : public StepObserver {
   explicit AllocationProbe(int steps) { at_step_.reserve(static_cast<std::size_t>(steps)); }
   void OnReset(const mjData&) override {
     at_step_.clear();
-    at_reset_ = g_allocations.load(std::memory_order_relaxed);
+    at_reset_ = rsim::testing::HeapAllocations();
   }
   void OnStep(int, const mjData&, double) override {
-    at_step_.push_back(g_allocations.load(std::memory_order_relaxed));
+    at_step_.push_back(rsim::testing::HeapAllocations());
   }
   // Steps whose whole control step (from the reset, or the end of the step before) allocated,
   // and how much.
@@ -137,10 +87,11 @@ std::string Describe(const std::vector<std::pair<int, long>>& steps) {
 }
 
 TEST(ZeroAlloc, CountingOperatorNewIsInstalled) {
-  const long before = g_allocations.load();
-  auto* p = new std::vector<int>(100);
+  const long before = rsim::testing::HeapAllocations();
+  // through a volatile pointer: the compiler may not elide an allocation whose address escapes
+  std::vector<int>* volatile p = new std::vector<int>(100);
   delete p;
-  EXPECT_GE(g_allocations.load() - before, 2);
+  EXPECT_GE(rsim::testing::HeapAllocations() - before, 2);
 }
 
 TEST(ZeroAlloc, HoldPolicyControlStepAllocatesNothing) {

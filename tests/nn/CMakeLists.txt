@@ -5,7 +5,7 @@ set(RSIM_ONNX_NODE_DATA "/usr/share/libonnx-testdata/data/node" CACHE PATH
 rsim_add_test(nn_conformance_test SRCS conformance_test.cc LIBS rsim::nn LABELS conformance)
 target_compile_definitions(nn_conformance_test PRIVATE RSIM_ONNX_NODE_DATA="${RSIM_ONNX_NODE_DATA}")
 
-rsim_add_test(nn_torch_models_test SRCS torch_models_test.cc LIBS rsim::nn)
+rsim_add_test(nn_torch_models_test SRCS torch_models_test.cc ../counting_allocator.cc LIBS rsim::nn)
 rsim_add_test(nn_vector_math_test SRCS vector_math_test.cc LIBS rsim::nn)
 rsim_add_test(nn_sgemm_test SRCS sgemm_test.cc LIBS rsim::nn)
 rsim_add_test(nn_npy_test SRCS npy_test.cc LIBS rsim::nn)

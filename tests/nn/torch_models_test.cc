@@ -6,57 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <new>
 
 #include "nn/executor.h"
 #include "nn/model.h"
 #include "nn/npy.h"
-
-// Counts heap allocations in this test binary (every replaceable global operator new), for the
-// no-allocation-after-warm-up check.
-namespace {
-std::atomic<long> g_allocations{0};
-
-void* Counted(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* CountedAligned(std::size_t size, std::align_val_t align) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const std::size_t a = static_cast<std::size_t>(align);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t size) { return Counted(size); }
-void* operator new[](std::size_t size) { return Counted(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new(std::size_t size, std::align_val_t align) { return CountedAligned(size, align); }
-void* operator new[](std::size_t size, std::align_val_t align) {
-  return CountedAligned(size, align);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#include "tests/counting_allocator.h"
 
 namespace rsim::nn {
 namespace {
@@ -112,11 +69,12 @@ TEST(TorchModelTest, NoAllocationAfterWarmUpAndLatency) {
   const Tensor* small_in[] = {&small};
   executor.Run(big_in);  // warm-up sizes every buffer for batch 3
   const std::size_t bytes = executor.buffer_bytes();
-  const long before = g_allocations.load();
+  const long before = rsim::testing::HeapAllocations();
   executor.Run(big_in);
   executor.Run(small_in);  // a smaller batch fits the same buffers
   executor.Run(big_in);
-  EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations in Run after warm-up";
+  EXPECT_EQ(rsim::testing::HeapAllocations() - before, 0)
+      << "heap allocations in Run after warm-up";
   EXPECT_EQ(executor.buffer_bytes(), bytes);
 
   // per-call latency at batch 1 (the control loop's case), single thread
@@ -147,9 +105,10 @@ TEST(TorchModelTest, ShippedActAlohaMatchesPyTorch) {
   inputs[*executor.FindInput("observation.state")] = &state;
   inputs[*executor.FindInput("observation.images.top")] = &image;
   executor.Run(inputs);
-  const long before = g_allocations.load();
+  const long before = rsim::testing::HeapAllocations();
   executor.Run(inputs);
-  EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations in Run after warm-up";
+  EXPECT_EQ(rsim::testing::HeapAllocations() - before, 0)
+      << "heap allocations in Run after warm-up";
   const Tensor& action = executor.output(*executor.FindOutput("action"));
   ASSERT_EQ(action.shape(), std::vector<std::int64_t>({1, 50, 14}));
   const double error = RelativeError(action, expected);
