@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include "sim/mujoco_errors.h"
@@ -108,6 +109,7 @@ Renderer::Renderer(const mjModel& model, const RenderOptions& options)
     throw;
   }
 
+  row_.resize(static_cast<std::size_t>(options.width) * 3);
   scene_.flags[mjRND_SHADOW] = options.shadows ? 1 : 0;
   scene_.flags[mjRND_REFLECTION] = options.shadows ? 1 : 0;
   camera_.type = mjCAMERA_FIXED;
@@ -155,12 +157,15 @@ void Renderer::Render(const mjData& data, int camera_id, std::span<std::uint8_t>
     throw RenderError("renderer: OpenGL error " + Hex(static_cast<unsigned>(gl_error)) +
                       " while rendering camera " + std::to_string(camera_id));
   }
-  // OpenGL returns the bottom row first: flip in place so row 0 is the top of the image.
-  const std::size_t stride = static_cast<std::size_t>(options_.width) * 3;
+  // OpenGL returns the bottom row first: flip in place so row 0 is the top of the image, a row
+  // at a time through memcpy. (std::swap_ranges here stays a byte loop at -O2.)
+  const std::size_t stride = row_.size();
   for (int top = 0, bottom = options_.height - 1; top < bottom; ++top, --bottom) {
     std::uint8_t* const a = pixels + static_cast<std::size_t>(top) * stride;
     std::uint8_t* const b = pixels + static_cast<std::size_t>(bottom) * stride;
-    std::swap_ranges(a, a + stride, b);
+    std::memcpy(row_.data(), a, stride);
+    std::memcpy(a, b, stride);
+    std::memcpy(b, row_.data(), stride);
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 
@@ -65,6 +66,7 @@ class Renderer {
   mjvCamera camera_;
   mjvOption option_;
   mjrContext context_;
+  std::vector<std::uint8_t> row_;  // one image row: scratch for the vertical flip
   bool scene_made_ = false;
   bool context_made_ = false;
 };
