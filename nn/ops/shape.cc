@@ -24,8 +24,8 @@ void CopyTensor(const Tensor& x, Tensor& y) {
   if (x.bytes() > 0) std::memcpy(y.raw(), x.raw(), x.bytes());
 }
 
-// Reshapes x into y (same element count); `shape` is the new shape, which must not be x's own
-// shape vector. In place only the shape changes.
+// Reshapes x into y (same element count); `shape` is the new shape. In place (y is x) only the
+// shape changes.
 void CopyReshaped(const Tensor& x, std::span<const std::int64_t> shape, Tensor& y) {
   const std::int64_t count = ElementCount(shape);
   if (count != x.size()) {
