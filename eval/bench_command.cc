@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -43,6 +44,29 @@ double Median(std::vector<double> values) {
   const std::size_t n = values.size();
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
+
+}  // namespace
+
+double RelativeSpread(const std::vector<double>& values) {
+  if (values.size() < 2) return 0;
+  const double median = Median(values);
+  if (median == 0) return 0;
+  const auto [low, high] = std::minmax_element(values.begin(), values.end());
+  return (*high - *low) / median;
+}
+
+HostNoise MeasureHostNoise(const std::vector<double>& bare_1_thread,
+                           const std::vector<double>& bare_2_threads,
+                           const std::vector<double>& bare_render) {
+  return {RelativeSpread(bare_1_thread), RelativeSpread(bare_2_threads),
+          RelativeSpread(bare_render)};
+}
+
+bool HostWasBusy(const HostNoise& noise) {
+  return noise.bare_1_thread > kBusyHostSpread || noise.bare_2_threads > kBusyHostSpread;
+}
+
+namespace {
 
 // Sizes of one run: --quick fits in well under 5 minutes on a 2-core machine.
 struct Plan {
@@ -693,7 +717,25 @@ int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream&
         {"bare_render_ms_per_frame", Median(bare_ms)}}},
   };
 
+  const HostNoise noise = MeasureHostNoise(bare1, bare2, bare_ms);
+  report["host_noise"] = {
+      {"bare_1_thread_spread", noise.bare_1_thread},
+      {"bare_2_threads_spread", noise.bare_2_threads},
+      {"bare_render_spread", noise.bare_render},
+      {"busy_above", kBusyHostSpread},
+      {"busy", HostWasBusy(noise)},
+      {"note",
+       "(max - min) / median of each bare loop's repeats; above busy_above for a physics loop "
+       "the host was busy, and the physics ratios carry noise of that order"}};
+
   out << "ratios (median of " << plan.repeats << "): " << report["ratios"].dump() << '\n';
+  if (HostWasBusy(noise)) {
+    err << "rsim bench: warning: the bare physics loops' own repeats spread by "
+        << std::lround(100 * std::max(noise.bare_1_thread, noise.bare_2_threads))
+        << " % (quiet runs: under " << std::lround(100 * kBusyHostSpread)
+        << " %): the host was busy, so rollout_vs_bare_step and the scaling ratios are noise of "
+           "that order; rerun on a quiet machine\n";
+  }
   if (!options.json.empty()) {
     WriteJsonAtomically(options.json, report);
     out << "wrote " << options.json << '\n';

@@ -7,6 +7,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "eval/workspace.h"
 
@@ -20,6 +21,26 @@ struct BenchOptions {
   // python3 that imports the peer's package.
   std::string peer_python;
 };
+
+// How much the host itself moved during a run: for each bare loop, (max - min) / median of its
+// repeats. The bare loops run the same work every repeat, so a wide spread is the machine (other
+// jobs, a busy host under the VM), and the paired medians carry noise of that order.
+struct HostNoise {
+  double bare_1_thread = 0;   // physics steps/s, one thread
+  double bare_2_threads = 0;  // physics steps/s, two threads
+  double bare_render = 0;     // ms per frame
+};
+// Above this spread of a bare physics loop the report says the host was too busy for the
+// physics ratios. On one 2-vCPU VM a quiet run's loops spread 0.15-0.20; three runs next to a
+// busy neighbour spread 0.35-0.43, and their rollout ratios read 0.945-1.05 and their scaling
+// 0.85-1.07 x bare where the quiet run read 0.98 and 0.98.
+inline constexpr double kBusyHostSpread = 0.30;
+// (max - min) / median of `values`; 0 for fewer than two values or a zero median.
+double RelativeSpread(const std::vector<double>& values);
+HostNoise MeasureHostNoise(const std::vector<double>& bare_1_thread,
+                           const std::vector<double>& bare_2_threads,
+                           const std::vector<double>& bare_render);
+bool HostWasBusy(const HostNoise& noise);
 
 // Runs every measurement and writes the JSON report; returns 0, or throws rsim::Error.
 int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream& out,

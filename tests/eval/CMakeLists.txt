@@ -1,4 +1,5 @@
 rsim_add_test(cli_test SRCS cli_test.cc LIBS rsim::eval)
+rsim_add_test(bench_command_test SRCS bench_command_test.cc LIBS rsim::eval)
 rsim_add_test(policy_command_test SRCS policy_command_test.cc LIBS rsim::eval)
 rsim_add_test(rollout_test SRCS rollout_test.cc LIBS rsim::eval)
 rsim_add_test(onnx_skill_test SRCS onnx_skill_test.cc LIBS rsim::eval)
