@@ -20,6 +20,7 @@
 #include "eval/session.h"
 #include "eval/watchdog.h"
 #include "eval/writeback.h"
+#include "manifest/confined_folder.h"
 #include "manifest/field_reader.h"
 #include "manifest/manifest.h"
 #include "manifest/suite.h"
@@ -177,6 +178,8 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
            "all " + std::to_string(suite.episodes) + " episodes of " + suite.id +
                ", no --policy, no --shard");
     }
+    // A destination that leads out of the skill folder is refused now, not after the run.
+    CheckRecordable(first.skill()->file, suite.id);
   }
 
   // Where this run writes: its result, its journal.
@@ -198,10 +201,7 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
       hashes[fs::relative(f, ws.root).string()] = Sha256File(f);
   }
   const std::string suite_sha = Sha256File(suite_file);
-  std::string weights_sha;
-  if (!first.policy_weights().empty() && fs::is_regular_file(first.policy_weights())) {
-    weights_sha = Sha256File(first.policy_weights());
-  }
+  const std::string weights_sha = first.policy_weights_sha256();
   // The size rendered, which is the suite's unless the skill's model fixes its own.
   const nlohmann::json render = {{"width", first.render().width},
                                  {"height", first.render().height},
@@ -374,7 +374,11 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
   prov["scene_sha256"] = hashes;
   prov["suite_sha256"] = suite_sha;
   if (!weights_sha.empty()) prov["policy_weights_sha256"] = weights_sha;
-  if (first.skill()) prov["manifest_sha256"] = Sha256File(first.skill()->file);
+  if (first.skill()) {
+    prov["manifest_sha256"] =
+        Sha256Hex(ConfinedFolder(first.skill()->skill_dir)
+                      .Read(fs::absolute(first.skill()->file), manifest::YamlLimits{}.max_bytes));
+  }
   if (options.resume) prov["resumed_episodes"] = items.size() - pending.size();
   j["provenance"] = prov;
   j["episodes"] = nlohmann::json::array();

@@ -9,6 +9,7 @@
 #include "eval/eval_command.h"
 #include "eval/results.h"
 #include "eval/session.h"
+#include "eval/writeback.h"
 #include "manifest/manifest.h"
 #include "manifest/suite.h"
 #include "manifest/vocabulary.h"
@@ -110,14 +111,10 @@ void StaticCases(const Workspace& ws, const fs::path& file, std::vector<GateCase
 void DynamicCases(const Workspace& ws, const GateOptions& options, const fs::path& file,
                   std::vector<GateCase>& cases) {
   const std::string skill = file.parent_path().filename().string();
-  const fs::path records = file.parent_path() / "eval";
-  std::error_code ec;
-  if (!fs::is_directory(records, ec)) return;
-  for (const auto& entry : fs::directory_iterator(records)) {
-    if (entry.path().extension() != ".json") continue;
-    GateCase c{skill, "dynamic: " + entry.path().stem().string(), true, false, ""};
+  for (const std::string& suite_id : RecordedSuites(file)) {
+    GateCase c{skill, "dynamic: " + suite_id, true, false, ""};
     try {
-      const nlohmann::json recorded = ReadJsonFile(entry.path());
+      const nlohmann::json recorded = *ReadRecord(file, suite_id);
       EvalOptions eval;
       eval.skill = file.string();
       eval.suite = recorded.at("suite").get<std::string>();

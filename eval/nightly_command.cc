@@ -13,6 +13,7 @@
 #include "eval/results.h"
 #include "eval/run_command.h"
 #include "eval/session.h"
+#include "eval/writeback.h"
 #include "manifest/manifest.h"
 #include "manifest/suite.h"
 
@@ -117,9 +118,8 @@ int NightlyCommand(const Workspace& ws, const NightlyOptions& options, std::ostr
       row.high = result["summary"]["success_rate_wilson95"][1].get<double>();
       row.wall_s = result["summary"]["wall_s"].get<double>();
       row.episodes = result["summary"]["episodes"].get<int>();
-      const fs::path recorded = file.parent_path() / "eval" / (suite.id + ".json");
-      if (fs::is_regular_file(recorded)) {
-        const nlohmann::json base = ReadJsonFile(recorded);
+      if (const std::optional<nlohmann::json> record = ReadRecord(file, suite.id)) {
+        const nlohmann::json& base = *record;
         std::vector<bool> a, b;
         for (std::size_t i = 0; i < std::min(base["episodes"].size(), result["episodes"].size());
              ++i) {

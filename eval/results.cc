@@ -198,6 +198,18 @@ nlohmann::json SuiteAggregates(const std::vector<EpisodeRecord>& episodes,
   return all;
 }
 
+namespace {
+
+std::string Hex(const unsigned char* digest, unsigned int length) {
+  std::ostringstream hex;
+  for (unsigned int i = 0; i < length; ++i) {
+    hex << std::hex << std::setw(2) << std::setfill('0') << static_cast<int>(digest[i]);
+  }
+  return hex.str();
+}
+
+}  // namespace
+
 std::string Sha256File(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error("cannot read " + file.string() + " to hash it");
@@ -211,11 +223,14 @@ std::string Sha256File(const std::filesystem::path& file) {
   unsigned int length = 0;
   EVP_DigestFinal_ex(ctx, digest, &length);
   EVP_MD_CTX_free(ctx);
-  std::ostringstream hex;
-  for (unsigned int i = 0; i < length; ++i) {
-    hex << std::hex << std::setw(2) << std::setfill('0') << static_cast<int>(digest[i]);
-  }
-  return hex.str();
+  return Hex(digest, length);
+}
+
+std::string Sha256Hex(std::string_view bytes) {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  EVP_Digest(bytes.data(), bytes.size(), digest, &length, EVP_sha256(), nullptr);
+  return Hex(digest, length);
 }
 
 nlohmann::json BaseProvenance(const std::string& command) {

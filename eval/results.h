@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -42,6 +43,8 @@ nlohmann::json SuiteAggregates(const std::vector<EpisodeRecord>& episodes,
 
 // sha256 of a file's bytes, lowercase hex. Throws rsim::Error if it cannot be read.
 std::string Sha256File(const std::filesystem::path& file);
+// sha256 of `bytes`, lowercase hex.
+std::string Sha256Hex(std::string_view bytes);
 
 // Provenance shared by every results file: rsim version and git revision, MuJoCo version, the
 // machine, the command, the time.

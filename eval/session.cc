@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "eval/results.h"
+#include "manifest/confined_folder.h"
 #include "manifest/field_reader.h"
 #include "manifest/suite.h"
 #include "manifest/vocabulary.h"
@@ -48,6 +50,16 @@ sim::RendererChoice ParseRendererChoice(const std::string& name) {
 
 namespace {
 
+// A model file of the skill folder, read through the folder's confinement (links followed, the
+// opened file checked), with the sha256 of the bytes loaded.
+nn::Model LoadSkillModel(const manifest::LoadedManifest& skill, const fs::path& file,
+                         const std::string& where, std::string* sha256) {
+  const ConfinedFolder folder(skill.skill_dir);
+  const std::string bytes = folder.Read(fs::absolute(file), nn::kMaxModelBytes, where);
+  if (sha256 != nullptr) *sha256 = Sha256Hex(bytes);
+  return nn::Model::FromBytes(bytes, file.string());
+}
+
 // A diffusion skill's observation encoder: policy_extras.observation_encoder, a file inside the
 // skill folder (the same confinement as local:// weights).
 nn::Model LoadEncoder(const manifest::LoadedManifest& skill) {
@@ -60,15 +72,13 @@ nn::Model LoadEncoder(const manifest::LoadedManifest& skill) {
         extras.contains("observation_encoder") ? extras["observation_encoder"].dump() : "nothing");
   }
   const fs::path relative = extras["observation_encoder"].get<std::string>();
-  const fs::path folder = skill.file.parent_path();
-  const fs::path resolved = fs::weakly_canonical(folder / relative);
-  const std::string inside = fs::weakly_canonical(folder).string() + "/";
+  const fs::path lexical = relative.lexically_normal();
   if (relative.is_absolute() || relative.extension() != ".onnx" ||
-      !resolved.string().starts_with(inside)) {
+      (!lexical.empty() && *lexical.begin() == "..")) {
     ThrowInputError(where, "not a model inside the skill folder", expected, {},
                     "'" + relative.string() + "'");
   }
-  return nn::Model::Load(resolved);
+  return LoadSkillModel(skill, skill.skill_dir / relative, where, nullptr);
 }
 
 }  // namespace
@@ -120,7 +130,9 @@ std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions
                       "runtime onnx needs the model inside the skill folder",
                       "weights_uri: local://MODEL.onnx", {}, m->weights_uri.value_or("none"));
     }
-    s->onnx_model_ = std::make_shared<const nn::Model>(nn::Model::Load(s->skill_->local_weights));
+    s->onnx_model_ = std::make_shared<const nn::Model>(
+        LoadSkillModel(*s->skill_, s->skill_->local_weights,
+                       s->skill_->file.string() + ": weights_uri", &s->weights_sha256_));
     const std::string state_key =
         s->robot_.robot.state ? s->robot_.robot.state->vla_feature_key : "observation.state";
     s->onnx_contract_ = policies::ContractFor(*m, state_key, 0);
@@ -162,6 +174,12 @@ std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions
       policy_name = m->policy_extras["rsim_policy"].get<std::string>();
       s->own_policy_ = true;
       s->weights_ = s->skill_->local_weights;
+      std::error_code ec;
+      if (!s->weights_.empty() && fs::is_regular_file(s->weights_, ec)) {
+        s->weights_sha256_ = Sha256Hex(ConfinedFolder(s->skill_->skill_dir)
+                                           .Read(fs::absolute(s->weights_), nn::kMaxModelBytes,
+                                                 s->skill_->file.string() + ": weights_uri"));
+      }
     } else {
       throw PolicyUnavailable(
           "cannot run " + m->name + "'s own policy: its weights (" +

@@ -79,6 +79,8 @@ class Session {
   bool policy_is_skills_own() const { return own_policy_; }
   // The file that identifies the policy's parameters (local weights), if any.
   const std::filesystem::path& policy_weights() const { return weights_; }
+  // The sha256 of the weights' bytes as they were loaded (read inside the skill folder), or empty.
+  const std::string& policy_weights_sha256() const { return weights_sha256_; }
   const std::vector<Camera>& cameras() const { return cameras_; }
   // The skill's own ONNX export when that is the policy (runtime: onnx), else null; shared by
   // every worker (each builds its own executor on it).
@@ -104,6 +106,7 @@ class Session {
   const policies::PolicyEntry* policy_ = nullptr;
   bool own_policy_ = false;
   std::filesystem::path weights_;
+  std::string weights_sha256_;
   std::vector<Camera> cameras_;
   std::shared_ptr<const nn::Model> onnx_model_, onnx_encoder_;
   policies::OnnxContract onnx_contract_;

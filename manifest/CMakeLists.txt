@@ -2,6 +2,7 @@
 # Depends on nothing else of rsim.
 add_library(rsim_manifest
   compatibility.cc
+  confined_folder.cc
   error.cc
   field_reader.cc
   manifest.cc

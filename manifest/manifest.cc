@@ -4,6 +4,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "manifest/confined_folder.h"
 #include "manifest/field_reader.h"
 #include "manifest/patterns.h"
 #include "manifest/vocabulary.h"
@@ -509,11 +510,21 @@ class CrossChecks {
     if (!m_.weights_uri || m_.weights_uri->rfind("local://", 0) != 0) return;
     const std::filesystem::path relative = m_.weights_uri->substr(8);
     local_weights = (skill_dir_ / relative).lexically_normal();
-    std::error_code ec;
-    if (mc_.require_local_weights && !std::filesystem::exists(local_weights, ec)) {
-      Fail("weights_uri", "local weights not found",
-           "'" + *m_.weights_uri + "' resolves to " + local_weights.string(),
-           "an existing file or folder inside the skill folder");
+    if (!mc_.require_local_weights) return;
+    // The string stays inside (the pattern refuses `..` and absolute paths); the file it names
+    // must too, with links followed.
+    try {
+      const ConfinedFolder folder(skill_dir_);
+      std::error_code ec;
+      if (std::filesystem::is_directory(local_weights, ec)) {
+        folder.OpenDirectory(relative, false);
+      } else {
+        folder.Resolve(relative);
+      }
+    } catch (const InputError& e) {
+      const Diagnostic& d = e.diagnostics().front();
+      Fail("weights_uri", d.what == "no such file" ? "local weights not found" : d.what,
+           "'" + *m_.weights_uri + "': " + d.got, d.expected);
     }
   }
 
@@ -738,7 +749,12 @@ LoadedManifest ParseManifest(const YamlDocument& document, const ManifestContext
 }
 
 LoadedManifest LoadManifest(const std::filesystem::path& file, const ManifestContext& context) {
-  return ParseManifest(LoadYamlFile(file), context);
+  // The manifest is read as any file of its folder: a link that leads out of it is refused.
+  const ConfinedFolder folder(file.parent_path());
+  const YamlLimits limits;
+  return ParseManifest(
+      LoadYamlString(folder.Read(std::filesystem::absolute(file), limits.max_bytes), file.string()),
+      context);
 }
 
 nlohmann::json ManifestJsonSchema(const std::set<std::string>& suite_ids) {

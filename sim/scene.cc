@@ -4,6 +4,7 @@
 #include <regex>
 #include <sstream>
 
+#include "manifest/confined_folder.h"
 #include "sim/mujoco_errors.h"
 
 namespace rsim::sim {
@@ -11,36 +12,57 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// MJCF files are text; the largest in-tree one is a few KiB.
+constexpr std::int64_t kMaxSceneFileBytes = std::int64_t{16} << 20;
+
 std::string Name(const mjModel& m, int type, int id) {
   const char* name = mj_id2name(&m, type, id);
   return name != nullptr ? name : "";
 }
 
-// Every file an MJCF file refers to (<include file=...>, asset file=...) must stay inside `root`
-// (untrusted scenes must not read elsewhere). Follows includes recursively.
-void CheckFileReferences(const fs::path& xml, const fs::path& root, int depth = 0) {
+// Every file an MJCF file refers to (<include file=...>, asset file=..., a cube texture's
+// fileright=... and the other faces, meshdir=...) must stay inside the scene folder `root` with
+// links followed (untrusted scenes must not read elsewhere). A name is checked where MuJoCo may
+// look for it: beside the including file and under each asset directory the file declares; any
+// candidate that exists must resolve inside. Follows includes recursively.
+void CheckFileReferences(const fs::path& xml, const ConfinedFolder& root, int depth = 0) {
   if (depth > 16) throw SceneError(xml.string() + ": error: <include> nesting deeper than 16");
-  std::ifstream in(xml);
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string content = root.Read(xml, kMaxSceneFileBytes);
   static const std::regex kFileAttribute(
-      R"(\b(file|meshdir|texturedir|assetdir)\s*=\s*"([^"]*)\")");
-  const std::string content = text.str();
+      R"(\b(file[a-z]*|meshdir|texturedir|assetdir)\s*=\s*"([^"]*)\")");
+  std::vector<fs::path> bases = {xml.parent_path()};
   for (auto it = std::sregex_iterator(content.begin(), content.end(), kFileAttribute);
        it != std::sregex_iterator(); ++it) {
+    if ((*it)[1].str().ends_with("dir")) bases.push_back(xml.parent_path() / (*it)[2].str());
+  }
+  for (auto it = std::sregex_iterator(content.begin(), content.end(), kFileAttribute);
+       it != std::sregex_iterator(); ++it) {
+    const std::string attribute = (*it)[1];
     const std::string value = (*it)[2];
+    const std::size_t line =
+        std::count(content.begin(), content.begin() + it->position(), '\n') + 1;
+    const std::string where = xml.string() + ":" + std::to_string(line) + ": " + attribute;
+    // First the name as written (no `..` out, nothing absolute), then the file it leads to.
     const fs::path target = (xml.parent_path() / value).lexically_normal();
-    const auto [root_end, unused] =
-        std::mismatch(root.begin(), root.end(), target.begin(), target.end());
-    if (fs::path(value).is_absolute() || root_end != root.end()) {
-      const std::size_t line =
-          std::count(content.begin(), content.begin() + it->position(), '\n') + 1;
-      throw SceneError(xml.string() + ":" + std::to_string(line) + ": error: " + (*it)[1].str() +
-                       "=\"" + value + "\" leaves the scene folder; expected a path inside " +
-                       root.string());
+    const fs::path inside = target.lexically_relative(root.given());
+    if (fs::path(value).is_absolute() || inside.empty() || *inside.begin() == "..") {
+      throw SceneError(xml.string() + ":" + std::to_string(line) + ": error: " + attribute + "=\"" +
+                       value + "\" leaves the scene folder; expected a path inside " +
+                       root.given().string());
     }
-    if ((*it)[1] == "file" && target.extension() == ".xml")
+    std::error_code ec;
+    if (attribute.ends_with("dir")) {
+      if (fs::exists(fs::symlink_status(target, ec))) root.OpenDirectory(inside, false, where);
+      continue;
+    }
+    for (const fs::path& base : bases) {
+      const fs::path candidate = (base / value).lexically_normal();
+      const bool present = fs::exists(fs::symlink_status(candidate, ec));
+      if (present) root.Resolve(candidate, where);
+    }
+    if (attribute == "file" && target.extension() == ".xml" && fs::exists(target, ec)) {
       CheckFileReferences(target, root, depth + 1);
+    }
   }
 }
 
@@ -53,9 +75,14 @@ ModelPtr LoadModel(const fs::path& xml_path, const fs::path& confine_to) {
     throw SceneError(xml_path.string() + ": error: no such scene file");
   }
   const fs::path xml = fs::absolute(xml_path).lexically_normal();
-  const fs::path root = confine_to.empty() ? xml.parent_path().parent_path()
-                                           : fs::absolute(confine_to).lexically_normal();
-  CheckFileReferences(xml, root);
+  const ConfinedFolder root(confine_to.empty() ? xml.parent_path().parent_path()
+                                               : fs::absolute(confine_to).lexically_normal(),
+                            "scene folder");  // given() is absolute: the lexical check uses it
+  try {
+    CheckFileReferences(xml, root);
+  } catch (const InputError& e) {
+    throw SceneError(e.what());
+  }
   char error[1024] = "";
   mjModel* raw = nullptr;
   std::string guard_error;
