@@ -115,10 +115,17 @@ EpisodeResult EpisodeRunner::Run(std::uint64_t seed, StepObserver* observer) {
   Reset();
   mjData& d = *data_;
   std::string error;
-  auto reset = [&] { task_.Reset(model_, d, seed); };
-  if (!sim::Guarded(reset, &error)) {
+  // Task code is C++ and may throw: it runs outside any jump region and wraps its own MuJoCo
+  // calls (sim::Forward), whose errors arrive here as sim::MujocoError.
+  try {
+    task_.Reset(model_, d, seed);
+  } catch (const sim::MujocoError& e) {
     result.outcome = Outcome::kSimError;
-    result.detail = "reset: MuJoCo: " + error;
+    result.detail = std::string("reset: MuJoCo: ") + e.what();
+    return result;
+  } catch (const std::exception& e) {
+    result.outcome = Outcome::kSimError;
+    result.detail = std::string("reset: ") + e.what();
     return result;
   }
   policy_.Reset(seed);

@@ -42,19 +42,46 @@ void InstallMujocoLogHandler() {
   });
 }
 
+namespace {
+
+// Makes `buffer` the thread's innermost guard for its lifetime. It lives in CallGuarded's own
+// frame, which a longjmp lands in, so its destructor runs on a normal return, after a MuJoCo
+// error and when `fn` throws.
+class GuardScope {
+ public:
+  explicit GuardScope(std::jmp_buf* buffer) : outer_(t_guard) { t_guard = buffer; }
+  ~GuardScope() { t_guard = outer_; }
+  GuardScope(const GuardScope&) = delete;
+  GuardScope& operator=(const GuardScope&) = delete;
+
+ private:
+  std::jmp_buf* const outer_;
+};
+
+}  // namespace
+
 bool CallGuarded(void (*fn)(void*), void* arg, std::string* error) {
   InstallMujocoLogHandler();
   std::jmp_buf buffer;
-  std::jmp_buf* const outer = t_guard;
-  t_guard = &buffer;
+  const GuardScope scope(&buffer);
   if (setjmp(buffer) == 0) {
     fn(arg);
-    t_guard = outer;
     return true;
   }
-  t_guard = outer;
   if (error != nullptr) *error = t_error;
   return false;
+}
+
+void Forward(const mjModel& model, mjData& data) {
+  RunMujoco("mj_forward", [&] { mj_forward(&model, &data); });
+}
+
+void Step(const mjModel& model, mjData& data) {
+  RunMujoco("mj_step", [&] { mj_step(&model, &data); });
+}
+
+void Kinematics(const mjModel& model, mjData& data) {
+  RunMujoco("mj_kinematics", [&] { mj_kinematics(&model, &data); });
 }
 
 std::vector<std::string> TakeWarnings() {

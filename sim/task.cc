@@ -51,6 +51,10 @@ TaskSpec LoadTaskSpec(const std::filesystem::path& task_yaml) {
   ParseTaskFields(reader, spec, scene);
   reader.Finish();
   spec.file = task_yaml;
+  if (const YAML::Mark mark = ctx.MarkOf("keyframe"); mark.line >= 0) {
+    spec.keyframe_line = mark.line + 1;
+    spec.keyframe_column = mark.column + 1;
+  }
   spec.scene_xml = (task_yaml.parent_path() / scene).lexically_normal();
   spec.robot_file = task_yaml.parent_path().parent_path() / "robot.yaml";
   for (const auto& [name, range] : spec.randomize.items()) {

@@ -25,7 +25,9 @@ struct TaskSpec {
   std::filesystem::path robot_file;  // scenes/<embodiment>/robot.yaml
   double control_hz = 0;
   std::int64_t episode_steps = 0;
-  std::string keyframe;      // reset keyframe in scene.xml
+  std::string keyframe;   // reset keyframe in scene.xml
+  int keyframe_line = 0;  // where task.yaml names it (1-based; 0: not from a file)
+  int keyframe_column = 0;
   nlohmann::json objects;    // object sizes (documentation and task parameters)
   nlohmann::json randomize;  // ranges, e.g. {"cube_x": [0, 0.2], ...}
 

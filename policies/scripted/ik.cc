@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 
 #include "manifest/error.h"
+#include "sim/mujoco_errors.h"
 
 namespace rsim::policies::scripted {
 
@@ -75,7 +76,7 @@ IkResult SiteIk::Solve(const mjData& reference, const IkTarget& target, std::spa
   const int nv = model_.nv;
   const Eigen::Index n = static_cast<Eigen::Index>(dofs_.size());
   for (int iteration = 0;; ++iteration) {
-    mj_kinematics(&model_, scratch_.get());
+    sim::Kinematics(model_, *scratch_);
     ComputeError(target, error, result.position_error, result.rotation_error);
     result.iterations = iteration;
     if (error.norm() < options_.tolerance) {
@@ -83,8 +84,10 @@ IkResult SiteIk::Solve(const mjData& reference, const IkTarget& target, std::spa
       break;
     }
     if (iteration >= max_iterations) break;
-    mj_comPos(&model_, scratch_.get());
-    mj_jacSite(&model_, scratch_.get(), jacp_.data(), jacr_.data(), site_);
+    sim::RunMujoco("IK Jacobian", [&] {
+      mj_comPos(&model_, scratch_.get());
+      mj_jacSite(&model_, scratch_.get(), jacp_.data(), jacr_.data(), site_);
+    });
     const double w = target.use_orientation ? options_.rotation_weight : 0.0;
     for (Eigen::Index j = 0; j < n; ++j) {
       const int dof = dofs_[static_cast<std::size_t>(j)];
@@ -113,7 +116,7 @@ IkResult SiteIk::Solve(const mjData& reference, const IkTarget& target, std::spa
 void SiteIk::Forward(const mjData& reference, std::span<const double> q, std::array<double, 3>& pos,
                      std::array<double, 4>& quat) {
   Load(reference, q);
-  mj_kinematics(&model_, scratch_.get());
+  sim::Kinematics(model_, *scratch_);
   mju_copy3(pos.data(), scratch_->site_xpos + 3 * site_);
   mju_mat2Quat(quat.data(), scratch_->site_xmat + 9 * site_);
 }

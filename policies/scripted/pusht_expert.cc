@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "manifest/error.h"
+#include "sim/mujoco_errors.h"
 #include "sim/mujoco_ptr.h"
 #include "sim/tasks/pusht/coverage.h"
 #include "sim/tasks/pusht/pusht_tasks.h"
@@ -198,7 +199,9 @@ class PushTExpert : public Policy {
     for (std::size_t k = 0; k < targets.size(); ++k) {
       const double action[2] = {targets[k].x, targets[k].y};
       actions_.Apply(action, *scratch_);
-      for (int s = 0; s < substeps_; ++s) mj_step(&model_, scratch_.get());
+      sim::RunMujoco("planning mj_step", [&] {
+        for (int s = 0; s < substeps_; ++s) mj_step(&model_, scratch_.get());
+      });
       const Pose2 pose = layout_.Block(*scratch_);
       out.poses.push_back(pose);
       if (pusht::Coverage(pose, layout_.goal()) >= pusht::kSuccessCoverage) {

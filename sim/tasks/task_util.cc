@@ -1,6 +1,7 @@
 #include "sim/tasks/task_util.h"
 
 #include "manifest/error.h"
+#include "manifest/field_reader.h"
 
 namespace rsim::sim::tasks {
 
@@ -54,8 +55,31 @@ std::pair<double, double> Range(const TaskSpec& spec, const std::string& name) {
   return {r.at(0).get<double>(), r.at(1).get<double>()};
 }
 
-void ResetToKeyframe(const mjModel& model, mjData& data, const TaskSpec& spec) {
-  const int key = RequireId(model, spec, mjOBJ_KEY, spec.keyframe);
+int RequireKeyframe(const mjModel& model, const TaskSpec& spec) {
+  const int key = mj_name2id(&model, mjOBJ_KEY, spec.keyframe.c_str());
+  if (key >= 0) return key;
+  std::vector<std::string> names;
+  for (int k = 0; k < model.nkey; ++k) {
+    const char* name = mj_id2name(&model, mjOBJ_KEY, k);
+    names.push_back(name != nullptr ? name : "#" + std::to_string(k));
+  }
+  Diagnostic d;
+  d.file = spec.file.string();
+  d.line = spec.keyframe_line;
+  d.column = spec.keyframe_column;
+  d.path = "keyframe";
+  d.what = "task '" + spec.name + "' resets to a keyframe that " + spec.scene_xml.string() +
+           " does not define";
+  d.got = "'" + spec.keyframe + "'";
+  d.expected = names.empty() ? "a <key name=\"" + spec.keyframe + "\"> in the scene"
+                             : "one of " + manifest::JoinChoices(names);
+  if (const std::string near = manifest::ClosestMatch(spec.keyframe, names); !near.empty()) {
+    d.hint = "did you mean '" + near + "'?";
+  }
+  throw InputError({d});
+}
+
+void ResetToKeyframe(const mjModel& model, mjData& data, int key) {
   mj_resetDataKeyframe(&model, &data, key);
 }
 

@@ -10,6 +10,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "sim/mujoco_errors.h"
 #include "sim/task.h"
 
 namespace rsim::sim::tasks {
@@ -39,7 +40,11 @@ class SeededUniform {
 // The [lo, hi] range `name` of the task's `randomize` block; throws rsim::Error if missing.
 std::pair<double, double> Range(const TaskSpec& spec, const std::string& name);
 
-// Loads keyframe `spec.keyframe` into `data` (qpos, qvel, ctrl, mocap), throwing if it is missing.
-void ResetToKeyframe(const mjModel& model, mjData& data, const TaskSpec& spec);
+// The id of keyframe `spec.keyframe`, resolved when a task is built. Throws rsim::InputError at
+// task.yaml's `keyframe` (file:line:col) naming the scene and the keyframes it defines.
+int RequireKeyframe(const mjModel& model, const TaskSpec& spec);
+
+// Loads keyframe `key` (from RequireKeyframe) into `data`: qpos, qvel, ctrl, mocap.
+void ResetToKeyframe(const mjModel& model, mjData& data, int key);
 
 }  // namespace rsim::sim::tasks

@@ -20,6 +20,7 @@ class TransferCube : public Task {
  public:
   TransferCube(const TaskSpec& spec, const mjModel& model)
       : spec_(spec),
+        key_(RequireKeyframe(model, spec)),
         cube_joint_(RequireId(model, spec, mjOBJ_JOINT, "cube_joint")),
         cube_({RequireId(model, spec, mjOBJ_GEOM, "cube")}),
         table_({RequireId(model, spec, mjOBJ_GEOM, "table")}),
@@ -29,12 +30,12 @@ class TransferCube : public Task {
         y_(Range(spec, "cube_y")) {}
 
   void Reset(const mjModel& model, mjData& data, std::uint64_t seed) const override {
-    ResetToKeyframe(model, data, spec_);
+    ResetToKeyframe(model, data, key_);
     SeededUniform random(seed);
     const double x = random.In(x_.first, x_.second);
     const double y = random.In(y_.first, y_.second);
     PlaceFree(model, data, cube_joint_, x, y);
-    mj_forward(&model, &data);
+    Forward(model, data);
   }
 
   double Reward(const mjModel&, const mjData& data) const override {
@@ -52,6 +53,7 @@ class TransferCube : public Task {
 
  private:
   TaskSpec spec_;
+  int key_;
   int cube_joint_;
   std::set<int> cube_, table_, left_, right_;
   std::pair<double, double> x_, y_;
@@ -61,6 +63,7 @@ class Insertion : public Task {
  public:
   Insertion(const TaskSpec& spec, const mjModel& model)
       : spec_(spec),
+        key_(RequireKeyframe(model, spec)),
         peg_joint_(RequireId(model, spec, mjOBJ_JOINT, "peg_joint")),
         socket_joint_(RequireId(model, spec, mjOBJ_JOINT, "socket_joint")),
         peg_({RequireId(model, spec, mjOBJ_GEOM, "peg")}),
@@ -76,7 +79,7 @@ class Insertion : public Task {
   }
 
   void Reset(const mjModel& model, mjData& data, std::uint64_t seed) const override {
-    ResetToKeyframe(model, data, spec_);
+    ResetToKeyframe(model, data, key_);
     SeededUniform random(seed);
     const double peg_x = random.In(peg_x_.first, peg_x_.second);
     const double peg_y = random.In(y_.first, y_.second);
@@ -84,7 +87,7 @@ class Insertion : public Task {
     const double socket_y = random.In(y_.first, y_.second);
     PlaceFree(model, data, peg_joint_, peg_x, peg_y);
     PlaceFree(model, data, socket_joint_, socket_x, socket_y);
-    mj_forward(&model, &data);
+    Forward(model, data);
   }
 
   double Reward(const mjModel&, const mjData& data) const override {
@@ -105,6 +108,7 @@ class Insertion : public Task {
 
  private:
   TaskSpec spec_;
+  int key_;
   int peg_joint_, socket_joint_;
   std::set<int> peg_, pin_, socket_, table_, left_, right_;
   std::pair<double, double> peg_x_, socket_x_, y_;

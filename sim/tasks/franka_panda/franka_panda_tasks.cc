@@ -19,6 +19,7 @@ class PickPlace : public Task {
  public:
   PickPlace(const TaskSpec& spec, const mjModel& model)
       : spec_(spec),
+        key_(RequireKeyframe(model, spec)),
         cube_joint_(RequireId(model, spec, mjOBJ_JOINT, "cube_joint")),
         cube_dof_(model.jnt_dofadr[cube_joint_]),
         basket_joint_(RequireId(model, spec, mjOBJ_JOINT, "basket_joint")),
@@ -36,7 +37,7 @@ class PickPlace : public Task {
         basket_y_(Range(spec, "basket_y")) {}
 
   void Reset(const mjModel& model, mjData& data, std::uint64_t seed) const override {
-    ResetToKeyframe(model, data, spec_);
+    ResetToKeyframe(model, data, key_);
     SeededUniform random(seed);
     const double cube_x = random.In(cube_x_.first, cube_x_.second);
     const double cube_y = random.In(cube_y_.first, cube_y_.second);
@@ -53,7 +54,7 @@ class PickPlace : public Task {
     double* basket = data.qpos + model.jnt_qposadr[basket_joint_];
     basket[0] = basket_x;
     basket[1] = basket_y;
-    mj_forward(&model, &data);
+    Forward(model, data);
   }
 
   double Reward(const mjModel&, const mjData& data) const override {
@@ -86,6 +87,7 @@ class PickPlace : public Task {
 
  private:
   TaskSpec spec_;
+  int key_;
   int cube_joint_, cube_dof_, basket_joint_, cube_body_, basket_body_;
   std::set<int> cube_, table_, basket_, left_, right_;
   std::pair<double, double> cube_x_, cube_y_, cube_yaw_, basket_x_, basket_y_;

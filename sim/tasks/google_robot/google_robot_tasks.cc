@@ -23,6 +23,7 @@ class PickCan : public Task {
  public:
   PickCan(const TaskSpec& spec, const mjModel& model)
       : spec_(spec),
+        key_(RequireKeyframe(model, spec)),
         can_joint_(RequireId(model, spec, mjOBJ_JOINT, "can_joint")),
         can_body_(model.jnt_bodyid[can_joint_]),
         can_({RequireId(model, spec, mjOBJ_GEOM, "can")}),
@@ -37,14 +38,14 @@ class PickCan : public Task {
         lift_(RequireObjectNumber(spec, "/lift_height_m")) {}
 
   void Reset(const mjModel& model, mjData& data, std::uint64_t seed) const override {
-    ResetToKeyframe(model, data, spec_);
+    ResetToKeyframe(model, data, key_);
     SeededUniform random(seed);
     const double x = random.In(x_.first, x_.second);
     const double y = random.In(y_.first, y_.second);
     const int adr = model.jnt_qposadr[can_joint_];
     data.qpos[adr + 0] = x;
     data.qpos[adr + 1] = y;
-    mj_forward(&model, &data);
+    Forward(model, data);
   }
 
   double Reward(const mjModel&, const mjData& data) const override {
@@ -69,6 +70,7 @@ class PickCan : public Task {
 
  private:
   TaskSpec spec_;
+  int key_;
   int can_joint_, can_body_;
   std::set<int> can_, table_, right_, left_;
   std::pair<double, double> x_, y_;

@@ -103,6 +103,7 @@ class PushT : public Task {
  public:
   PushT(const TaskSpec& spec, const mjModel& model)
       : spec_(spec),
+        key_(RequireKeyframe(model, spec)),
         layout_(model, spec.scene_xml.string()),
         act_x_(RequireId(model, spec, mjOBJ_ACTUATOR, "pusher_x")),
         act_y_(RequireId(model, spec, mjOBJ_ACTUATOR, "pusher_y")),
@@ -113,7 +114,7 @@ class PushT : public Task {
         angle_normal_(Range(spec, "block_angle_normal")) {}
 
   void Reset(const mjModel& model, mjData& data, std::uint64_t seed) const override {
-    ResetToKeyframe(model, data, spec_);
+    ResetToKeyframe(model, data, key_);
     SeededUniform random(seed);
     pusht::Point2 pusher{RandInt(random, pusher_x_), RandInt(random, pusher_y_)};
     const pusht::Pose2 block{RandInt(random, block_x_), RandInt(random, block_y_),
@@ -129,7 +130,7 @@ class PushT : public Task {
     WorldFromPusht({pusher.x, pusher.y, 0}, x, y, unused);
     data.ctrl[act_x_] = x;  // the servos hold the pusher where it starts
     data.ctrl[act_y_] = y;
-    mj_forward(&model, &data);
+    Forward(model, data);
   }
 
   double Reward(const mjModel&, const mjData& data) const override {
@@ -140,6 +141,7 @@ class PushT : public Task {
 
  private:
   TaskSpec spec_;
+  int key_;
   PushtLayout layout_;
   int act_x_, act_y_;
   std::pair<double, double> pusher_x_, pusher_y_, block_x_, block_y_;

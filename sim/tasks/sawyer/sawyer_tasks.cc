@@ -16,6 +16,7 @@ class Push : public Task {
  public:
   Push(const TaskSpec& spec, const mjModel& model)
       : spec_(spec),
+        key_(RequireKeyframe(model, spec)),
         puck_joint_(RequireId(model, spec, mjOBJ_JOINT, "puck_joint")),
         puck_body_(RequireId(model, spec, mjOBJ_BODY, "puck")),
         goal_mocap_(model.body_mocapid[RequireId(model, spec, mjOBJ_BODY, "goal")]),
@@ -30,7 +31,7 @@ class Push : public Task {
   }
 
   void Reset(const mjModel& model, mjData& data, std::uint64_t seed) const override {
-    ResetToKeyframe(model, data, spec_);
+    ResetToKeyframe(model, data, key_);
     SeededUniform random(seed);
     const double puck_x = random.In(puck_x_.first, puck_x_.second);
     const double puck_y = random.In(puck_y_.first, puck_y_.second);
@@ -41,7 +42,7 @@ class Push : public Task {
     puck[1] = puck_y;
     data.mocap_pos[3 * goal_mocap_ + 0] = goal_x;
     data.mocap_pos[3 * goal_mocap_ + 1] = goal_y;
-    mj_forward(&model, &data);
+    Forward(model, data);
   }
 
   double Reward(const mjModel&, const mjData& data) const override {
@@ -55,6 +56,7 @@ class Push : public Task {
 
  private:
   TaskSpec spec_;
+  int key_;
   int puck_joint_, puck_body_, goal_mocap_;
   std::pair<double, double> puck_x_, puck_y_, goal_x_, goal_y_;
 };

@@ -22,6 +22,7 @@ class PickLift : public Task {
  public:
   PickLift(const TaskSpec& spec, const mjModel& model)
       : spec_(spec),
+        key_(RequireKeyframe(model, spec)),
         cube_joint_(RequireId(model, spec, mjOBJ_JOINT, "cube_joint")),
         cube_body_(model.jnt_bodyid[cube_joint_]),
         cube_({RequireId(model, spec, mjOBJ_GEOM, "cube")}),
@@ -37,7 +38,7 @@ class PickLift : public Task {
   }
 
   void Reset(const mjModel& model, mjData& data, std::uint64_t seed) const override {
-    ResetToKeyframe(model, data, spec_);
+    ResetToKeyframe(model, data, key_);
     SeededUniform random(seed);
     const double x = random.In(x_.first, x_.second);
     const double y = random.In(y_.first, y_.second);
@@ -49,7 +50,7 @@ class PickLift : public Task {
     q[4] = 0;
     q[5] = 0;
     q[6] = std::sin(0.5 * yaw);
-    mj_forward(&model, &data);
+    Forward(model, data);
   }
 
   double Reward(const mjModel&, const mjData& data) const override {
@@ -68,6 +69,7 @@ class PickLift : public Task {
 
  private:
   TaskSpec spec_;
+  int key_;
   int cube_joint_, cube_body_;
   std::set<int> cube_, table_, fixed_jaw_, moving_jaw_;
   std::pair<double, double> x_, y_, yaw_;

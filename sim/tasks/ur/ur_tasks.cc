@@ -25,6 +25,7 @@ class PushToTarget : public Task {
  public:
   PushToTarget(const TaskSpec& spec, const mjModel& model)
       : spec_(spec),
+        key_(RequireKeyframe(model, spec)),
         block_joint_(RequireId(model, spec, mjOBJ_JOINT, "block_joint")),
         block_body_(model.jnt_bodyid[block_joint_]),
         goal_mocap_(model.body_mocapid[RequireId(model, spec, mjOBJ_BODY, "goal")]),
@@ -43,7 +44,7 @@ class PushToTarget : public Task {
   }
 
   void Reset(const mjModel& model, mjData& data, std::uint64_t seed) const override {
-    ResetToKeyframe(model, data, spec_);
+    ResetToKeyframe(model, data, key_);
     SeededUniform random(seed);
     const double bx = random.In(block_x_.first, block_x_.second);
     const double by = random.In(block_y_.first, block_y_.second);
@@ -54,7 +55,7 @@ class PushToTarget : public Task {
     data.qpos[adr + 1] = by;
     data.mocap_pos[3 * goal_mocap_ + 0] = gx;
     data.mocap_pos[3 * goal_mocap_ + 1] = gy;
-    mj_forward(&model, &data);
+    Forward(model, data);
   }
 
   double Reward(const mjModel&, const mjData& data) const override {
@@ -69,6 +70,7 @@ class PushToTarget : public Task {
 
  private:
   TaskSpec spec_;
+  int key_;
   int block_joint_, block_body_, goal_mocap_;
   std::pair<double, double> block_x_, block_y_, goal_x_, goal_y_;
   double rest_height_ = 0.025;

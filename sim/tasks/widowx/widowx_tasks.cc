@@ -32,6 +32,7 @@ class PutOnTowel : public Task {
  public:
   PutOnTowel(const TaskSpec& spec, const mjModel& model)
       : spec_(spec),
+        key_(RequireKeyframe(model, spec)),
         spoon_joint_(RequireId(model, spec, mjOBJ_JOINT, "spoon_joint")),
         towel_joint_(RequireId(model, spec, mjOBJ_JOINT, "towel_joint")),
         spoon_geom_(RequireId(model, spec, mjOBJ_GEOM, "spoon")),
@@ -61,7 +62,7 @@ class PutOnTowel : public Task {
   }
 
   void Reset(const mjModel& model, mjData& data, std::uint64_t seed) const override {
-    ResetToKeyframe(model, data, spec_);
+    ResetToKeyframe(model, data, key_);
     SeededUniform random(seed);
     const double sx = random.In(spoon_x_.first, spoon_x_.second);
     const double sy = random.In(spoon_y_.first, spoon_y_.second);
@@ -71,7 +72,7 @@ class PutOnTowel : public Task {
     const double tyaw = random.In(towel_yaw_.first, towel_yaw_.second);
     PlaceFlat(model, data, spoon_joint_, sx, sy, syaw);
     PlaceFlat(model, data, towel_joint_, tx, ty, tyaw);
-    mj_forward(&model, &data);
+    Forward(model, data);
   }
 
   double Reward(const mjModel&, const mjData& data) const override {
@@ -104,6 +105,7 @@ class PutOnTowel : public Task {
   }
 
   TaskSpec spec_;
+  int key_;
   int spoon_joint_, towel_joint_, spoon_geom_, towel_geom_, spoon_body_, towel_body_;
   std::set<int> spoon_, towel_, table_, left_, right_;
   std::pair<double, double> spoon_x_, spoon_y_, spoon_yaw_, towel_x_, towel_y_, towel_yaw_;
