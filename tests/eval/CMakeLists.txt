@@ -84,3 +84,4 @@ set_tests_properties(gate_static_all gate_dynamic_scripted_transfer_cube
 # The compatibility matrix as users run it: exit 1 if any verdict differs from the expectation.
 add_test(NAME check_all_matrix COMMAND rsim check --all)
 set_tests_properties(check_all_matrix PROPERTIES LABELS "gate" TIMEOUT 300)
+rsim_add_test(expert_digest_test SRCS expert_digest_test.cc LIBS rsim::eval)
