@@ -22,11 +22,22 @@ include(RsimOptions)
 include(RsimDependencies)
 
 # Layers, in dependency order: each folder is one library and may only use the ones above it.
+add_subdirectory(core)
 add_subdirectory(manifest)
 add_subdirectory(nn)
 add_subdirectory(sim)
 add_subdirectory(policies)
+add_subdirectory(embodiments)
 add_subdirectory(eval)
+
+# rsim's data beside its binary (eval/workspace.h finds <bin>/../share/rsim): the build tree's
+# share/rsim links the source folders, `cmake --install` copies them (cmake/RsimInstall.cmake).
+set(RSIM_BUILD_DATA ${CMAKE_BINARY_DIR}/share/rsim)
+file(MAKE_DIRECTORY ${RSIM_BUILD_DATA}/eval ${RSIM_BUILD_DATA}/nn)
+foreach(_data embodiments rskills results eval/suites nn/conformance_skips.txt)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${_data} ${RSIM_BUILD_DATA}/${_data} SYMBOLIC)
+endforeach()
+include(RsimInstall)
 
 if(RSIM_BUILD_TESTS)
   enable_testing()

@@ -1,9 +1,11 @@
 # ctest -R clang_format: fails listing every C++ file clang-format would change.
 # Fix with: clang-format -i $(git ls-files '*.cc' '*.h')
-file(GLOB_RECURSE _sources RELATIVE ${ROOT}
-     ${ROOT}/manifest/*.cc ${ROOT}/manifest/*.h ${ROOT}/sim/*.cc ${ROOT}/sim/*.h
-     ${ROOT}/policies/*.cc ${ROOT}/policies/*.h ${ROOT}/eval/*.cc ${ROOT}/eval/*.h
-     ${ROOT}/tests/*.cc ${ROOT}/tests/*.h)
+# Every C++ folder of the project (one library per top-level folder, and the tests).
+set(_globs "")
+foreach(_dir core manifest nn sim policies embodiments eval tests)
+  list(APPEND _globs ${ROOT}/${_dir}/*.cc ${ROOT}/${_dir}/*.h)
+endforeach()
+file(GLOB_RECURSE _sources RELATIVE ${ROOT} ${_globs})
 set(_bad "")
 foreach(_file IN LISTS _sources)
   execute_process(COMMAND ${CLANG_FORMAT} --dry-run -Werror --style=file ${ROOT}/${_file}

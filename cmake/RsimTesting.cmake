@@ -10,5 +10,8 @@ function(rsim_add_test name)
   target_compile_definitions(${name} PRIVATE RSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              RSIM_TESTDATA_DIR="${PROJECT_SOURCE_DIR}/tests/testdata")
   set(_labels unit ${ARG_LABELS})
-  gtest_discover_tests(${name} PROPERTIES LABELS "${_labels}" TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+  # The data for code that discovers it (Workspace::Discover): the source tree.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "${_labels}" TIMEOUT 120
+                                  ENVIRONMENT "RSIM_ROOT=${PROJECT_SOURCE_DIR}")
 endfunction()

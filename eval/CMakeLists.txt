@@ -19,6 +19,7 @@ add_library(rsim_eval
   gate.cc
   gate_command.cc
   interrupt.cc
+  inventory_command.cc
   journal.cc
   matrix.cc
   nightly_command.cc
@@ -37,13 +38,12 @@ add_library(rsim::eval ALIAS rsim_eval)
 rsim_target_defaults(rsim_eval)
 target_link_libraries(rsim_eval PRIVATE ${OpenCV_LIBS} HDF5::HDF5)
 target_include_directories(rsim_eval SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(rsim_eval PUBLIC rsim::manifest rsim::sim rsim::policies PRIVATE CLI11::CLI11 OpenSSL::Crypto)
+target_link_libraries(rsim_eval PUBLIC rsim::manifest rsim::sim rsim::policies rsim::embodiments
+                                PRIVATE CLI11::CLI11 OpenSSL::Crypto)
 target_link_libraries(rsim_eval PUBLIC rsim::nn)
 add_dependencies(rsim_eval rsim_git_revision)
 target_include_directories(rsim_eval PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_compile_definitions(rsim_eval PRIVATE
-  RSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  RSIM_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(rsim_eval PRIVATE RSIM_VERSION="${PROJECT_VERSION}")
 
 add_executable(rsim main.cc)
 rsim_target_defaults(rsim)

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "eval/build_info.h"
+#include "eval/command.h"
 #include "eval/results.h"
 #include "eval/session.h"
 #include "nn/executor.h"
@@ -144,8 +145,7 @@ class BareStepper {
  public:
   BareStepper(const Session& session)
       : model_(session.model()),
-        task_(sim::FindTask(session.embodiment(), session.spec().name)
-                  .create(session.spec(), session.model())),
+        task_(session.task().create(session.spec(), session.model())),
         data_(mj_makeData(&model_)),
         steps_(session.rollout().max_steps),
         substeps_(session.rollout().substeps) {}
@@ -628,7 +628,7 @@ int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream&
     BareRenderer bare(model, kRenderWidth, kRenderHeight);
     std::vector<std::uint8_t> rgb(renderer.frame_bytes());
     const sim::DataPtr data(mj_makeData(&model));
-    const auto task = sim::FindTask("aloha", "transfer_cube").create(session->spec(), model);
+    const auto task = session->task().create(session->spec(), model);
     task->Reset(model, *data, seed0);
     for (int s = 0; s < 50; ++s) mj_step(&model, data.get());
     auto time_rsim = [&] {
@@ -745,5 +745,33 @@ int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream&
   }
   return 0;
 }
+
+namespace {
+
+class BenchCliCommand : public Command {
+ public:
+  CLI::App* Register(CLI::App& app) override {
+    CLI::App* c = app.add_subcommand(
+        "bench", "Measure rsim's overheads against bare MuJoCo (physics, rendering, 2 workers)");
+    c->add_flag("--quick", options_.quick, "Fewer repeats and episodes (minutes on 2 cores)");
+    c->add_option("--json", options_.json, "Write the report as JSON");
+    c->add_option("--peer-python", options_.peer_python,
+                  "Python for the peers (onnxruntime, gym-aloha); default: the first of "
+                  ".venv-peers, .venv-export and python3 that imports each");
+    return c;
+  }
+  int Run(const Workspace& ws, const std::string& command_line, std::ostream& out,
+          std::ostream& err) override {
+    options_.command_line = command_line;
+    return BenchCommand(ws, options_, out, err);
+  }
+
+ private:
+  BenchOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> MakeBenchCommand() { return std::make_unique<BenchCliCommand>(); }
 
 }  // namespace rsim::eval

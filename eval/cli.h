@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "embodiments/registry.h"
+
 namespace rsim::eval {
 
 // Exit codes of the rsim CLI (see README "Exit codes").
@@ -17,8 +19,12 @@ enum ExitCode : int {
 // Two more, owned by the code that exits with them: kExitWatchdog (5, eval/watchdog.h) and
 // kExitInterrupted (130, eval/interrupt.h).
 
-// Runs the rsim command line `args` (args[0] is the program name), writing to `out` and `err`.
-// Never throws: every error is printed and mapped to an exit code.
+// Runs the rsim command line `args` (args[0] is the program name), writing to `out` and `err`,
+// with the embodiments of `registry` (default: the shipped ones, embodiments::Builtin()) and
+// the data Workspace::Discover finds. Never throws: every error is printed and mapped to an
+// exit code.
+int RunCli(const std::vector<std::string>& args, const embodiments::Registry& registry,
+           std::ostream& out, std::ostream& err);
 int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 }  // namespace rsim::eval

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "eval/cli.h"
+#include "eval/command.h"
 #include "eval/results.h"
 #include "eval/rollout.h"
 #include "eval/session.h"
@@ -222,9 +223,10 @@ int CollectCommand(const Workspace& ws, const CollectOptions& options, std::ostr
   const sim::TaskSpec& spec = session->spec();
   CameraFrames frames(session->model(), ParseRendererChoice(session->renderer_choice()),
                       session->render(), session->cameras());
-  auto task = sim::FindTask(session->embodiment(), spec.name).create(spec, session->model());
+  auto task = session->task().create(spec, session->model());
   RecordingPolicy policy(
-      session->policy().create({session->model(), session->spec(), session->actions()}));
+      session->policy().create({session->model(), session->spec(), session->actions(), nullptr,
+                                nullptr, nullptr, session->task().expert.create}));
   RolloutConfig rollout = session->rollout();
   rollout.chunks = {};  // one row per call: the dataset keeps what was commanded at each step
   EpisodeRunner runner(session->model(), *task, session->actions(), policy, &frames, rollout);
@@ -305,5 +307,42 @@ int CollectCommand(const Workspace& ws, const CollectOptions& options, std::ostr
       << " s: " << (dir / "dataset.json").string() << '\n';
   return kExitOk;
 }
+
+namespace {
+
+class CollectCliCommand : public Command {
+ public:
+  CLI::App* Register(CLI::App& app) override {
+    CLI::App* c = app.add_subcommand(
+        "collect",
+        "Record demonstrations (HDF5 episodes, docs/datasets.md) from a scripted expert");
+    c->add_option("--skill", options_.skill, "Skill whose cameras and actions the data serves")
+        ->required();
+    c->add_option("--policy", options_.policy, "Demonstrating policy (default: scripted)");
+    c->add_option("--task", options_.task, "Task (default: the skill's evaluated task)");
+    c->add_option("--episodes", options_.episodes, "Episodes")->capture_default_str();
+    c->add_option("--seed", options_.seed, "Seed of the first episode (training seeds)")
+        ->capture_default_str();
+    c->add_option("--width", options_.width, "Render width (default: the cameras' own)");
+    c->add_option("--height", options_.height, "Render height (default: the cameras' own)");
+    c->add_option("--max-steps", options_.max_steps, "Steps per episode (default: task's)");
+    c->add_option("--out", options_.out, "Dataset folder to create")->required();
+    c->add_flag("--only-successes", options_.only_successes, "Keep successful episodes only");
+    AddRendererOption(*c, options_.renderer);
+    return c;
+  }
+  int Run(const Workspace& ws, const std::string& command_line, std::ostream& out,
+          std::ostream& err) override {
+    options_.command_line = command_line;
+    return CollectCommand(ws, options_, out, err);
+  }
+
+ private:
+  CollectOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> MakeCollectCommand() { return std::make_unique<CollectCliCommand>(); }
 
 }  // namespace rsim::eval

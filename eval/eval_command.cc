@@ -13,15 +13,16 @@
 #include <sstream>
 #include <thread>
 
+#include "core/confined_folder.h"
+#include "core/strings.h"
 #include "eval/cli.h"
+#include "eval/command.h"
 #include "eval/interrupt.h"
 #include "eval/journal.h"
 #include "eval/results.h"
 #include "eval/session.h"
 #include "eval/watchdog.h"
 #include "eval/writeback.h"
-#include "manifest/confined_folder.h"
-#include "manifest/field_reader.h"
 #include "manifest/manifest.h"
 #include "manifest/suite.h"
 #include "sim/task.h"
@@ -114,16 +115,9 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
   if (!fs::is_regular_file(suite_file)) {
     const auto ids = manifest::SuiteIds(ws.suites_dir());
     std::vector<std::string> names(ids.begin(), ids.end());
-    Diagnostic d;
-    d.file = "--suite";
-    d.what = "no suite '" + options.suite + "'";
-    d.expected = "one of " + manifest::JoinChoices(names);
-    if (std::string near = manifest::ClosestMatch(options.suite, names); !near.empty()) {
-      d.hint = "did you mean '" + near + "'?";
-    }
-    throw InputError({d});
+    ThrowUnknownChoice("--suite", "no suite '" + options.suite + "'", options.suite, names);
   }
-  const manifest::Suite suite = manifest::LoadSuite(suite_file).suite;
+  const manifest::Suite suite = manifest::LoadSuite(suite_file, ws.embodiments().names()).suite;
   const Shard shard = ResolveShard(options.shard);
   const int episodes = options.episodes.value_or(static_cast<int>(suite.episodes));
   if (episodes < 1) Fail("--episodes", "at least one episode", std::to_string(episodes), ">= 1");
@@ -150,9 +144,7 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
   if (suite.score == "avg_max_reward") {
     for (const auto& session : sessions) {
       const std::string& task = session->spec().name;
-      const double best = sim::FindTask(suite.embodiment, task)
-                              .create(session->spec(), session->model())
-                              ->max_reward();
+      const double best = session->task().create(session->spec(), session->model())->max_reward();
       if (best != 1.0) {
         std::ostringstream got;
         got << "task " << task << " rewards up to " << best;
@@ -196,10 +188,7 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
 
   // What decides the results, hashed: a resume must continue the same run.
   nlohmann::json hashes = nlohmann::json::object();
-  for (const auto& s : sessions) {
-    for (const auto& f : s->scene_files())
-      hashes[fs::relative(f, ws.root).string()] = Sha256File(f);
-  }
+  for (const auto& s : sessions) hashes.update(s->SceneFileHashes());
   const std::string suite_sha = Sha256File(suite_file);
   const std::string weights_sha = first.policy_weights_sha256();
   // The size rendered, which is the suite's unless the skill's model fixes its own.
@@ -406,7 +395,7 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
   }
 
   if (options.record) {
-    const fs::path record = RecordResult(first.skill()->file, ws.suites_dir(), suite.id, j);
+    const fs::path record = RecordResult(first.skill()->file, ws.ManifestContext(), suite.id, j);
     out << "  recorded " << suite.id << " = " << j["summary"]["score"].get<double>() << " in "
         << first.skill()->file.string() << " (record: " << record.string() << ")\n";
   }
@@ -492,5 +481,87 @@ nlohmann::json MergeShards(const std::vector<nlohmann::json>& shards) {
                                       first["summary"].value("score_metric", "success_rate"));
   return merged;
 }
+
+namespace {
+
+class EvalCliCommand : public Command {
+ public:
+  CLI::App* Register(CLI::App& app) override {
+    CLI::App* c = app.add_subcommand(
+        "eval", "Evaluate a skill on a benchmark suite over N workers (same results for any N)");
+    c->add_option("--skill", options_.skill, "Skill name under rskills/, folder or rskill.yaml")
+        ->required();
+    c->add_option("--suite", options_.suite, "Suite id (eval/suites/<id>.yaml)")->required();
+    c->add_option("--jobs", options_.jobs, "Worker threads")->capture_default_str();
+    c->add_option("--episodes", options_.episodes,
+                  "Episodes per task (fewer than the suite's is a smoke run: never recorded)");
+    c->add_option("--policy", options_.policy, "A registered policy instead of the skill's own");
+    c->add_option("--out", options_.out, "Output folder (default: results/runs/...)");
+    c->add_flag("--record", options_.record,
+                "Write rskills/<skill>/eval/<suite>.json and the manifest's benchmarks entry "
+                "(full-protocol runs of the skill's own policy only)");
+    c->add_option("--shard", options_.shard,
+                  "K/N: run episodes i with i mod N == K (default: from Slurm or Kubernetes "
+                  "Indexed Job variables, else 0/1)");
+    AddRendererOption(*c, options_.renderer);
+    resume_ = c->add_option("--resume", resume_dir_,
+                            "Continue the interrupted run in OUT_DIR (or in --out) from its "
+                            "journal; the result equals an uninterrupted run's")
+                  ->expected(0, 1);
+    return c;
+  }
+  int Run(const Workspace& ws, const std::string& command_line, std::ostream& out,
+          std::ostream& err) override {
+    options_.command_line = command_line;
+    if (resume_->count() > 0) {
+      options_.resume = true;
+      if (!resume_dir_.empty()) {
+        if (!options_.out.empty() && fs::path(options_.out) != fs::path(resume_dir_)) {
+          err << "rsim eval: --resume " << resume_dir_ << " and --out " << options_.out
+              << " name different folders; expected one run folder\n";
+          return kExitBadInput;
+        }
+        options_.out = resume_dir_;
+      }
+    }
+    return EvalCommand(ws, options_, out, err);
+  }
+
+ private:
+  EvalOptions options_;
+  std::string resume_dir_;
+  CLI::Option* resume_ = nullptr;
+};
+
+class MergeCliCommand : public Command {
+ public:
+  CLI::App* Register(CLI::App& app) override {
+    CLI::App* c = app.add_subcommand(
+        "merge", "Merge shard results (rsim eval --shard K/N) into the single run's result");
+    c->add_option("--out", out_, "Merged result.json to write")->required();
+    c->add_option("shards", inputs_, "Shard result.json files")->required();
+    return c;
+  }
+  int Run(const Workspace&, const std::string&, std::ostream& out, std::ostream&) override {
+    std::vector<nlohmann::json> shards;
+    for (const auto& f : inputs_) shards.push_back(ReadJsonFile(f));
+    const nlohmann::json merged = MergeShards(shards);
+    WriteJsonAtomically(out_, merged);
+    out << "merged " << shards.size() << " shards (" << merged["episodes"].size()
+        << " episodes, score " << merged["summary"]["score"].get<double>() << ") into " << out_
+        << '\n';
+    return kExitOk;
+  }
+  bool needs_workspace() const override { return false; }
+
+ private:
+  std::string out_;
+  std::vector<std::string> inputs_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> MakeEvalCommand() { return std::make_unique<EvalCliCommand>(); }
+std::unique_ptr<Command> MakeMergeCommand() { return std::make_unique<MergeCliCommand>(); }
 
 }  // namespace rsim::eval

@@ -1,11 +1,13 @@
 #include "eval/gate_command.h"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <sstream>
 
 #include "eval/check_command.h"
 #include "eval/cli.h"
+#include "eval/command.h"
 #include "eval/eval_command.h"
 #include "eval/results.h"
 #include "eval/session.h"
@@ -20,6 +22,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A record's scene hashes keyed by the path below the embodiments folder. Records made before the
+// embodiment folders moved out of scenes/ key them "scenes/<embodiment>/..."; the files hashed
+// are the same.
+nlohmann::json SceneHashes(const nlohmann::json& provenance) {
+  nlohmann::json out = nlohmann::json::object();
+  const nlohmann::json hashes = provenance.value("scene_sha256", nlohmann::json::object());
+  for (const auto& [key, sha] : hashes.items()) {
+    out[key.starts_with("scenes/") ? key.substr(7) : key] = sha;
+  }
+  return out;
+}
+
 // Why a recorded baseline cannot be compared with a fresh run here, or "" when it can.
 std::string Staleness(const nlohmann::json& recorded, const nlohmann::json& fresh,
                       bool same_policy) {
@@ -29,7 +43,7 @@ std::string Staleness(const nlohmann::json& recorded, const nlohmann::json& fres
     return "recorded with MuJoCo " + a.value("mujoco_version", "?") + ", this build has " +
            b.value("mujoco_version", "?");
   }
-  if (a["scene_sha256"] != b["scene_sha256"]) return "the scene files changed since the recording";
+  if (SceneHashes(a) != SceneHashes(b)) return "the scene files changed since the recording";
   if (a.value("suite_sha256", "") != b.value("suite_sha256", "")) {
     return "the suite file changed since the recording";
   }
@@ -42,28 +56,28 @@ std::string Staleness(const nlohmann::json& recorded, const nlohmann::json& fres
 
 void StaticCases(const Workspace& ws, const fs::path& file, std::vector<GateCase>& cases) {
   const std::string skill = file.parent_path().filename().string();
-  manifest::ManifestContext context;
-  context.suite_ids = manifest::SuiteIds(ws.suites_dir());
   manifest::LoadedManifest loaded;
   try {
-    loaded = manifest::LoadManifest(file, context);
+    loaded = manifest::LoadManifest(file, ws.ManifestContext());
     cases.push_back({skill, "static: manifest valid", true, false, ""});
   } catch (const InputError& e) {
     cases.push_back({skill, "static: manifest valid", false, false, e.what()});
     return;
   }
   std::vector<std::string> embodiments;
+  const auto& registered = ws.embodiments().names();
   for (const auto& tag : loaded.manifest.embodiment_tags) {
-    if (fs::is_regular_file(ws.scenes_dir() / tag / "robot.yaml")) embodiments.push_back(tag);
+    if (std::find(registered.begin(), registered.end(), tag) != registered.end()) {
+      embodiments.push_back(tag);
+    }
   }
   if (embodiments.empty()) {
     cases.push_back({skill, "static: embodiment resolved", false, false,
                      "no rsim scene for embodiment tags [" +
-                         manifest::JoinChoices(loaded.manifest.embodiment_tags) + "]"});
+                         JoinChoices(loaded.manifest.embodiment_tags) + "]"});
     return;
   }
-  cases.push_back(
-      {skill, "static: embodiment resolved", true, false, manifest::JoinChoices(embodiments)});
+  cases.push_back({skill, "static: embodiment resolved", true, false, JoinChoices(embodiments)});
   for (const auto& e : embodiments) {
     CheckOptions check;
     check.skill = file.string();
@@ -217,5 +231,36 @@ int GateCommand(const Workspace& ws, const GateOptions& options, std::ostream& o
   }
   return failed == 0 ? kExitOk : kExitGateFailed;
 }
+
+namespace {
+
+class GateCliCommand : public Command {
+ public:
+  CLI::App* Register(CLI::App& app) override {
+    CLI::App* c = app.add_subcommand(
+        "gate",
+        "Regression gate: static checks for every skill; --dynamic re-runs recorded suites");
+    c->add_option("--skill", options_.skill, "One skill");
+    c->add_flag("--all", options_.all, "Every skill under rskills/");
+    c->add_flag("--dynamic", options_.dynamic,
+                "Re-run each recorded suite on the same seeds and test for a real drop");
+    c->add_option("--episodes", options_.episodes, "Dynamic: the first N episodes of each suite");
+    c->add_option("--policy", options_.policy,
+                  "Dynamic: a candidate policy in place of the skill's own");
+    c->add_option("--jobs", options_.jobs, "Worker threads")->capture_default_str();
+    c->add_option("--junit", options_.junit, "Write JUnit XML");
+    return c;
+  }
+  int Run(const Workspace& ws, const std::string&, std::ostream& out, std::ostream& err) override {
+    return GateCommand(ws, options_, out, err);
+  }
+
+ private:
+  GateOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> MakeGateCommand() { return std::make_unique<GateCliCommand>(); }
 
 }  // namespace rsim::eval

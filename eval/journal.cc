@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/error.h"
 #include "eval/fault_injection.h"
-#include "manifest/error.h"
 
 namespace rsim::eval {
 namespace {

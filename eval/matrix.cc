@@ -30,15 +30,20 @@ std::vector<MatrixCell> CheckMatrix(const Workspace& ws, const fs::path& expecte
     const std::string skill = manifest_file.parent_path().filename().string();
     const YAML::Node spec = doc.root[skill];
     if (!spec) {
-      Diagnostic d;
-      d.file = expected_file.string();
-      d.what = "no expectation for skill '" + skill + "'";
-      d.expected = "an entry per skill under rskills/";
-      throw InputError({d});
+      ThrowInputError(expected_file.string(), "no expectation for skill '" + skill + "'",
+                      "an entry per skill under rskills/");
     }
     const std::vector<std::string> compatible = Strings(spec["compatible"]);
-    for (const std::string& embodiment : manifest::CanonicalEmbodiments()) {
-      if (!fs::is_regular_file(ws.scenes_dir() / embodiment / "robot.yaml")) continue;
+    const std::vector<std::string>& embodiments = ws.embodiments().names();
+    for (const std::string& named : compatible) {
+      if (std::find(embodiments.begin(), embodiments.end(), named) == embodiments.end()) {
+        ThrowUnknownChoice(expected_file.string(),
+                           skill + ": compatible names an embodiment rsim does not register", named,
+                           embodiments);
+      }
+    }
+    // One row per skill, one column per registered embodiment.
+    for (const std::string& embodiment : embodiments) {
       MatrixCell cell{skill, embodiment};
       cell.expected_compatible =
           std::find(compatible.begin(), compatible.end(), embodiment) != compatible.end();

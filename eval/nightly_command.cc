@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "eval/cli.h"
+#include "eval/command.h"
 #include "eval/eval_command.h"
 #include "eval/gate.h"
 #include "eval/results.h"
@@ -84,9 +85,8 @@ int NightlyCommand(const Workspace& ws, const NightlyOptions& options, std::ostr
                    std::ostream& err) {
   const fs::path dir = options.out;
   fs::create_directories(dir);
-  const auto suites = manifest::LoadSuites(ws.suites_dir());
-  manifest::ManifestContext context;
-  context.suite_ids = manifest::SuiteIds(ws.suites_dir());
+  const auto suites = manifest::LoadSuites(ws.suites_dir(), ws.embodiments().names());
+  const manifest::ManifestContext context = ws.ManifestContext();
   std::vector<Row> rows;
   const auto start = std::chrono::steady_clock::now();
   for (const auto& file : ws.SkillManifests()) {
@@ -212,5 +212,34 @@ int NightlyCommand(const Workspace& ws, const NightlyOptions& options, std::ostr
   if (rows.empty()) err << "rsim nightly: no runnable skill found\n";
   return failed ? kExitGateFailed : kExitOk;
 }
+
+namespace {
+
+class NightlyCliCommand : public Command {
+ public:
+  CLI::App* Register(CLI::App& app) override {
+    CLI::App* c = app.add_subcommand(
+        "nightly", "Run every runnable skill's suites, gate them, and write a summary page");
+    c->add_option("--out", options_.out, "Output folder, e.g. results/nightly/2026-12-12")
+        ->required();
+    c->add_option("--jobs", options_.jobs, "Worker threads")->capture_default_str();
+    c->add_flag(
+        "--no-videos", [this](std::int64_t) { options_.videos = false; },
+        "Skip filming the first episode of each suite");
+    return c;
+  }
+  int Run(const Workspace& ws, const std::string& command_line, std::ostream& out,
+          std::ostream& err) override {
+    options_.command_line = command_line;
+    return NightlyCommand(ws, options_, out, err);
+  }
+
+ private:
+  NightlyOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> MakeNightlyCommand() { return std::make_unique<NightlyCliCommand>(); }
 
 }  // namespace rsim::eval

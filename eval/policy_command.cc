@@ -8,8 +8,10 @@
 #include <iomanip>
 #include <map>
 
+#include "core/error.h"
 #include "eval/cli.h"
-#include "manifest/error.h"
+#include "eval/command.h"
+#include "eval/workspace.h"
 #include "nn/conformance.h"
 #include "nn/executor.h"
 #include "nn/model.h"
@@ -224,9 +226,9 @@ int Run(const PolicyOptions& options, std::ostream& out) {
 int Conformance(const PolicyOptions& options, std::ostream& out, std::ostream& err) {
   const std::string data_dir =
       options.data_dir.empty() ? nn::kDefaultConformanceDir : options.data_dir;
-  const std::string skips_file = options.skips.empty()
-                                     ? std::string(RSIM_SOURCE_DIR) + "/nn/conformance_skips.txt"
-                                     : options.skips;
+  const std::string skips_file =
+      options.skips.empty() ? (Workspace::Discover().root / "nn" / "conformance_skips.txt").string()
+                            : options.skips;
   nn::ConformanceReport report;
   report.skips = nn::LoadSkipList(skips_file);
   report.cases = nn::FindConformanceCases(data_dir);
@@ -256,6 +258,8 @@ int Conformance(const PolicyOptions& options, std::ostream& out, std::ostream& e
 }
 
 }  // namespace
+
+namespace {
 
 CLI::App* AddPolicyCommand(CLI::App& app, PolicyOptions& options) {
   CLI::App* policy =
@@ -288,10 +292,26 @@ CLI::App* AddPolicyCommand(CLI::App& app, PolicyOptions& options) {
   conformance->add_option(
       "--data", options.data_dir,
       std::string("ONNX node cases (default ") + nn::kDefaultConformanceDir + ")");
-  conformance->add_option("--skips", options.skips, "Skip list (default nn/conformance_skips.txt)");
+  conformance->add_option("--skips", options.skips,
+                          "Skip list (default: the installed nn/conformance_skips.txt)");
   conformance->callback([&options] { options.action = "conformance"; });
   return policy;
 }
+
+class PolicyCliCommand : public Command {
+ public:
+  CLI::App* Register(CLI::App& app) override { return AddPolicyCommand(app, options_); }
+  int Run(const Workspace&, const std::string&, std::ostream& out, std::ostream& err) override {
+    return PolicyCommand(options_, out, err);
+  }
+  // A model file in, numbers out; only conformance's default skip list is rsim data.
+  bool needs_workspace() const override { return false; }
+
+ private:
+  PolicyOptions options_;
+};
+
+}  // namespace
 
 int PolicyCommand(const PolicyOptions& options, std::ostream& out, std::ostream& err) {
   if (options.action == "inspect") return Inspect(options, out, err);
@@ -300,5 +320,7 @@ int PolicyCommand(const PolicyOptions& options, std::ostream& out, std::ostream&
   err << "rsim policy: give a subcommand: inspect, run or conformance\n";
   return kExitBadInput;
 }
+
+std::unique_ptr<Command> MakePolicyCommand() { return std::make_unique<PolicyCliCommand>(); }
 
 }  // namespace rsim::eval

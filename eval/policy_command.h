@@ -12,10 +12,6 @@
 #include <string>
 #include <vector>
 
-namespace CLI {
-class App;
-}
-
 namespace rsim::eval {
 
 struct PolicyOptions {
@@ -29,9 +25,6 @@ struct PolicyOptions {
   std::string data_dir;              // conformance: the ONNX node cases
   std::string skips;                 // conformance: the skip list
 };
-
-// Adds the `policy` command and its subcommands to `app`; they fill `options`.
-CLI::App* AddPolicyCommand(CLI::App& app, PolicyOptions& options);
 
 // Runs the parsed subcommand. Returns 0; 3 when inspect finds nodes rsim cannot run; 1 when
 // conformance finds a case that fails without a skip entry. Throws InputError for a bad model or

@@ -3,8 +3,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/strings.h"
 #include "eval/cli.h"
-#include "manifest/field_reader.h"
+#include "eval/command.h"
 #include "manifest/robot_description.h"
 #include "sim/egl_context.h"
 #include "sim/renderer.h"
@@ -15,19 +16,14 @@ namespace rsim::eval {
 
 int RenderStillCommand(const Workspace& ws, const RenderStillOptions& options, std::ostream& out) {
   std::string task_name = options.task;
-  if (task_name.empty()) {
-    for (const auto& entry : sim::BuiltinTasks()) {
-      if (entry.embodiment == options.embodiment) {
-        task_name = entry.name;
-        break;
-      }
-    }
-  }
-  sim::FindTask(options.embodiment, task_name);  // throws with the choices
-  const sim::TaskSpec spec =
-      sim::LoadTaskSpec(ws.scenes_dir() / options.embodiment / task_name / "task.yaml");
+  const embodiments::Embodiment& embodiment = ws.embodiments().Find(options.embodiment);
+  if (task_name.empty() && !embodiment.tasks.empty()) task_name = embodiment.tasks.front().name;
+  const embodiments::TaskRegistration& registered =
+      ws.embodiments().FindTask(options.embodiment, task_name);
+  const std::filesystem::path folder = ws.EmbodimentDir(options.embodiment);
+  const sim::TaskSpec spec = sim::LoadTaskSpec(folder / task_name / "task.yaml");
   const manifest::LoadedRobot robot = manifest::LoadRobot(spec.robot_file);
-  const sim::ModelPtr model = sim::LoadModel(spec.scene_xml, ws.scenes_dir() / options.embodiment);
+  const sim::ModelPtr model = sim::LoadModel(spec.scene_xml, folder);
   if (robot.robot.cameras.empty()) throw Error("robot '" + robot.robot.name + "' has no camera");
   const manifest::CameraDescription* camera = options.camera.empty()
                                                   ? &robot.robot.cameras.front()
@@ -35,13 +31,10 @@ int RenderStillCommand(const Workspace& ws, const RenderStillOptions& options, s
   if (camera == nullptr) {
     std::vector<std::string> names;
     for (const auto& c : robot.robot.cameras) names.push_back(c.name);
-    Diagnostic d;
-    d.file = "--camera";
-    d.what = "no camera '" + options.camera + "' on " + robot.robot.name;
-    d.expected = "one of " + manifest::JoinChoices(names);
-    throw InputError({d});
+    ThrowUnknownChoice("--camera", "no camera '" + options.camera + "' on " + robot.robot.name,
+                       options.camera, names);
   }
-  const auto task = sim::FindTask(options.embodiment, task_name).create(spec, *model);
+  const auto task = registered.create(spec, *model);
   sim::DataPtr data(mj_makeData(model.get()));
   task->Reset(*model, *data, options.seed);
 
@@ -66,5 +59,34 @@ int RenderStillCommand(const Workspace& ws, const RenderStillOptions& options, s
       << camera->name << ", " << width << "x" << height << ", " << context->gl_renderer() << ")\n";
   return kExitOk;
 }
+
+namespace {
+
+class RenderCliCommand : public Command {
+ public:
+  CLI::App* Register(CLI::App& app) override {
+    CLI::App* c =
+        app.add_subcommand("render", "Render a task's reset state from a robot camera to a PNG");
+    c->add_option("--embodiment", options_.embodiment, "Embodiment")->required();
+    c->add_option("--task", options_.task, "Task (default: the embodiment's first)");
+    c->add_option("--camera", options_.camera, "Robot camera (default: the first)");
+    c->add_option("--seed", options_.seed, "Episode seed of the reset")->capture_default_str();
+    c->add_option("--width", options_.width, "Width (default: the camera's)");
+    c->add_option("--height", options_.height, "Height (default: the camera's)");
+    c->add_option("--out", options_.out, "PNG file to write")->required();
+    AddRendererOption(*c, options_.renderer);
+    return c;
+  }
+  int Run(const Workspace& ws, const std::string&, std::ostream& out, std::ostream&) override {
+    return RenderStillCommand(ws, options_, out);
+  }
+
+ private:
+  RenderStillOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> MakeRenderCommand() { return std::make_unique<RenderCliCommand>(); }
 
 }  // namespace rsim::eval

@@ -15,9 +15,9 @@
 
 #include <openssl/evp.h>
 
+#include "core/error.h"
 #include "eval/build_info.h"
 #include "eval/writeback.h"
-#include "manifest/error.h"
 #include "sim/mujoco_errors.h"
 
 namespace rsim::eval {

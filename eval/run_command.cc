@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "eval/cli.h"
+#include "eval/command.h"
 #include "eval/interrupt.h"
 #include "eval/results.h"
 #include "eval/rollout.h"
@@ -67,7 +68,7 @@ class VideoRecorder : public StepObserver {
 // The first seed: --seed, else the base seed of the suite that holds this task, else 1000 (ACT).
 std::uint64_t DefaultSeed(const Workspace& ws, const std::string& embodiment,
                           const std::string& task) {
-  for (const auto& suite : manifest::LoadSuites(ws.suites_dir())) {
+  for (const auto& suite : manifest::LoadSuites(ws.suites_dir(), ws.embodiments().names())) {
     if (suite.suite.embodiment == embodiment &&
         std::count(suite.suite.tasks.begin(), suite.suite.tasks.end(), task)) {
       return static_cast<std::uint64_t>(suite.suite.base_seed);
@@ -213,5 +214,45 @@ int RunCommand(const Workspace& ws, const RunOptions& options, std::ostream& out
   }
   return partial ? kExitInterrupted : kExitOk;
 }
+
+namespace {
+
+class RunCliCommand : public Command {
+ public:
+  CLI::App* Register(CLI::App& app) override {
+    CLI::App* c = app.add_subcommand(
+        "run",
+        "Roll out episodes headless (EGL): a skill on its embodiment, or --embodiment E alone");
+    c->add_option("--skill", options_.skill, "Skill name under rskills/, folder or rskill.yaml");
+    c->add_option("--embodiment", options_.embodiment, "Embodiment (default: the skill's)");
+    c->add_option("--task", options_.task, "Task (default: the skill's evaluated task)");
+    c->add_option("--policy", options_.policy,
+                  "Registered policy instead of the skill's own: scripted, hold, random, zero");
+    c->add_option("--episodes", options_.episodes, "Number of episodes")->capture_default_str();
+    c->add_option("--seed", options_.seed, "Seed of the first episode (episode i: seed + i)");
+    c->add_option("--video", options_.video, "Write an H.264 mp4 of the observed camera");
+    c->add_option("--json", options_.json, "Write per-episode results and the summary as JSON");
+    AddRendererOption(*c, options_.renderer);
+    c->add_option("--width", options_.width, "Render width (default: the cameras' own)");
+    c->add_option("--height", options_.height, "Render height (default: the cameras' own)");
+    return c;
+  }
+  int Run(const Workspace& ws, const std::string& command_line, std::ostream& out,
+          std::ostream& err) override {
+    if (options_.skill.empty() && options_.embodiment.empty()) {
+      err << "rsim run: give --skill S or --embodiment E\n";
+      return kExitBadInput;
+    }
+    options_.command_line = command_line;
+    return RunCommand(ws, options_, out, err);
+  }
+
+ private:
+  RunOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> MakeRunCommand() { return std::make_unique<RunCliCommand>(); }
 
 }  // namespace rsim::eval

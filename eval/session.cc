@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
+#include "core/confined_folder.h"
+#include "core/strings.h"
 #include "eval/results.h"
-#include "manifest/confined_folder.h"
-#include "manifest/field_reader.h"
 #include "manifest/suite.h"
 #include "manifest/vocabulary.h"
 
@@ -16,16 +16,26 @@ namespace fs = std::filesystem;
 std::string ChooseTask(const Workspace& ws, const std::string& embodiment,
                        const std::string& requested, const manifest::Manifest* skill) {
   if (!requested.empty()) return requested;
+  const embodiments::Embodiment& registered = ws.embodiments().Find(embodiment);
   if (skill != nullptr) {
     for (const auto& t : skill->evaluated_tasks) {
-      if (fs::is_regular_file(ws.scenes_dir() / embodiment / t / "task.yaml")) return t;
+      for (const auto& task : registered.tasks) {
+        if (task.name == t) return t;
+      }
     }
   }
-  for (const auto& entry : sim::BuiltinTasks()) {
-    if (entry.embodiment == embodiment) return std::string(entry.name);
-  }
+  if (!registered.tasks.empty()) return std::string(registered.tasks.front().name);
   ThrowInputError("--task", "embodiment '" + embodiment + "' has no task yet",
                   "an embodiment with a task");
+}
+
+// The first of the skill's embodiment tags that rsim has registered, else "".
+std::string FirstRegisteredEmbodiment(const Workspace& ws, const manifest::Manifest& skill) {
+  const auto& names = ws.embodiments().names();
+  for (const auto& tag : skill.embodiment_tags) {
+    if (std::find(names.begin(), names.end(), tag) != names.end()) return tag;
+  }
+  return "";
 }
 
 std::string FormatReport(const manifest::CompatibilityReport& report) {
@@ -89,33 +99,25 @@ std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions
   // The skill, if any, and its embodiment.
   std::string embodiment = options.embodiment;
   if (!options.skill.empty()) {
-    manifest::ManifestContext context;
-    context.suite_ids = manifest::SuiteIds(ws.suites_dir());
-    s->skill_ = manifest::LoadManifest(ws.ResolveSkill(options.skill), context);
-    if (embodiment.empty()) {
-      for (const auto& tag : s->skill_->manifest.embodiment_tags) {
-        if (fs::is_regular_file(ws.scenes_dir() / tag / "robot.yaml")) {
-          embodiment = tag;
-          break;
-        }
-      }
-    }
+    s->skill_ = manifest::LoadManifest(ws.ResolveSkill(options.skill), ws.ManifestContext());
+    if (embodiment.empty()) embodiment = FirstRegisteredEmbodiment(ws, s->skill_->manifest);
   }
   if (embodiment.empty()) {
     ThrowInputError("--embodiment", "no embodiment to run on",
                     "--skill S with an rsim embodiment, or --embodiment E (one of " +
-                        manifest::JoinChoices(manifest::CanonicalEmbodiments()) + ")");
+                        JoinChoices(ws.embodiments().names()) + ")");
   }
   s->embodiment_ = embodiment;
   const manifest::Manifest* m = s->skill_ ? &s->skill_->manifest : nullptr;
   const std::string task_name = ChooseTask(ws, embodiment, options.task, m);
-  const sim::TaskEntry& task_entry = sim::FindTask(embodiment, task_name);
-  (void)task_entry;
-  s->spec_ = sim::LoadTaskSpec(ws.scenes_dir() / embodiment / task_name / "task.yaml");
+  s->task_ = &ws.embodiments().FindTask(embodiment, task_name);
+  const fs::path folder = ws.EmbodimentDir(embodiment);
+  s->embodiment_dir_ = folder;
+  s->spec_ = sim::LoadTaskSpec(folder / task_name / "task.yaml");
   s->robot_ = manifest::LoadRobot(s->spec_.robot_file);
 
   // The scene, checked against the skill before any control is applied.
-  s->model_ = sim::LoadModel(s->spec_.scene_xml, ws.scenes_dir() / embodiment);
+  s->model_ = sim::LoadModel(s->spec_.scene_xml, folder);
   const manifest::SceneSurface surface =
       sim::ExtractSurface(*s->model_, s->spec_.scene_xml.string());
   // A skill whose own policy is an ONNX export: the model is loaded first because its image
@@ -189,7 +191,7 @@ std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions
           "  Run a registered policy instead, e.g. --policy scripted (or hold, random, zero).");
     }
   }
-  s->policy_ = &policies::FindPolicy(policy_name, task_name);
+  s->policy_ = &ws.embodiments().FindPolicy(policy_name, embodiment, task_name);
   if (s->onnx_model_) {
     // Checked here, before any worker starts, so a mismatch is reported once, as a mismatch.
     s->onnx_contract_.n_dof = static_cast<int>(s->actions_.dim());
@@ -255,6 +257,14 @@ std::vector<fs::path> Session::scene_files() const {
   return files;
 }
 
+nlohmann::json Session::SceneFileHashes() const {
+  nlohmann::json hashes = nlohmann::json::object();
+  for (const fs::path& f : scene_files()) {
+    hashes[fs::relative(f, embodiment_dir_.parent_path()).string()] = Sha256File(f);
+  }
+  return hashes;
+}
+
 CameraFrames::CameraFrames(const mjModel& model, sim::RendererChoice choice,
                            const sim::RenderOptions& options, std::vector<Camera> cameras)
     : context_(sim::EglContext::Create(choice)),
@@ -288,11 +298,10 @@ Worker::Worker(const Session& session, bool need_renderer) {
                                              ParseRendererChoice(session.renderer_choice()),
                                              session.render(), session.cameras());
   }
-  task_ = sim::FindTask(session.embodiment(), session.spec().name)
-              .create(session.spec(), session.model());
+  task_ = session.task().create(session.spec(), session.model());
   policy_ = session.policy().create({session.model(), session.spec(), session.actions(),
                                      session.onnx_model(), &session.onnx_contract(),
-                                     session.onnx_encoder()});
+                                     session.onnx_encoder(), session.task().expert.create});
   runner_ = std::make_unique<EpisodeRunner>(session.model(), *task_, session.actions(), *policy_,
                                             session.cameras().empty() ? nullptr : frames_.get(),
                                             session.rollout());

@@ -70,6 +70,8 @@ class Session {
 
   const mjModel& model() const { return *model_; }
   const sim::TaskSpec& spec() const { return spec_; }
+  // The task's registration: how to build it, and its scripted expert.
+  const embodiments::TaskRegistration& task() const { return *task_; }
   const manifest::LoadedRobot& robot() const { return robot_; }
   const std::optional<manifest::LoadedManifest>& skill() const { return skill_; }
   const std::optional<manifest::CompatibilityReport>& report() const { return report_; }
@@ -92,13 +94,19 @@ class Session {
   const std::string& embodiment() const { return embodiment_; }
   const std::string& renderer_choice() const { return renderer_; }
   RolloutConfig rollout() const { return rollout_; }
+  // The embodiment's data folder (Workspace::EmbodimentDir).
+  const std::filesystem::path& embodiment_dir() const { return embodiment_dir_; }
   // The files whose content decides the result: the scene MJCF files, task.yaml, robot.yaml.
   std::vector<std::filesystem::path> scene_files() const;
+  // Their sha256, keyed by the path below the embodiments folder ("aloha/robot.yaml"): a key
+  // that stays the same wherever the data is installed.
+  nlohmann::json SceneFileHashes() const;
 
  private:
   Session() = default;
   sim::ModelPtr model_;
   sim::TaskSpec spec_;
+  const embodiments::TaskRegistration* task_ = nullptr;
   manifest::LoadedRobot robot_;
   std::optional<manifest::LoadedManifest> skill_;
   std::optional<manifest::CompatibilityReport> report_;
@@ -112,6 +120,7 @@ class Session {
   policies::OnnxContract onnx_contract_;
   sim::RenderOptions render_;
   std::string embodiment_;
+  std::filesystem::path embodiment_dir_;
   std::string renderer_;
   RolloutConfig rollout_;
 };

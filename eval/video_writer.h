@@ -10,7 +10,7 @@
 #include <span>
 #include <string>
 
-#include "manifest/error.h"
+#include "core/error.h"
 
 namespace rsim::eval {
 

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "manifest/error.h"
-#include "manifest/field_reader.h"
+#include "core/error.h"
+#include "core/strings.h"
+#include "manifest/suite.h"
 
 namespace rsim::eval {
 namespace {
@@ -23,11 +24,46 @@ std::vector<std::filesystem::path> FilesNamed(const std::filesystem::path& dir, 
 
 }  // namespace
 
-Workspace Workspace::Discover() {
+Workspace Workspace::Discover(const embodiments::Registry& registry) {
+  Workspace ws;
+  ws.registry = &registry;
   if (const char* env = std::getenv("RSIM_ROOT"); env != nullptr && *env != '\0') {
-    return Workspace{env};
+    ws.root = env;
+    return ws;
   }
-  return Workspace{RSIM_SOURCE_DIR};
+  // No source path is compiled in: the data is found from where the executable is.
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::filesystem::path share = exe.parent_path().parent_path() / "share" / "rsim";
+  if (ec || !std::filesystem::is_directory(share / "embodiments", ec)) {
+    throw Error("rsim cannot find its data: no " + (share / "embodiments").string() +
+                " beside the executable " + exe.string() +
+                "; set RSIM_ROOT to a folder holding embodiments/, rskills/ and eval/suites/");
+  }
+  // The build tree's share/rsim links the source tree's folders: work in that tree itself, so
+  // that paths read as the user knows them. An installed share/rsim holds the folders.
+  ws.root = std::filesystem::canonical(share / "embodiments", ec).parent_path();
+  if (ec) ws.root = share;
+  return ws;
+}
+
+std::filesystem::path Workspace::EmbodimentDir(std::string_view name) const {
+  const embodiments::Embodiment& e = embodiments().Find(name);  // throws, listing them
+  const std::filesystem::path dir = e.data_dir.empty() ? embodiments_dir() / e.name : e.data_dir;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(dir / "robot.yaml", ec)) {
+    ThrowInputError("--embodiment",
+                    "embodiment '" + e.name + "' is registered but its data is missing",
+                    (dir / "robot.yaml").string());
+  }
+  return dir;
+}
+
+manifest::ManifestContext Workspace::ManifestContext() const {
+  manifest::ManifestContext context;
+  context.suite_ids = manifest::SuiteIds(suites_dir());
+  context.embodiments = embodiments().names();
+  return context;
 }
 
 std::vector<std::filesystem::path> Workspace::SkillManifests() const {
@@ -35,7 +71,11 @@ std::vector<std::filesystem::path> Workspace::SkillManifests() const {
 }
 
 std::vector<std::filesystem::path> Workspace::RobotFiles() const {
-  return FilesNamed(scenes_dir(), "robot.yaml");
+  std::vector<std::filesystem::path> files;
+  for (const std::string& name : embodiments().names()) {
+    files.push_back(EmbodimentDir(name) / "robot.yaml");
+  }
+  return files;
 }
 
 std::filesystem::path Workspace::ResolveSkill(const std::string& skill) const {
@@ -51,14 +91,10 @@ std::filesystem::path Workspace::ResolveSkill(const std::string& skill) const {
 
   std::vector<std::string> names;
   for (const auto& file : SkillManifests()) names.push_back(file.parent_path().filename().string());
-  Diagnostic d;
-  d.what = "no skill '" + skill + "'";
-  d.expected = "a skill under " + skills_dir().string() + " (" + manifest::JoinChoices(names) +
+  Diagnostic d = UnknownChoice("--skill", "no skill '" + skill + "'", skill, names);
+  d.got.clear();
+  d.expected = "a skill under " + skills_dir().string() + " (" + JoinChoices(names) +
                "), a skill folder, or a path to an rskill.yaml";
-  if (std::string near = manifest::ClosestMatch(skill, names); !near.empty()) {
-    d.hint = "did you mean '" + near + "'?";
-  }
-  d.file = "--skill";
   throw InputError({d});
 }
 

@@ -15,11 +15,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/confined_folder.h"
+#include "core/error.h"
 #include "eval/fault_injection.h"
 #include "eval/results.h"
 #include "eval/rollout.h"
-#include "manifest/confined_folder.h"
-#include "manifest/error.h"
 #include "manifest/manifest.h"
 #include "manifest/suite.h"
 #include "manifest/yaml_document.h"
@@ -216,16 +216,14 @@ void CheckRecordable(const std::filesystem::path& manifest_file, const std::stri
 }
 
 std::filesystem::path RecordResult(const std::filesystem::path& manifest_file,
-                                   const std::filesystem::path& suites_dir,
-                                   const std::string& suite_id, const nlohmann::json& result) {
+                                   manifest::ManifestContext context, const std::string& suite_id,
+                                   const nlohmann::json& result) {
   const ConfinedFolder skill(manifest_file.parent_path());
   const double score = result.at("summary").at("score").get<double>();
   // Everything that can refuse runs before the first byte is written: the manifest is read and
   // both destinations are opened and checked inside the skill folder, links followed.
   const std::string before = skill.Read(manifest_file.filename(), manifest::YamlLimits{}.max_bytes);
   const std::string after = WithBenchmark(before, suite_id, score);
-  manifest::ManifestContext context;
-  context.suite_ids = manifest::SuiteIds(suites_dir);
   context.skill_dir = manifest_file.parent_path();
   manifest::ParseManifest(manifest::LoadYamlString(after, manifest_file.string()), context);
   const RecordTargets t = OpenRecordTargets(skill, manifest_file, suite_id, /*create=*/true);

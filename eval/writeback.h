@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "manifest/manifest.h"
+
 namespace rsim::eval {
 
 // Returns `manifest_text` with the top-level `benchmarks:` block rewritten so that it maps
@@ -34,15 +36,16 @@ std::string ReadFile(const std::filesystem::path& path);
 // The --record write stage: `result` (a suite result) into <manifest's
 // folder>/eval/<suite_id>.json, then the manifest's benchmarks block (suite_id ->
 // result.summary.score), each atomically and in that order: a crash in between leaves the old
-// manifest beside a new, complete record, never a score without its record. The edited manifest is
-// validated (suite ids from `suites_dir`) before it replaces the old one. Every path read or
-// written resolves inside the skill folder with links followed (manifest/confined_folder.h).
+// manifest beside a new, complete record, never a score without its record. The edited manifest
+// is validated (with `context`: suite ids, embodiments) before it replaces the old one. Every
+// path read or written resolves inside the skill folder with links followed
+// (core/confined_folder.h).
 // Returns the eval JSON's path. Throws rsim::Error on an I/O failure, rsim::InputError if the
 // edited manifest would not validate, or a path read or written leads outside the skill folder
 // (nothing written).
 std::filesystem::path RecordResult(const std::filesystem::path& manifest_file,
-                                   const std::filesystem::path& suites_dir,
-                                   const std::string& suite_id, const nlohmann::json& result);
+                                   manifest::ManifestContext context, const std::string& suite_id,
+                                   const nlohmann::json& result);
 
 // Checks, before an evaluation that will --record starts, that RecordResult could write: the
 // manifest reads inside the skill folder and neither destination leads out of it. Writes nothing.

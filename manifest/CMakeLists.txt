@@ -1,9 +1,7 @@
 # rsim::manifest — rSkill manifests, robot descriptions and suites: YAML in, validated types out.
-# Depends on nothing else of rsim.
+# Depends on rsim::core only.
 add_library(rsim_manifest
   compatibility.cc
-  confined_folder.cc
-  error.cc
   field_reader.cc
   manifest.cc
   robot_description.cc
@@ -13,4 +11,4 @@ add_library(rsim_manifest
 )
 add_library(rsim::manifest ALIAS rsim_manifest)
 rsim_target_defaults(rsim_manifest)
-target_link_libraries(rsim_manifest PUBLIC yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(rsim_manifest PUBLIC rsim::core yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json)

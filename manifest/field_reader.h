@@ -25,7 +25,8 @@
 #include <yaml-cpp/yaml.h>
 #include <nlohmann/json.hpp>
 
-#include "manifest/error.h"
+#include "core/error.h"
+#include "core/strings.h"
 
 namespace rsim::manifest {
 
@@ -176,11 +177,6 @@ class ObjectReader {
   std::vector<std::string> known_;
   nlohmann::json schema_;
 };
-
-// Suggests the closest of `choices` to `value` when it is a plausible typo, else "".
-std::string ClosestMatch(std::string_view value, const std::vector<std::string>& choices);
-// "a, b or c"
-std::string JoinChoices(const std::vector<std::string>& choices);
 
 // ---- implementation of the templates ----
 

@@ -4,7 +4,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "manifest/confined_folder.h"
+#include "core/confined_folder.h"
 #include "manifest/field_reader.h"
 #include "manifest/patterns.h"
 #include "manifest/vocabulary.h"
@@ -197,7 +197,8 @@ void ParsePlaybook(ObjectReader& r, PlaybookContract& p) {
 }
 
 void ParseManifestFields(ObjectReader& r, Manifest& m,
-                         const std::vector<std::string>& benchmark_keys) {
+                         const std::vector<std::string>& benchmark_keys,
+                         const std::vector<std::string>& embodiments) {
   r.Default("schema_version", m.schema_version, String({.constant = "0.1"}),
             "the string \"0.1\" (a YAML float 0.1 is refused)");
   r.Required("name", m.name, HubId(), "Hub-style id owner/repo");
@@ -208,8 +209,8 @@ void ParseManifestFields(ObjectReader& r, Manifest& m,
   r.Default("role", m.role, Enum(Roles()));
   r.Required("kind", m.kind, Enum(SkillKinds()));
   r.Optional("model_family", m.model_family, Enum(ModelFamilies()));
-  r.Default("embodiment_tags", m.embodiment_tags, ListOf(Enum(EmbodimentTags())),
-            "non-empty: rsim's nine embodiments, custom (with embodiment_extra) or any");
+  r.Default("embodiment_tags", m.embodiment_tags, ListOf(Enum(EmbodimentTags(embodiments))),
+            "non-empty: rsim's embodiments, custom (with embodiment_extra) or any");
   r.Optional("embodiment_extra", m.embodiment_extra,
              ObjectOf<EmbodimentExtra>("EmbodimentExtra", ParseEmbodimentExtra),
              "the sensor and actuator surface of a custom embodiment (ADR-0013)");
@@ -738,7 +739,8 @@ LoadedManifest ParseManifest(const YamlDocument& document, const ManifestContext
                                                : context.skill_dir;
   Context ctx(document.file);
   ObjectReader reader(ctx, document.root, "");
-  ParseManifestFields(reader, loaded.manifest, BenchmarkKeys(context.suite_ids));
+  ParseManifestFields(reader, loaded.manifest, BenchmarkKeys(context.suite_ids),
+                      context.embodiments);
   reader.Finish();
   ctx.SortByPosition();  // field errors in file order; cross-field errors follow
   CrossChecks checks(ctx, reader, loaded.manifest, context, loaded.skill_dir);
@@ -757,11 +759,12 @@ LoadedManifest LoadManifest(const std::filesystem::path& file, const ManifestCon
       context);
 }
 
-nlohmann::json ManifestJsonSchema(const std::set<std::string>& suite_ids) {
+nlohmann::json ManifestJsonSchema(const std::set<std::string>& suite_ids,
+                                  const std::vector<std::string>& embodiments) {
   Context ctx = Context::ForSchema();
   Manifest m;
   ObjectReader reader(ctx, YAML::Node(), "");
-  ParseManifestFields(reader, m, BenchmarkKeys(suite_ids));
+  ParseManifestFields(reader, m, BenchmarkKeys(suite_ids), embodiments);
   nlohmann::json schema = reader.TakeSchema();
   nlohmann::json out = {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
                         {"$id", "https://rsim.dev/schema/rskill-manifest-0.1.json"},

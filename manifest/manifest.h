@@ -196,6 +196,8 @@ struct ManifestContext {
   // rsim's suite ids (the stems of eval/suites/*.yaml): with ExternalBenchmarkNames(), the only
   // accepted `benchmarks` keys.
   std::set<std::string> suite_ids;
+  // The canonical embodiment tags: the embodiments the binary registers (embodiments/registry.h).
+  std::vector<std::string> embodiments;
   // The skill folder `local://` paths resolve against; empty: the manifest file's folder.
   std::filesystem::path skill_dir;
   // Check that a local:// weights path exists (off for inline test fixtures).
@@ -217,8 +219,10 @@ LoadedManifest LoadManifest(const std::filesystem::path& file, const ManifestCon
 LoadedManifest ParseManifest(const YamlDocument& document, const ManifestContext& context);
 
 // The manifest's JSON Schema (draft 2020-12) for a repository whose suites are `suite_ids`
-// (they are the closed set of `benchmarks` keys). It encodes field rules, not cross-field ones.
-nlohmann::json ManifestJsonSchema(const std::set<std::string>& suite_ids);
+// (they are the closed set of `benchmarks` keys) and whose canonical embodiments are
+// `embodiments`. It encodes field rules, not cross-field ones.
+nlohmann::json ManifestJsonSchema(const std::set<std::string>& suite_ids,
+                                  const std::vector<std::string>& embodiments);
 
 // A normalised view of the manifest (defaults filled, derived fields added), for `rsim validate
 // --explain`.

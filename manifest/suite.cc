@@ -16,12 +16,12 @@ void ParseRender(ObjectReader& r, RenderSettings& s) {
   r.Default("msaa_samples", s.msaa_samples, Integer({.minimum = 0, .maximum = 16}));
 }
 
-void ParseSuiteFields(ObjectReader& r, Suite& s) {
+void ParseSuiteFields(ObjectReader& r, Suite& s, const std::vector<std::string>& embodiments) {
   r.Required("id", s.id,
              String({.pattern = "^rsim_[a-z0-9_]+$",
                      .expected = "rsim_<lowercase_words>, equal to the file name"}));
   r.Required("description", s.description, String({.min_length = 1, .max_length = 500}));
-  r.Required("embodiment", s.embodiment, Enum(EnumSet{"embodiment", CanonicalEmbodiments()}));
+  r.Required("embodiment", s.embodiment, Enum(EnumSet{"embodiment", embodiments}));
   r.Required("tasks", s.tasks,
              ListOf(String({.pattern = "^[a-z][a-z0-9_]*$", .expected = "a task name"}),
                     {.min_items = 1}));
@@ -41,12 +41,12 @@ const std::vector<std::string>& SuiteScoreMetrics() {
   return kMetrics;
 }
 
-LoadedSuite ParseSuite(const YamlDocument& document) {
+LoadedSuite ParseSuite(const YamlDocument& document, const std::vector<std::string>& embodiments) {
   LoadedSuite loaded;
   loaded.file = document.file;
   Context ctx(document.file);
   ObjectReader reader(ctx, document.root, "");
-  ParseSuiteFields(reader, loaded.suite);
+  ParseSuiteFields(reader, loaded.suite, embodiments);
   reader.Finish();
   const Suite& s = loaded.suite;
   const std::string stem = loaded.file.stem().string();
@@ -70,7 +70,10 @@ LoadedSuite ParseSuite(const YamlDocument& document) {
   return loaded;
 }
 
-LoadedSuite LoadSuite(const std::filesystem::path& file) { return ParseSuite(LoadYamlFile(file)); }
+LoadedSuite LoadSuite(const std::filesystem::path& file,
+                      const std::vector<std::string>& embodiments) {
+  return ParseSuite(LoadYamlFile(file), embodiments);
+}
 
 static std::vector<std::filesystem::path> SuiteFiles(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> files;
@@ -84,12 +87,13 @@ static std::vector<std::filesystem::path> SuiteFiles(const std::filesystem::path
   return files;
 }
 
-std::vector<LoadedSuite> LoadSuites(const std::filesystem::path& dir) {
+std::vector<LoadedSuite> LoadSuites(const std::filesystem::path& dir,
+                                    const std::vector<std::string>& embodiments) {
   std::vector<LoadedSuite> suites;
   std::vector<Diagnostic> errors;
   for (const auto& file : SuiteFiles(dir)) {
     try {
-      suites.push_back(LoadSuite(file));
+      suites.push_back(LoadSuite(file, embodiments));
     } catch (const InputError& e) {
       errors.insert(errors.end(), e.diagnostics().begin(), e.diagnostics().end());
     }
@@ -104,11 +108,11 @@ std::set<std::string> SuiteIds(const std::filesystem::path& dir) {
   return ids;
 }
 
-nlohmann::json SuiteJsonSchema() {
+nlohmann::json SuiteJsonSchema(const std::vector<std::string>& embodiments) {
   Context ctx = Context::ForSchema();
   Suite s;
   ObjectReader reader(ctx, YAML::Node(), "");
-  ParseSuiteFields(reader, s);
+  ParseSuiteFields(reader, s, embodiments);
   nlohmann::json out = {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
                         {"$id", "https://rsim.dev/schema/suite-0.1.json"},
                         {"title", "rsim benchmark suite (eval/suites/<id>.yaml)"}};

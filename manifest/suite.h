@@ -46,16 +46,19 @@ struct LoadedSuite {
   std::filesystem::path file;
 };
 
-// Throws rsim::InputError on any problem, including an id that is not the file stem, does not
-// start with "rsim_", or names an external benchmark.
-LoadedSuite LoadSuite(const std::filesystem::path& file);
-LoadedSuite ParseSuite(const YamlDocument& document);
+// `embodiments`: the canonical embodiments (embodiments/registry.h), the closed set of a suite's
+// `embodiment`. Throws rsim::InputError on any problem, including an id that is not the file
+// stem, does not start with "rsim_", or names an external benchmark.
+LoadedSuite LoadSuite(const std::filesystem::path& file,
+                      const std::vector<std::string>& embodiments);
+LoadedSuite ParseSuite(const YamlDocument& document, const std::vector<std::string>& embodiments);
 
 // Every suite under `dir` (*.yaml), sorted by id. Throws with every broken file's errors.
-std::vector<LoadedSuite> LoadSuites(const std::filesystem::path& dir);
+std::vector<LoadedSuite> LoadSuites(const std::filesystem::path& dir,
+                                    const std::vector<std::string>& embodiments);
 // Only the ids (file stems) under `dir`: cheap, used to validate `benchmarks` keys.
 std::set<std::string> SuiteIds(const std::filesystem::path& dir);
 
-nlohmann::json SuiteJsonSchema();
+nlohmann::json SuiteJsonSchema(const std::vector<std::string>& embodiments);
 
 }  // namespace rsim::manifest

@@ -11,29 +11,19 @@ bool In(const std::vector<std::string>& set, std::string_view value) {
 
 }  // namespace
 
-const std::vector<std::string>& CanonicalEmbodiments() {
-  static const std::vector<std::string> kValues = {"aloha",          "franka_panda", "sawyer",
-                                                   "pusht",          "ur5e",         "ur10e",
-                                                   "so100_follower", "google_robot", "widowx"};
-  return kValues;
-}
-
-const EnumSet& EmbodimentTags() {
-  static const EnumSet kSet = [] {
-    EnumSet set{"embodiment tag", CanonicalEmbodiments()};
-    set.values.push_back("custom");
-    set.values.push_back("any");
-    // OpenRAL tags with no rsim scene: refused with a reason instead of a "did you mean".
-    const std::string why =
-        "OpenRAL knows this embodiment but rsim has no scene for it; use one of rsim's nine "
-        "embodiments, or 'custom' with embodiment_extra and your own scene (rsim check --scene)";
-    for (const char* tag : {"aloha_agilex", "g1", "gr1", "h1", "mobile_base", "openarm",
-                            "panda_mobile", "rizon4", "so101_follower"}) {
-      set.refuse[tag] = why;
-    }
-    return set;
-  }();
-  return kSet;
+EnumSet EmbodimentTags(const std::vector<std::string>& embodiments) {
+  EnumSet set{"embodiment tag", embodiments};
+  set.values.push_back("custom");
+  set.values.push_back("any");
+  // OpenRAL tags with no rsim scene: refused with a reason instead of a "did you mean".
+  const std::string why =
+      "OpenRAL knows this embodiment but rsim has no scene for it; use one of rsim's "
+      "embodiments, or 'custom' with embodiment_extra and your own scene (rsim check --scene)";
+  for (const char* tag : {"aloha_agilex", "g1", "gr1", "h1", "mobile_base", "openarm",
+                          "panda_mobile", "rizon4", "so101_follower"}) {
+    if (!In(embodiments, tag)) set.refuse[tag] = why;
+  }
+  return set;
 }
 
 const EnumSet& ControlModes() {

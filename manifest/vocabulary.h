@@ -11,11 +11,10 @@
 
 namespace rsim::manifest {
 
-// rsim's nine canonical embodiments: one MuJoCo scene folder each under scenes/.
-const std::vector<std::string>& CanonicalEmbodiments();
-// Manifest embodiment tags rsim accepts: the canonical nine plus `custom` and `any`. OpenRAL's
-// other tags (so101_follower, g1, ...) are refused with a hint.
-const EnumSet& EmbodimentTags();
+// Manifest embodiment tags rsim accepts: `embodiments` (the canonical ones: those the binary
+// registers, embodiments/registry.h) plus `custom` and `any`. OpenRAL's other tags
+// (so101_follower, g1, ...) are refused with a hint.
+EnumSet EmbodimentTags(const std::vector<std::string>& embodiments);
 
 const EnumSet& ControlModes();
 const EnumSet& SkillKinds();

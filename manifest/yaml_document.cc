@@ -10,7 +10,7 @@
 
 #include <yaml-cpp/eventhandler.h>
 
-#include "manifest/error.h"
+#include "core/error.h"
 
 namespace rsim::manifest {
 namespace {

@@ -1,6 +1,6 @@
 # rsim::nn — rsim's own CPU executor for ONNX models: tensors, .npy files, model loading (the ONNX
-# project's library and protobuf), the op registry and its Eigen kernels. Depends on rsim::manifest
-# (for the error types) only; sim does not use it, policies and eval do.
+# project's library and protobuf), the op registry and its Eigen kernels. Depends on rsim::core
+# only; sim does not use it, policies and eval do.
 add_library(rsim_nn
   conformance.cc
   executor.cc
@@ -27,5 +27,5 @@ add_library(rsim_nn
 )
 add_library(rsim::nn ALIAS rsim_nn)
 rsim_target_defaults(rsim_nn)
-target_link_libraries(rsim_nn PUBLIC rsim::manifest PRIVATE Eigen3::Eigen onnx onnx_proto
+target_link_libraries(rsim_nn PUBLIC rsim::core PRIVATE Eigen3::Eigen onnx onnx_proto
                                      protobuf::libprotobuf)

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "manifest/error.h"
+#include "core/error.h"
 
 namespace rsim::nn {
 

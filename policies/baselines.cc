@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "manifest/error.h"
-#include "sim/tasks/task_util.h"
+#include "core/error.h"
+#include "sim/scene_task.h"
 
 namespace rsim::policies {
 namespace {
@@ -73,7 +73,7 @@ class RandomPolicy : public Policy {
 
  private:
   std::vector<std::pair<double, double>> ranges_;  // action units
-  std::optional<sim::tasks::SeededUniform> random_;
+  std::optional<sim::SeededUniform> random_;
 };
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "manifest/error.h"
+#include "core/error.h"
 
 namespace rsim::policies {
 namespace {

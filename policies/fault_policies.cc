@@ -11,9 +11,9 @@
 #include <thread>
 #include <vector>
 
-#include "manifest/error.h"
+#include "core/error.h"
 
-#include "sim/tasks/task_util.h"
+#include "sim/scene_task.h"
 
 namespace rsim::policies {
 namespace {
@@ -108,7 +108,7 @@ class WeakenedExpert : public Policy {
   void Reset(std::uint64_t seed) override {
     expert_->Reset(seed);
     // A stream of its own, so the sabotage does not depend on the expert's randomness.
-    sabotaged_ = sim::tasks::SeededUniform(seed ^ 0x5EED5AB07A6Eull).Next() < 0.25;
+    sabotaged_ = sim::SeededUniform(seed ^ 0x5EED5AB07A6Eull).Next() < 0.25;
     frozen_set_ = false;
   }
   void Act(const Observation& observation, ActionChunk& chunk) override {
@@ -151,8 +151,10 @@ std::unique_ptr<Policy> CreateHangPolicy(const PolicyContext& context) {
 }
 
 std::unique_ptr<Policy> CreateWeakenedExpert(const PolicyContext& context) {
-  return std::make_unique<WeakenedExpert>(FindPolicy("scripted", context.task.name).create(context),
-                                          context.actions.dim());
+  if (context.expert == nullptr) {
+    throw Error("scripted_weakened: task '" + context.task.name + "' has no scripted expert");
+  }
+  return std::make_unique<WeakenedExpert>(context.expert(context), context.actions.dim());
 }
 
 }  // namespace rsim::policies

@@ -4,7 +4,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "manifest/error.h"
+#include "core/error.h"
 #include "policies/diffusion_sampler.h"
 
 namespace rsim::policies {

@@ -75,20 +75,21 @@ struct PolicyContext {
   const nn::Model* onnx_model = nullptr;
   const OnnxContract* onnx_contract = nullptr;
   const nn::Model* onnx_encoder = nullptr;  // a diffusion policy's observation encoder
+  // The task's scripted expert (embodiments/registry.h), for policies that wrap it; null when
+  // the task has none.
+  std::unique_ptr<Policy> (*expert)(const PolicyContext& context) = nullptr;
 };
 
 struct PolicyEntry {
-  std::string_view name;
-  std::string_view summary;
-  // Tasks the policy serves ("" = any task): scripted experts are per task.
-  std::string_view task;
+  std::string name;
+  std::string summary;
   std::unique_ptr<Policy> (*create)(const PolicyContext& context);
 };
 
-// Every built-in policy, one line each (policies/registry.cc).
+// The policies that serve any task, one line each (policies/registry.cc). Each task's scripted
+// expert is registered with its embodiment (embodiments/registry.h).
 const std::vector<PolicyEntry>& BuiltinPolicies();
-// Finds `name` for `task`; `scripted` resolves to the task's expert. Throws rsim::InputError
-// listing the policies that serve the task.
-const PolicyEntry& FindPolicy(std::string_view name, std::string_view task);
+// The built-in policy `name`, or null.
+const PolicyEntry* FindBuiltinPolicy(std::string_view name);
 
 }  // namespace rsim::policies

@@ -31,7 +31,8 @@ common=(-G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRSIM_WERROR=ON -DRSIM_BUILD
         "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only")
 
 manifest_tests=(manifest/yaml_document_test manifest/manifest_test manifest/robot_description_test
-                manifest/suite_test manifest/compatibility_test manifest/confined_folder_test)
+                manifest/suite_test manifest/compatibility_test core/confined_folder_test
+                core/error_test)
 fuzzers=(manifest robot suite npy onnx_model)
 full=${RSIM_HARDENING_FULL:-0}
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "manifest/error.h"
+#include "core/error.h"
 
 namespace rsim::sim {
 namespace {

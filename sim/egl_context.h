@@ -13,7 +13,7 @@
 #include <memory>
 #include <string>
 
-#include "manifest/error.h"
+#include "core/error.h"
 
 namespace rsim::sim {
 

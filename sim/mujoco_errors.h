@@ -10,7 +10,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "manifest/error.h"
+#include "core/error.h"
 
 namespace rsim::sim {
 

@@ -4,7 +4,7 @@
 #include <regex>
 #include <sstream>
 
-#include "manifest/confined_folder.h"
+#include "core/confined_folder.h"
 #include "sim/mujoco_errors.h"
 
 namespace rsim::sim {

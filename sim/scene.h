@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include "core/error.h"
 #include "manifest/compatibility.h"
-#include "manifest/error.h"
 #include "sim/mujoco_ptr.h"
 
 namespace rsim::sim {

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "manifest/field_reader.h"
-#include "manifest/vocabulary.h"
 #include "manifest/yaml_document.h"
 
 namespace rsim::sim {
@@ -18,7 +17,8 @@ void ParseTaskFields(ObjectReader& r, TaskSpec& t, std::string& scene) {
   r.Required("task", t.name,
              manifest::String({.pattern = "^[a-z][a-z0-9_]*$", .expected = "a task name"}));
   r.Required("embodiment", t.embodiment,
-             manifest::Enum(manifest::EnumSet{"embodiment", manifest::CanonicalEmbodiments()}));
+             manifest::String({.pattern = "^[a-z][a-z0-9_]*$",
+                               .expected = "the name of the embodiment folder task.yaml sits in"}));
   r.Required("description", t.description, manifest::String({.min_length = 1, .max_length = 500}));
   r.Default("scene", scene, manifest::String({.min_length = 1}), "MJCF, relative to task.yaml");
   r.Required("control_hz", t.control_hz, Number({.exclusive_minimum = 0.0}));
@@ -40,6 +40,15 @@ int TaskSpec::Substeps(const mjModel& model) const {
                 " s");
   }
   return static_cast<int>(rounded);
+}
+
+double TaskSpec::ObjectNumber(const std::string& pointer) const {
+  const nlohmann::json::json_pointer path(pointer);
+  if (!objects.contains(path) || !objects.at(path).is_number()) {
+    throw Error(file.string() + ": error: objects" + pointer +
+                " is missing or not a number; expected a number (metres unless the key says)");
+  }
+  return objects.at(path).get<double>();
 }
 
 TaskSpec LoadTaskSpec(const std::filesystem::path& task_yaml) {

@@ -1,12 +1,11 @@
 #pragma once
 
 // A task: a scene plus everything non-physical (episode length, control rate, reset
-// randomisation, reward, success), described by scenes/<embodiment>/<task>/task.yaml and
-// implemented by one class registered in sim/task_registry.cc (one line per task).
+// randomisation, reward, success), described by embodiments/<embodiment>/<task>/task.yaml and
+// implemented by a class in the embodiment's folder (embodiments/registry.h lists them).
 
 #include <cstdint>
 #include <filesystem>
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,7 +21,7 @@ struct TaskSpec {
   std::string description;
   std::filesystem::path file;        // task.yaml
   std::filesystem::path scene_xml;   // resolved
-  std::filesystem::path robot_file;  // scenes/<embodiment>/robot.yaml
+  std::filesystem::path robot_file;  // <embodiment folder>/robot.yaml
   double control_hz = 0;
   std::int64_t episode_steps = 0;
   std::string keyframe;   // reset keyframe in scene.xml
@@ -34,6 +33,11 @@ struct TaskSpec {
   // Physics steps per control step: round(1 / (control_hz * timestep)). Throws rsim::Error if
   // the control period is not a whole number of physics steps.
   int Substeps(const mjModel& model) const;
+
+  // The number at JSON pointer `pointer` of the `objects` block, e.g. "/block/size_m/0": sizes
+  // that tasks and experts read instead of copying them. Throws rsim::Error naming task.yaml
+  // when it is missing or not a number.
+  double ObjectNumber(const std::string& pointer) const;
 };
 
 // Parses task.yaml. Throws rsim::InputError (file:line:col) on bad input.
@@ -53,18 +57,5 @@ class Task {
   virtual double SuccessThreshold() const { return max_reward(); }
   bool IsSuccess(double reward) const { return reward >= SuccessThreshold(); }
 };
-
-struct TaskEntry {
-  std::string_view name;
-  std::string_view embodiment;
-  std::string_view summary;
-  // Builds the task for a compiled scene; throws rsim::Error if the scene lacks what it needs.
-  std::unique_ptr<Task> (*create)(const TaskSpec& spec, const mjModel& model);
-};
-
-// Every task, one line each, sorted by embodiment then name.
-const std::vector<TaskEntry>& BuiltinTasks();
-// The entry for (embodiment, task); throws rsim::InputError listing the embodiment's tasks.
-const TaskEntry& FindTask(std::string_view embodiment, std::string_view name);
 
 }  // namespace rsim::sim

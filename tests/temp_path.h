@@ -20,15 +20,15 @@ inline std::filesystem::path UniqueTempPath(const std::string& stem) {
 }
 
 // A fresh rsim workspace at UniqueTempPath(stem): rskills/ (empty), eval/suites/ (with copies
-// of the source tree's suites when `copy_suites`) and scenes/, a link to the source tree's. The
-// caller removes it (std::filesystem::remove_all) when done.
+// of the source tree's suites when `copy_suites`) and embodiments/, a link to the source tree's.
+// The caller removes it (std::filesystem::remove_all) when done.
 inline std::filesystem::path MakeTempWorkspace(const std::string& stem, bool copy_suites) {
   namespace fs = std::filesystem;
   const fs::path source = RSIM_SOURCE_DIR;
   const fs::path root = UniqueTempPath(stem);
   fs::create_directories(root / "eval" / "suites");
   fs::create_directories(root / "rskills");
-  fs::create_directory_symlink(source / "scenes", root / "scenes");
+  fs::create_directory_symlink(source / "embodiments", root / "embodiments");
   if (copy_suites) {
     for (const auto& e : fs::directory_iterator(source / "eval" / "suites")) {
       fs::copy_file(e.path(), root / "eval" / "suites" / e.path().filename());

@@ -6,7 +6,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "manifest/error.h"
+#include "core/error.h"
 #include "sim/mujoco_errors.h"
 
 namespace rsim::policies::scripted {

@@ -1,5 +1,5 @@
 # The parameters that identify this skill's policy. rsim hashes this file into each result's
 # provenance: change the expert, bump the version here, and recorded baselines become stale.
 policy: scripted_transfer_cube
-implementation: policies/scripted/aloha_experts.cc
+implementation: embodiments/aloha/transfer_cube_expert.cc
 version: 1

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "embodiments/registry.h"
 #include "manifest/compatibility.h"
 #include "manifest/manifest.h"
 #include "manifest/robot_description.h"
@@ -20,6 +21,7 @@ const std::filesystem::path kRoot = RSIM_SOURCE_DIR;
 manifest::ManifestContext Context() {
   manifest::ManifestContext context;
   context.suite_ids = manifest::SuiteIds(kRoot / "eval/suites");
+  context.embodiments = embodiments::Builtin().names();
   return context;
 }
 
@@ -36,7 +38,7 @@ BENCHMARK(BM_LoadManifestActAloha)->Unit(benchmark::kMicrosecond);
 void BM_CheckCompatibilityActAlohaOnAloha(benchmark::State& state) {
   const manifest::LoadedManifest skill =
       manifest::LoadManifest(kRoot / "rskills/act-aloha/rskill.yaml", Context());
-  const sim::TaskSpec spec = sim::LoadTaskSpec(kRoot / "scenes/aloha/transfer_cube/task.yaml");
+  const sim::TaskSpec spec = sim::LoadTaskSpec(kRoot / "embodiments/aloha/transfer_cube/task.yaml");
   const manifest::LoadedRobot robot = manifest::LoadRobot(spec.robot_file);
   const sim::ModelPtr model = sim::LoadModel(spec.scene_xml);
   const manifest::SceneSurface surface = sim::ExtractSurface(*model, spec.scene_xml.string());

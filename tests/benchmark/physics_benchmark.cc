@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "embodiments/registry.h"
 #include "eval/rollout.h"
 #include "manifest/robot_description.h"
 #include "policies/policy.h"
@@ -18,11 +19,11 @@ namespace {
 struct Aloha {
   Aloha()
       : spec(sim::LoadTaskSpec(std::filesystem::path(RSIM_SOURCE_DIR) /
-                               "scenes/aloha/transfer_cube/task.yaml")),
+                               "embodiments/aloha/transfer_cube/task.yaml")),
         model(sim::LoadModel(spec.scene_xml)),
         robot(manifest::LoadRobot(spec.robot_file)),
         actions(sim::ActionMap::BuildAll(*model, robot.robot)),
-        task(sim::FindTask("aloha", "transfer_cube").create(spec, *model)),
+        task(embodiments::Builtin().FindTask("aloha", "transfer_cube").create(spec, *model)),
         substeps(spec.Substeps(*model)) {}
   sim::TaskSpec spec;
   sim::ModelPtr model;
@@ -62,7 +63,7 @@ BENCHMARK(BM_BareControlStep)->Unit(benchmark::kMicrosecond);
 // whole episodes, reported per control step.
 void BM_RsimRolloutControlStep(benchmark::State& state) {
   const Aloha& a = Scene();
-  auto policy = policies::FindPolicy("hold", "transfer_cube").create({*a.model, a.spec, a.actions});
+  auto policy = policies::FindBuiltinPolicy("hold")->create({*a.model, a.spec, a.actions});
   const int steps = static_cast<int>(a.spec.episode_steps);
   eval::EpisodeRunner episode(*a.model, *a.task, a.actions, *policy, nullptr,
                               {.max_steps = steps, .substeps = a.substeps, .chunks = {}});

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "embodiments/registry.h"
 #include "sim/egl_context.h"
 #include "sim/renderer.h"
 #include "sim/scene.h"
@@ -21,11 +22,14 @@ constexpr int kHeight = 480;
 struct Scene {
   Scene()
       : spec(sim::LoadTaskSpec(std::filesystem::path(RSIM_SOURCE_DIR) /
-                               "scenes/aloha/transfer_cube/task.yaml")),
+                               "embodiments/aloha/transfer_cube/task.yaml")),
         model(sim::LoadModel(spec.scene_xml)),
         data(mj_makeData(model.get())),
         camera(mj_name2id(model.get(), mjOBJ_CAMERA, "top")) {
-    sim::FindTask("aloha", "transfer_cube").create(spec, *model)->Reset(*model, *data, 0);
+    embodiments::Builtin()
+        .FindTask("aloha", "transfer_cube")
+        .create(spec, *model)
+        ->Reset(*model, *data, 0);
     for (int s = 0; s < 50; ++s) mj_step(model.get(), data.get());
   }
   sim::TaskSpec spec;

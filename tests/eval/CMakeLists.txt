@@ -29,7 +29,7 @@ find_program(NODE_EXECUTABLE node)
 set(_check ${PROJECT_SOURCE_DIR}/tools/schema-check/check.mjs)
 set(_schemas ${PROJECT_SOURCE_DIR}/manifest/schema)
 file(GLOB _manifests ${PROJECT_SOURCE_DIR}/rskills/*/rskill.yaml)
-file(GLOB _robots ${PROJECT_SOURCE_DIR}/scenes/*/robot.yaml)
+file(GLOB _robots ${PROJECT_SOURCE_DIR}/embodiments/*/robot.yaml)
 file(GLOB _suites ${PROJECT_SOURCE_DIR}/eval/suites/*.yaml)
 if(NODE_EXECUTABLE)
   add_test(NAME schema_ajv_manifests COMMAND ${NODE_EXECUTABLE} ${_check}
@@ -59,29 +59,25 @@ else()
 endif()
 
 # The regression gates CI runs on every commit: static for every in-tree skill, and a small
-# dynamic gate of the scripted skills and of the trained act-aloha and diffusion-pusht (their
-# ONNX policies, rendered) against their recorded baselines (same seeds); diffusion-pusht's
-# suite is scored by coverage, so its gate compares per-episode max coverage.
+# dynamic gate (the first 10 episodes) of every skill with a recorded baseline, against it (same
+# seeds): each task's scripted expert, and the trained act-aloha and diffusion-pusht (their ONNX
+# policies, rendered); diffusion-pusht's suite is scored by coverage, so its gate compares
+# per-episode max coverage.
 add_test(NAME gate_static_all
          COMMAND rsim gate --all --junit ${CMAKE_BINARY_DIR}/gate_static.xml)
-add_test(NAME gate_dynamic_scripted_transfer_cube
-         COMMAND rsim gate --skill scripted-aloha-transfer-cube --dynamic --episodes 10 --jobs 2
-                 --junit ${CMAKE_BINARY_DIR}/gate_dynamic_transfer_cube.xml)
-add_test(NAME gate_dynamic_scripted_insertion
-         COMMAND rsim gate --skill scripted-aloha-insertion --dynamic --episodes 10 --jobs 2
-                 --junit ${CMAKE_BINARY_DIR}/gate_dynamic_insertion.xml)
-add_test(NAME gate_dynamic_act_aloha
-         COMMAND rsim gate --skill act-aloha --dynamic --episodes 10 --jobs 2
-                 --junit ${CMAKE_BINARY_DIR}/gate_dynamic_act_aloha.xml)
-add_test(NAME gate_dynamic_diffusion_pusht
-         COMMAND rsim gate --skill diffusion-pusht --dynamic --episodes 10 --jobs 2
-                 --junit ${CMAKE_BINARY_DIR}/gate_dynamic_diffusion_pusht.xml)
-set_tests_properties(gate_static_all gate_dynamic_scripted_transfer_cube
-                     gate_dynamic_scripted_insertion gate_dynamic_act_aloha
-                     gate_dynamic_diffusion_pusht
-                     PROPERTIES LABELS "gate" TIMEOUT 300)
+set(_gated_tests gate_static_all)
+file(GLOB _recorded_skills RELATIVE ${PROJECT_SOURCE_DIR}/rskills
+     ${PROJECT_SOURCE_DIR}/rskills/*/eval)
+foreach(_record IN LISTS _recorded_skills)
+  get_filename_component(_skill ${_record} DIRECTORY)
+  string(REPLACE "-" "_" _id ${_skill})
+  add_test(NAME gate_dynamic_${_id}
+           COMMAND rsim gate --skill ${_skill} --dynamic --episodes 10 --jobs 2
+                   --junit ${CMAKE_BINARY_DIR}/gate_dynamic_${_id}.xml)
+  list(APPEND _gated_tests gate_dynamic_${_id})
+endforeach()
+set_tests_properties(${_gated_tests} PROPERTIES LABELS "gate" TIMEOUT 300)
 
 # The compatibility matrix as users run it: exit 1 if any verdict differs from the expectation.
 add_test(NAME check_all_matrix COMMAND rsim check --all)
 set_tests_properties(check_all_matrix PROPERTIES LABELS "gate" TIMEOUT 300)
-rsim_add_test(expert_digest_test SRCS expert_digest_test.cc LIBS rsim::eval)

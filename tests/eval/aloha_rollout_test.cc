@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "embodiments/registry.h"
 #include "eval/cli.h"
 #include "eval/rollout.h"
 #include "manifest/robot_description.h"
@@ -47,12 +48,14 @@ struct Episode {
 };
 
 Episode RunScripted(std::uint64_t seed, int steps) {
-  const sim::TaskSpec spec = sim::LoadTaskSpec(kRoot / "scenes/aloha/transfer_cube/task.yaml");
+  const sim::TaskSpec spec = sim::LoadTaskSpec(kRoot / "embodiments/aloha/transfer_cube/task.yaml");
   const sim::ModelPtr model = sim::LoadModel(spec.scene_xml);
   const manifest::LoadedRobot robot = manifest::LoadRobot(spec.robot_file);
   const sim::ActionMap actions = sim::ActionMap::BuildAll(*model, robot.robot);
-  const auto task = sim::FindTask("aloha", "transfer_cube").create(spec, *model);
-  auto policy = policies::FindPolicy("scripted", "transfer_cube").create({*model, spec, actions});
+  const auto task = embodiments::Builtin().FindTask("aloha", "transfer_cube").create(spec, *model);
+  auto policy = embodiments::Builtin()
+                    .FindPolicy("scripted", "aloha", "transfer_cube")
+                    .create({*model, spec, actions});
   EpisodeRunner runner(*model, *task, actions, *policy, nullptr,
                        {.max_steps = steps, .substeps = spec.Substeps(*model), .chunks = {}});
   Episode episode;

@@ -148,8 +148,8 @@ TEST_F(CheckTest, UnknownEmbodimentIsBadInputWithASuggestion) {
     RunCheck(Workspace::Discover(), options);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), AllOf(HasSubstr("unknown embodiment 'alohaa'"),
-                                HasSubstr("did you mean 'aloha'?")));
+    EXPECT_THAT(e.what(),
+                AllOf(HasSubstr("no embodiment 'alohaa'"), HasSubstr("did you mean 'aloha'?")));
   }
 }
 

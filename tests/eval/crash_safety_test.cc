@@ -17,12 +17,12 @@
 #include <functional>
 #include <sstream>
 
+#include "core/error.h"
 #include "eval/eval_command.h"
 #include "eval/fault_injection.h"
 #include "eval/journal.h"
 #include "eval/results.h"
 #include "eval/writeback.h"
-#include "manifest/error.h"
 #include "tests/temp_path.h"
 
 namespace rsim::eval {
@@ -112,7 +112,7 @@ TEST_F(CrashSafetyTest, RecordIsOldOrNewAtEveryKillPoint) {
   ASSERT_NE(new_manifest, old_manifest);
 
   const auto stage = [&] {
-    RecordResult(manifest, ws_.suites_dir(), "rsim_test_transfer", result);
+    RecordResult(manifest, ws_.ManifestContext(), "rsim_test_transfer", result);
   };
   long n = 1;
   int record_new_at = 0, manifest_new_at = 0;

@@ -13,9 +13,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/error.h"
 #include "eval/results.h"
 #include "eval/writeback.h"
-#include "manifest/error.h"
 #include "tests/temp_path.h"
 
 namespace rsim::eval {

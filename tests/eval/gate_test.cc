@@ -145,13 +145,13 @@ TEST(GateStatisticsTest, RewardFalseAlarmRateIsAtMostAlphaAndADropIsFound) {
 // scripted expert (higher on every seed), in a workspace of their own.
 TEST(GateRewardTest, CoverageSuiteIsGatedOnPerEpisodeMaxCoverage) {
   const fs::path src = RSIM_SOURCE_DIR;
-  // not MakeTempWorkspace: the recorded scene hashes are keyed by the scene files' paths in the
-  // workspace, which a link to the source tree's scenes would change
+  // A workspace of its own: the skill's record is edited here, never the source tree's.
   const fs::path root = rsim::testing::UniqueTempPath("rsim_gate_reward");
   fs::create_directories(root / "eval" / "suites");
   fs::create_directories(root / "rskills");
-  fs::create_directories(root / "scenes");
-  fs::copy(src / "scenes" / "pusht", root / "scenes" / "pusht", fs::copy_options::recursive);
+  fs::create_directories(root / "embodiments");
+  fs::copy(src / "embodiments" / "pusht", root / "embodiments" / "pusht",
+           fs::copy_options::recursive);
   fs::copy(src / "eval" / "suites" / "rsim_pusht.yaml",
            root / "eval" / "suites" / "rsim_pusht.yaml");
   fs::copy(src / "rskills" / "diffusion-pusht", root / "rskills" / "diffusion-pusht",

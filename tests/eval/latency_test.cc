@@ -155,14 +155,14 @@ TEST_F(LatencyTest, WarmupBudgetCoversTheFirstCallOnly) {
 TEST_F(LatencyTest, RegisteredSlowPolicyViolatesEveryCall) {
   setenv("RSIM_FAULT_SLOW_MS", "12", 1);
   const sim::TaskSpec spec;
-  auto policy = policies::FindPolicy("slow", "any").create({*model_, spec, actions_});
+  auto policy = policies::FindBuiltinPolicy("slow")->create({*model_, spec, actions_});
   unsetenv("RSIM_FAULT_SLOW_MS");
   const EpisodeResult r = Run(*policy, {.budget_ms = 5}, 4);
   EXPECT_EQ(r.outcome, Outcome::kCompleted) << r.detail;
   EXPECT_EQ(r.budget_violations, 4);
   EXPECT_GE(r.total.policy_ms, 4 * 12.0);
   setenv("RSIM_FAULT_SLOW_MS", "12ms", 1);
-  EXPECT_THROW(policies::FindPolicy("slow", "any").create({*model_, spec, actions_}), Error);
+  EXPECT_THROW(policies::FindBuiltinPolicy("slow")->create({*model_, spec, actions_}), Error);
   unsetenv("RSIM_FAULT_SLOW_MS");
 }
 

@@ -25,9 +25,10 @@ const fs::path kRoot = RSIM_SOURCE_DIR;
 const fs::path kCustom = kRoot / "tests/testdata/custom";
 
 TEST(MatrixTest, EveryVerdictAndReasonAsWrittenByHand) {
-  const auto cells =
-      CheckMatrix(Workspace::Discover(), kRoot / "tests/testdata/compatibility_matrix.yaml");
-  EXPECT_EQ(cells.size(), 10u * 9u);  // every in-tree skill x every embodiment
+  const Workspace ws = Workspace::Discover();
+  const auto cells = CheckMatrix(ws, kRoot / "rskills/compatibility_matrix.yaml");
+  // One row per in-tree skill, one column per registered embodiment.
+  EXPECT_EQ(cells.size(), ws.SkillManifests().size() * ws.embodiments().names().size());
   for (const MatrixCell& c : cells) {
     EXPECT_TRUE(c.matches) << c.skill << " on " << c.embodiment << ": " << c.why;
   }
@@ -47,7 +48,7 @@ TEST(MatrixTest, EveryVerdictAndReasonAsWrittenByHand) {
 TEST(MatrixTest, CheckAllExitsOneWhenAVerdictDiffers) {
   const fs::path wrong =
       fs::path(rsim::testing::UniqueTempPath("rsim_wrong_matrix").string() + ".yaml");
-  std::ifstream in(kRoot / "tests/testdata/compatibility_matrix.yaml");
+  std::ifstream in(kRoot / "rskills/compatibility_matrix.yaml");
   std::stringstream text;
   text << in.rdbuf();
   std::string yaml = text.str();

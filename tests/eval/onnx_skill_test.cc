@@ -14,10 +14,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/error.h"
 #include "eval/eval_command.h"
 #include "eval/gate_command.h"
 #include "eval/session.h"
-#include "manifest/error.h"
 #include "nn/executor.h"
 #include "nn/model.h"
 #include "nn/npy.h"

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "embodiments/registry.h"
 #include "eval/rollout.h"
 #include "manifest/robot_description.h"
 #include "policies/policy.h"
@@ -52,12 +53,14 @@ class AllocationProbe : public StepObserver {
 // with a latency budget, a CallWatch slot and a stop flag, as `rsim eval` runs it.
 std::vector<std::pair<int, long>> AllocatingSteps(const char* policy_name, int steps, int warmup,
                                                   std::size_t* probed_steps, bool watched = false) {
-  const sim::TaskSpec spec = sim::LoadTaskSpec(kRoot / "scenes/aloha/transfer_cube/task.yaml");
+  const sim::TaskSpec spec = sim::LoadTaskSpec(kRoot / "embodiments/aloha/transfer_cube/task.yaml");
   const sim::ModelPtr model = sim::LoadModel(spec.scene_xml);
   const manifest::LoadedRobot robot = manifest::LoadRobot(spec.robot_file);
   const sim::ActionMap actions = sim::ActionMap::BuildAll(*model, robot.robot);
-  const auto task = sim::FindTask("aloha", "transfer_cube").create(spec, *model);
-  auto policy = policies::FindPolicy(policy_name, "transfer_cube").create({*model, spec, actions});
+  const auto task = embodiments::Builtin().FindTask("aloha", "transfer_cube").create(spec, *model);
+  auto policy = embodiments::Builtin()
+                    .FindPolicy(policy_name, "aloha", "transfer_cube")
+                    .create({*model, spec, actions});
   RolloutConfig config{.max_steps = steps, .substeps = spec.Substeps(*model), .chunks = {}};
   CallWatch watch;
   const std::atomic<bool> stop{false};

@@ -6,12 +6,17 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
+#include <vector>
 
-#include "manifest/error.h"
+#include "core/error.h"
 #include "manifest/yaml_document.h"
 
 namespace rsim::fuzz {
+
+// The canonical embodiment tags the parsers are fuzzed with (in rsim they come from the registry).
+inline const std::vector<std::string> kEmbodiments = {"aloha", "franka_panda", "pusht", "sawyer"};
 
 template <typename Parse>
 int RunOne(const std::uint8_t* data, std::size_t size, const char* label, Parse&& parse) {

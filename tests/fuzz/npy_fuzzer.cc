@@ -7,7 +7,7 @@
 #include <cstring>
 #include <string_view>
 
-#include "manifest/error.h"
+#include "core/error.h"
 #include "nn/npy.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

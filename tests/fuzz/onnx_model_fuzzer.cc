@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "manifest/error.h"
+#include "core/error.h"
 #include "nn/executor.h"
 #include "nn/model.h"
 

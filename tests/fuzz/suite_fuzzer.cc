@@ -8,6 +8,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return rsim::fuzz::RunOne(data, size, "fuzz/rsim_fuzz.yaml", [](const auto& document) {
-    (void)rsim::manifest::ParseSuite(document);
+    (void)rsim::manifest::ParseSuite(document, rsim::fuzz::kEmbodiments);
   });
 }

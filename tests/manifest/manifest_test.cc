@@ -39,6 +39,7 @@ actions: [pick]
 ManifestContext TestContext() {
   ManifestContext context;
   context.suite_ids = {"rsim_aloha_transfer_cube", "rsim_pusht"};
+  context.embodiments = testing::kEmbodiments;
   context.skill_dir = "/nonexistent/skill";
   context.require_local_weights = false;
   return context;

@@ -23,7 +23,7 @@ base_seed: 1000
 
 Suite Parse(const std::string& yaml,
             const std::string& file = "suites/rsim_aloha_transfer_cube.yaml") {
-  return ParseSuite(LoadYamlString(yaml, file)).suite;
+  return ParseSuite(LoadYamlString(yaml, file), testing::kEmbodiments).suite;
 }
 std::string ErrorOf(const std::string& yaml,
                     const std::string& file = "suites/rsim_aloha_transfer_cube.yaml") {

@@ -9,9 +9,14 @@
 #include <string>
 #include <vector>
 
-#include "manifest/error.h"
+#include "core/error.h"
 
 namespace rsim::manifest::testing {
+
+// The manifest layer takes its canonical embodiment tags from the caller (in rsim, the embodiment
+// registry); parser tests name their own.
+inline const std::vector<std::string> kEmbodiments = {"aloha",  "franka_panda",   "pusht",
+                                                      "sawyer", "so100_follower", "widowx"};
 
 // Returns `yaml` with the top-level line `key: ...` replaced by `replacement` (which may span
 // several lines, or be empty to drop the key). Appends `replacement` when `key` is absent.

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "manifest/error.h"
+#include "core/error.h"
 
 namespace rsim::nn {
 

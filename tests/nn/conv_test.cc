@@ -9,7 +9,7 @@
 #include <cmath>
 #include <functional>
 
-#include "manifest/error.h"
+#include "core/error.h"
 #include "nn/executor.h"
 #include "nn/model.h"
 

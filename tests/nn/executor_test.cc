@@ -15,7 +15,7 @@
 #include <fstream>
 #include <limits>
 
-#include "manifest/error.h"
+#include "core/error.h"
 #include "nn/executor.h"
 #include "nn/kernel.h"
 #include "nn/model.h"

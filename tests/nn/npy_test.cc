@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "manifest/error.h"
+#include "core/error.h"
 #include "tests/temp_path.h"
 
 namespace rsim::nn {

@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "manifest/error.h"
+#include "core/error.h"
 
 namespace rsim::policies {
 namespace {

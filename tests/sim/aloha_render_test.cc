@@ -15,7 +15,7 @@ namespace rsim::sim {
 namespace {
 
 const std::filesystem::path kScene =
-    std::filesystem::path(RSIM_SOURCE_DIR) / "scenes/aloha/transfer_cube/scene.xml";
+    std::filesystem::path(RSIM_SOURCE_DIR) / "embodiments/aloha/transfer_cube/scene.xml";
 
 struct Centroid {
   double row = 0, col = 0;

@@ -1,0 +1,22 @@
+#pragma once
+
+// Small string helpers every layer's messages use: the closest of a set of names to a typo, and
+// a readable list of choices.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rsim {
+
+// Suggests the closest of `choices` to `value` when it is a plausible typo (only the case
+// differs, or a small optimal-string-alignment distance), else "".
+std::string ClosestMatch(std::string_view value, const std::vector<std::string>& choices);
+
+// "did you mean 'X'?" when ClosestMatch finds X, else "".
+std::string DidYouMean(std::string_view value, const std::vector<std::string>& choices);
+
+// "a, b or c".
+std::string JoinChoices(const std::vector<std::string>& choices);
+
+}  // namespace rsim

@@ -1,0 +1,65 @@
+#pragma once
+
+// The base of ALOHA's scripted experts: two arms, each following timed end-effector waypoints
+// (policies/scripted/trajectory.h) through IK, the first reach in joint space (out of ALOHA's
+// start pose, wrist pitch near 0 with the forearm and wrist rolls nearly aligned, step-by-step
+// IK tends to take the flipped-wrist branch with both rolls near +-pi), and a hook for
+// closed-loop corrections each step. A task's expert lays out the waypoints (Plan) and corrects
+// them (Correct).
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "policies/scripted/expert.h"
+
+namespace rsim::embodiments::aloha {
+
+using policies::scripted::Quat;
+using policies::scripted::Vec3;
+using policies::scripted::operator+;
+using policies::scripted::operator-;
+using policies::scripted::operator*;
+
+// Normalised gripper action: 1 fully open, 0 closed (squeezing whatever is between the pads).
+inline constexpr double kOpen = 1.0;
+inline constexpr double kClosed = 0.0;
+
+struct BimanualArm {
+  policies::scripted::ExpertArm ik;
+  policies::scripted::Trajectory trajectory;
+  std::optional<Vec3> pos_override;  // closed-loop position target replacing the trajectory's
+  policies::scripted::IkTarget target;
+  int wrist_angle = -1;  // index in ik.q of the wrist pitch joint
+  // The first reach: joint space, from the start pose to an IK solution of the first waypoint.
+  double joint_move_end = 0;
+  std::vector<double> joint_move_from, joint_move_to;
+};
+
+class BimanualExpert : public policies::scripted::ScriptedExpert {
+ public:
+  void Reset(std::uint64_t seed) override;
+  void Act(const policies::Observation& observation, policies::ActionChunk& chunk) override;
+
+ protected:
+  enum Side { kLeft = 0, kRight = 1 };
+
+  BimanualExpert(const policies::PolicyContext& context, std::string name);
+
+  // Lays out both arms' waypoints; each trajectory already starts at the arm's current pose.
+  virtual void Plan(const mjData& data) = 0;
+  // Closed-loop corrections before the step's targets are read; `time` in seconds.
+  virtual void Correct(double /*time*/, const mjData& /*data*/) {}
+
+  BimanualArm& arm(Side side) { return arms_[side]; }
+
+ private:
+  BimanualArm MakeArm(const std::string& side) const;
+  void PlanFirstReach(BimanualArm& arm, const mjData& data);
+
+  std::array<BimanualArm, 2> arms_;
+  bool planned_ = false;
+  int start_step_ = 0;
+};
+
+}  // namespace rsim::embodiments::aloha
