@@ -10,11 +10,15 @@ add_custom_target(rsim_git_revision
 
 add_library(rsim_eval
   bench_command.cc
+  bench_loops.cc
+  bench_peers.cc
+  bench_probe.cc
   build_info.cc
   check_command.cc
   collect_command.cc
   cli.cc
   eval_command.cc
+  execute.cc
   fault_injection.cc
   gate.cc
   gate_command.cc
@@ -23,8 +27,11 @@ add_library(rsim_eval
   journal.cc
   matrix.cc
   nightly_command.cc
+  plan.cc
   policy_command.cc
+  progress.cc
   render_command.cc
+  report.cc
   session.cc
   results.cc
   rollout.cc

@@ -68,50 +68,51 @@ int CheckCommand(const Workspace& ws, const CheckOptions& options, std::ostream&
 
 namespace {
 
-class CheckCliCommand : public Command {
- public:
-  CLI::App* Register(CLI::App& app) override {
-    CLI::App* c = app.add_subcommand(
-        "check",
-        "Check a skill against an embodiment's scene: sensors onto cameras, actuators onto "
-        "actuator groups; every mismatch at once (exit 3 on any)");
-    c->add_option("--skill", options_.skill, "Skill name under rskills/, folder or rskill.yaml");
-    c->add_flag("--all", all_,
-                "Every in-tree skill on every embodiment, against the expected matrix (exit 1 "
-                "on any difference)");
-    c->add_option("--expected", expected_,
-                  "The expected matrix for --all (default: rskills/compatibility_matrix.yaml)");
-    c->add_option("--embodiment", options_.embodiment,
-                  "Embodiment to check against (default: the skill's first with a scene)");
-    c->add_option("--scene", options_.scene, "A custom rig's MJCF (with --robot)");
-    c->add_option("--robot", options_.robot, "The robot file describing --scene");
-    c->add_option("--width", options_.width, "Render width (default: each camera's own)");
-    c->add_option("--height", options_.height, "Render height (default: each camera's own)");
-    c->add_flag("--json", options_.json, "Print the report as JSON");
-    return c;
-  }
-  int Run(const Workspace& ws, const std::string&, std::ostream& out, std::ostream& err) override {
-    if (all_) {
-      return CheckAllCommand(
-          ws,
-          expected_.empty() ? (ws.skills_dir() / "compatibility_matrix.yaml").string() : expected_,
-          out);
-    }
-    if (options_.skill.empty()) {
-      err << "rsim check: give --skill S or --all\n";
-      return kExitBadInput;
-    }
-    return CheckCommand(ws, options_, out);
-  }
-
- private:
-  CheckOptions options_;
-  bool all_ = false;
-  std::string expected_;
+// `rsim check`'s flags: one skill's check, or the whole matrix.
+struct CheckCliOptions {
+  CheckOptions check;
+  bool all = false;
+  std::string expected;  // the matrix expectations for --all
 };
+
+void AddCheckFlags(CLI::App& c, CheckCliOptions& o) {
+  c.add_option("--skill", o.check.skill, "Skill name under rskills/, folder or rskill.yaml");
+  c.add_flag("--all", o.all,
+             "Every in-tree skill on every embodiment, against the expected matrix (exit 1 on "
+             "any difference)");
+  c.add_option("--expected", o.expected,
+               "The expected matrix for --all (default: rskills/compatibility_matrix.yaml)");
+  c.add_option("--embodiment", o.check.embodiment,
+               "Embodiment to check against (default: the skill's first with a scene)");
+  c.add_option("--scene", o.check.scene, "A custom rig's MJCF (with --robot)");
+  c.add_option("--robot", o.check.robot, "The robot file describing --scene");
+  c.add_option("--width", o.check.width, "Render width (default: each camera's own)");
+  c.add_option("--height", o.check.height, "Render height (default: each camera's own)");
+  c.add_flag("--json", o.check.json, "Print the report as JSON");
+}
 
 }  // namespace
 
-std::unique_ptr<Command> MakeCheckCommand() { return std::make_unique<CheckCliCommand>(); }
+std::unique_ptr<Command> MakeCheckCommand() {
+  return MakeCommand<CheckCliOptions>(
+      {.name = "check",
+       .help = "Check a skill against an embodiment's scene: sensors onto cameras, actuators onto "
+               "actuator groups; every mismatch at once (exit 3 on any)",
+       .flags = AddCheckFlags,
+       .run = [](const Workspace& ws, CheckCliOptions& o, std::ostream& out,
+                 std::ostream& err) -> int {
+         if (o.all) {
+           const std::string expected =
+               o.expected.empty() ? (ws.skills_dir() / "compatibility_matrix.yaml").string()
+                                  : o.expected;
+           return CheckAllCommand(ws, expected, out);
+         }
+         if (o.check.skill.empty()) {
+           err << "rsim check: give --skill S or --all\n";
+           return kExitBadInput;
+         }
+         return CheckCommand(ws, o.check, out);
+       }});
+}
 
 }  // namespace rsim::eval

@@ -175,6 +175,26 @@ void WriteEpisode(const fs::path& path, const RecordingPolicy& rec, const Sessio
   if (ec) throw Error("rsim collect: cannot rename " + tmp.string() + ": " + ec.message());
 }
 
+// dataset.json before its episodes: the format, provenance, what was recorded and how.
+nlohmann::json DatasetHeader(const Session& session, const CollectOptions& options,
+                             const std::string& gl_renderer) {
+  nlohmann::json dataset;
+  dataset["format"] = "rsim-act-hdf5/1";
+  dataset["provenance"] = BaseProvenance(options.command_line);
+  dataset["provenance"]["gl_renderer"] = gl_renderer;
+  dataset["skill"] = session.skill() ? session.skill()->manifest.name : "";
+  dataset["embodiment"] = session.embodiment();
+  dataset["task"] = session.spec().name;
+  dataset["policy"] = session.policy().name;
+  dataset["control_hz"] = session.spec().control_hz;
+  dataset["image_size"] = {session.render().height, session.render().width};
+  dataset["cameras"] = nlohmann::json::array();
+  for (const auto& c : session.cameras()) dataset["cameras"].push_back(c.feature_key);
+  dataset["episodes"] = nlohmann::json::array();
+
+  return dataset;
+}
+
 }  // namespace
 
 int CollectCommand(const Workspace& ws, const CollectOptions& options, std::ostream& out,
@@ -238,21 +258,7 @@ int CollectCommand(const Workspace& ws, const CollectOptions& options, std::ostr
   out << " at " << session->render().width << "x" << session->render().height << ", into "
       << dir.string() << '\n';
 
-  nlohmann::json dataset;
-  dataset["format"] = "rsim-act-hdf5/1";
-  dataset["provenance"] = BaseProvenance(options.command_line);
-  dataset["provenance"]["gl_renderer"] = frames.context().gl_renderer();
-  const std::string skill_name = session->skill() ? session->skill()->manifest.name : "";
-  dataset["skill"] = skill_name;
-  dataset["embodiment"] = session->embodiment();
-  dataset["task"] = spec.name;
-  dataset["policy"] = session->policy().name;
-  dataset["control_hz"] = spec.control_hz;
-  dataset["image_size"] = {session->render().height, session->render().width};
-  dataset["cameras"] = nlohmann::json::array();
-  for (const auto& c : session->cameras()) dataset["cameras"].push_back(c.feature_key);
-  dataset["episodes"] = nlohmann::json::array();
-
+  nlohmann::json dataset = DatasetHeader(*session, options, frames.context().gl_renderer());
   const auto start = std::chrono::steady_clock::now();
   int kept = 0, successes = 0;
   for (int i = 0; i < options.episodes; ++i) {
@@ -275,7 +281,7 @@ int CollectCommand(const Workspace& ws, const CollectOptions& options, std::ostr
         meta.task = spec.name;
         meta.embodiment = session->embodiment();
         meta.policy = session->policy().name;
-        meta.skill = skill_name;
+        meta.skill = dataset["skill"].get<std::string>();
         WriteEpisode(dir / file, policy, *session, meta);
       } catch (const Error& e) {
         err << e.what() << '\n';
@@ -308,41 +314,28 @@ int CollectCommand(const Workspace& ws, const CollectOptions& options, std::ostr
   return kExitOk;
 }
 
-namespace {
-
-class CollectCliCommand : public Command {
- public:
-  CLI::App* Register(CLI::App& app) override {
-    CLI::App* c = app.add_subcommand(
-        "collect",
-        "Record demonstrations (HDF5 episodes, docs/datasets.md) from a scripted expert");
-    c->add_option("--skill", options_.skill, "Skill whose cameras and actions the data serves")
-        ->required();
-    c->add_option("--policy", options_.policy, "Demonstrating policy (default: scripted)");
-    c->add_option("--task", options_.task, "Task (default: the skill's evaluated task)");
-    c->add_option("--episodes", options_.episodes, "Episodes")->capture_default_str();
-    c->add_option("--seed", options_.seed, "Seed of the first episode (training seeds)")
-        ->capture_default_str();
-    c->add_option("--width", options_.width, "Render width (default: the cameras' own)");
-    c->add_option("--height", options_.height, "Render height (default: the cameras' own)");
-    c->add_option("--max-steps", options_.max_steps, "Steps per episode (default: task's)");
-    c->add_option("--out", options_.out, "Dataset folder to create")->required();
-    c->add_flag("--only-successes", options_.only_successes, "Keep successful episodes only");
-    AddRendererOption(*c, options_.renderer);
-    return c;
-  }
-  int Run(const Workspace& ws, const std::string& command_line, std::ostream& out,
-          std::ostream& err) override {
-    options_.command_line = command_line;
-    return CollectCommand(ws, options_, out, err);
-  }
-
- private:
-  CollectOptions options_;
-};
-
-}  // namespace
-
-std::unique_ptr<Command> MakeCollectCommand() { return std::make_unique<CollectCliCommand>(); }
+std::unique_ptr<Command> MakeCollectCommand() {
+  return MakeCommand<CollectOptions>(
+      {.name = "collect",
+       .help = "Record demonstrations (HDF5 episodes, docs/datasets.md) from a scripted expert",
+       .flags =
+           [](CLI::App& c, CollectOptions& o) {
+             c.add_option("--skill", o.skill, "Skill whose cameras and actions the data serves")
+                 ->required();
+             c.add_option("--policy", o.policy, "Demonstrating policy (default: scripted)");
+             c.add_option("--task", o.task, "Task (default: the skill's evaluated task)");
+             c.add_option("--episodes", o.episodes, "Episodes")->capture_default_str();
+             c.add_option("--seed", o.seed, "Seed of the first episode (training seeds)")
+                 ->capture_default_str();
+             c.add_option("--width", o.width, "Render width (default: the cameras' own)");
+             c.add_option("--height", o.height, "Render height (default: the cameras' own)");
+             c.add_option("--max-steps", o.max_steps, "Steps per episode (default: task's)");
+             c.add_option("--out", o.out, "Dataset folder to create")->required();
+             c.add_flag("--only-successes", o.only_successes, "Keep successful episodes only");
+             AddRendererOption(c, o.renderer);
+           },
+       .run = [](const Workspace& ws, CollectOptions& o, std::ostream& out,
+                 std::ostream& err) -> int { return CollectCommand(ws, o, out, err); }});
+}
 
 }  // namespace rsim::eval

@@ -130,65 +130,58 @@ int Schema(const Workspace& ws, const std::string& what, std::ostream& out) {
   return kExitOk;
 }
 
-class ValidateCommand : public Command {
- public:
-  CLI::App* Register(CLI::App& app) override {
-    CLI::App* c = app.add_subcommand(
-        "validate",
-        "Validate rSkill manifests, robot files and suite files (default: all in-tree)");
-    c->add_option("files", options_.files, "Files to validate");
-    c->add_option("--as", options_.as, "Treat every file as this kind")
-        ->check(CLI::IsMember({"manifest", "robot", "suite"}));
-    c->add_flag("--explain", options_.explain,
-                "Print each manifest normalised: defaults, derived fields, resolved weights");
-    return c;
-  }
-  int Run(const Workspace& ws, const std::string&, std::ostream& out, std::ostream& err) override {
-    return Validate(ws, options_, out, err);
-  }
-
- private:
-  ValidateOptions options_;
-};
-
-class ListCommand : public Command {
- public:
-  CLI::App* Register(CLI::App& app) override {
-    CLI::App* c = app.add_subcommand("list", "List in-tree skills, embodiments or suites");
-    c->add_option("what", what_, "skills | embodiments | suites")
-        ->required()
-        ->check(CLI::IsMember({"skills", "embodiments", "suites"}));
-    return c;
-  }
-  int Run(const Workspace& ws, const std::string&, std::ostream& out, std::ostream&) override {
-    return List(ws, what_, out);
-  }
-
- private:
-  std::string what_;
-};
-
-class SchemaCommand : public Command {
- public:
-  CLI::App* Register(CLI::App& app) override {
-    CLI::App* c = app.add_subcommand("schema", "Print a JSON Schema (draft 2020-12)");
-    c->add_option("what", what_, "manifest | robot | suite")
-        ->required()
-        ->check(CLI::IsMember({"manifest", "robot", "suite"}));
-    return c;
-  }
-  int Run(const Workspace& ws, const std::string&, std::ostream& out, std::ostream&) override {
-    return Schema(ws, what_, out);
-  }
-
- private:
-  std::string what_;
+// `rsim list` and `rsim schema` take one word.
+struct WhatOptions {
+  std::string what;
 };
 
 }  // namespace
 
-std::unique_ptr<Command> MakeValidateCommand() { return std::make_unique<ValidateCommand>(); }
-std::unique_ptr<Command> MakeListCommand() { return std::make_unique<ListCommand>(); }
-std::unique_ptr<Command> MakeSchemaCommand() { return std::make_unique<SchemaCommand>(); }
+std::unique_ptr<Command> MakeValidateCommand() {
+  return MakeCommand<ValidateOptions>(
+      {.name = "validate",
+       .help = "Validate rSkill manifests, robot files and suite files (default: all in-tree)",
+       .flags =
+           [](CLI::App& c, ValidateOptions& o) {
+             c.add_option("files", o.files, "Files to validate");
+             c.add_option("--as", o.as, "Treat every file as this kind")
+                 ->check(CLI::IsMember({"manifest", "robot", "suite"}));
+             c.add_flag(
+                 "--explain", o.explain,
+                 "Print each manifest normalised: defaults, derived fields, resolved weights");
+           },
+       .run = [](const Workspace& ws, ValidateOptions& o, std::ostream& out,
+                 std::ostream& err) -> int { return Validate(ws, o, out, err); }});
+}
+
+std::unique_ptr<Command> MakeListCommand() {
+  return MakeCommand<WhatOptions>(
+      {.name = "list",
+       .help = "List in-tree skills, embodiments or suites",
+       .flags =
+           [](CLI::App& c, WhatOptions& o) {
+             c.add_option("what", o.what, "skills | embodiments | suites")
+                 ->required()
+                 ->check(CLI::IsMember({"skills", "embodiments", "suites"}));
+           },
+       .run = [](const Workspace& ws, WhatOptions& o, std::ostream& out, std::ostream&) -> int {
+         return List(ws, o.what, out);
+       }});
+}
+
+std::unique_ptr<Command> MakeSchemaCommand() {
+  return MakeCommand<WhatOptions>(
+      {.name = "schema",
+       .help = "Print a JSON Schema (draft 2020-12)",
+       .flags =
+           [](CLI::App& c, WhatOptions& o) {
+             c.add_option("what", o.what, "manifest | robot | suite")
+                 ->required()
+                 ->check(CLI::IsMember({"manifest", "robot", "suite"}));
+           },
+       .run = [](const Workspace& ws, WhatOptions& o, std::ostream& out, std::ostream&) -> int {
+         return Schema(ws, o.what, out);
+       }});
+}
 
 }  // namespace rsim::eval

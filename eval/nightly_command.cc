@@ -79,84 +79,53 @@ std::string Chart(const std::vector<std::pair<std::string, double>>& points) {
   return svg.str();
 }
 
-}  // namespace
-
-int NightlyCommand(const Workspace& ws, const NightlyOptions& options, std::ostream& out,
-                   std::ostream& err) {
-  const fs::path dir = options.out;
-  fs::create_directories(dir);
-  const auto suites = manifest::LoadSuites(ws.suites_dir(), ws.embodiments().names());
-  const manifest::ManifestContext context = ws.ManifestContext();
-  std::vector<Row> rows;
-  const auto start = std::chrono::steady_clock::now();
-  for (const auto& file : ws.SkillManifests()) {
-    const std::string skill = file.parent_path().filename().string();
-    const manifest::LoadedManifest loaded = manifest::LoadManifest(file, context);
-    for (const manifest::Suite& suite : SuitesOf(loaded.manifest, suites)) {
-      EvalOptions eval;
-      eval.skill = file.string();
-      eval.suite = suite.id;
-      eval.jobs = options.jobs;
-      eval.out = (dir / skill / suite.id).string();
-      eval.renderer = options.renderer;
-      eval.progress_bar = false;
-      eval.command_line = options.command_line;
-      nlohmann::json result;
-      std::ostringstream quiet;
-      try {
-        result = RunEvaluation(ws, eval, quiet, quiet);
-      } catch (const PolicyUnavailable&) {
-        break;  // not runnable here: no suite of this skill is
-      } catch (const MismatchError& e) {
-        rows.push_back(
-            {skill, suite.id, 0, 0, 0, 0, 0, std::string("does not fit: ") + e.what(), true, ""});
-        continue;
-      }
-      Row row{skill, suite.id};
-      row.score = result["summary"]["score"].get<double>();
-      row.low = result["summary"]["success_rate_wilson95"][0].get<double>();
-      row.high = result["summary"]["success_rate_wilson95"][1].get<double>();
-      row.wall_s = result["summary"]["wall_s"].get<double>();
-      row.episodes = result["summary"]["episodes"].get<int>();
-      if (const std::optional<nlohmann::json> record = ReadRecord(file, suite.id)) {
-        const nlohmann::json& base = *record;
-        std::vector<bool> a, b;
-        for (std::size_t i = 0; i < std::min(base["episodes"].size(), result["episodes"].size());
-             ++i) {
-          a.push_back(base["episodes"][i]["success"].get<bool>());
-          b.push_back(result["episodes"][i]["success"].get<bool>());
-        }
-        const PairedVerdict v = ComparePaired(a, b);
-        row.gate_failed = v.regression;
-        row.gate = (v.regression ? "FAIL: " : "pass: ") + v.reason;
-      }
-      if (options.videos) {
-        RunOptions run;
-        run.skill = file.string();
-        run.task = suite.tasks.front();
-        run.seed = static_cast<std::uint64_t>(suite.base_seed);
-        run.video = (dir / skill / (suite.id + ".mp4")).string();
-        run.renderer = options.renderer;
-        std::ostringstream video_out, video_err;
-        if (RunCommand(ws, run, video_out, video_err) == kExitOk) {
-          row.video = (fs::path(skill) / (suite.id + ".mp4")).string();
-        }
-      }
-      out << (row.gate_failed ? "FAIL " : "ok   ") << skill << " / " << suite.id << ": score "
-          << row.score << " over " << row.episodes << " episodes (" << row.gate << ")\n";
-      rows.push_back(row);
+// One finished suite run: its score and interval, and the gate against the skill's record.
+Row RowOf(const std::string& skill, const std::string& suite, const nlohmann::json& result,
+          const fs::path& manifest) {
+  Row row{skill, suite};
+  row.score = result["summary"]["score"].get<double>();
+  row.low = result["summary"]["success_rate_wilson95"][0].get<double>();
+  row.high = result["summary"]["success_rate_wilson95"][1].get<double>();
+  row.wall_s = result["summary"]["wall_s"].get<double>();
+  row.episodes = result["summary"]["episodes"].get<int>();
+  if (const std::optional<nlohmann::json> record = ReadRecord(manifest, suite)) {
+    const nlohmann::json& base = *record;
+    std::vector<bool> a, b;
+    for (std::size_t i = 0; i < std::min(base["episodes"].size(), result["episodes"].size()); ++i) {
+      a.push_back(base["episodes"][i]["success"].get<bool>());
+      b.push_back(result["episodes"][i]["success"].get<bool>());
     }
+    const PairedVerdict v = ComparePaired(a, b);
+    row.gate_failed = v.regression;
+    row.gate = (v.regression ? "FAIL: " : "pass: ") + v.reason;
   }
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return row;
+}
 
+// Films the suite's first episode beside its results; returns the video's path below the
+// nightly folder, or "" when it could not be made.
+std::string FilmFirstEpisode(const Workspace& ws, const NightlyOptions& options,
+                             const fs::path& manifest, const manifest::Suite& suite) {
+  const std::string skill = manifest.parent_path().filename().string();
+  RunOptions run;
+  run.skill = manifest.string();
+  run.task = suite.tasks.front();
+  run.seed = static_cast<std::uint64_t>(suite.base_seed);
+  run.video = (fs::path(options.out) / skill / (suite.id + ".mp4")).string();
+  run.renderer = options.renderer;
+  std::ostringstream video_out, video_err;
+  if (RunCommand(ws, run, video_out, video_err) != kExitOk) return "";
+  return (fs::path(skill) / (suite.id + ".mp4")).string();
+}
+
+// summary.json, summary.md and index.html (with a chart per skill and suite across the earlier
+// nightlies beside `dir`).
+void WritePages(const fs::path& dir, const std::vector<Row>& rows, double wall_s,
+                const std::string& command_line) {
   // summary.json
-  nlohmann::json summary = {{"provenance", BaseProvenance(options.command_line)},
-                            {"wall_s", wall_s}};
+  nlohmann::json summary = {{"provenance", BaseProvenance(command_line)}, {"wall_s", wall_s}};
   summary["runs"] = nlohmann::json::array();
-  bool failed = false;
   for (const Row& r : rows) {
-    failed = failed || r.gate_failed;
     summary["runs"].push_back({{"skill", r.skill},
                                {"suite", r.suite},
                                {"score", r.score},
@@ -207,39 +176,86 @@ int NightlyCommand(const Workspace& ws, const NightlyOptions& options, std::ostr
   md << "\nwall time " << std::setprecision(1) << wall_s << " s\n";
   std::ofstream(dir / "summary.md") << md.str();
   std::ofstream(dir / "index.html") << html.str();
+}
+
+}  // namespace
+
+int NightlyCommand(const Workspace& ws, const NightlyOptions& options, std::ostream& out,
+                   std::ostream& err) {
+  const fs::path dir = options.out;
+  fs::create_directories(dir);
+  const auto suites = manifest::LoadSuites(ws.suites_dir(), ws.embodiments().names());
+  const manifest::ManifestContext context = ws.ManifestContext();
+  std::vector<Row> rows;
+  const auto start = std::chrono::steady_clock::now();
+  // Every (skill, suite) pair first, so that progress can say "3/12".
+  std::vector<std::pair<fs::path, std::vector<manifest::Suite>>> plan;
+  std::size_t total = 0;
+  for (const auto& file : ws.SkillManifests()) {
+    plan.emplace_back(file, SuitesOf(manifest::LoadManifest(file, context).manifest, suites));
+    total += plan.back().second.size();
+  }
+  std::size_t started = 0;
+  for (const auto& [file, skill_suites] : plan) {
+    const std::string skill = file.parent_path().filename().string();
+    for (const manifest::Suite& suite : skill_suites) {
+      ++started;
+      err << "nightly [" << started << "/" << total << "] " << skill << " / " << suite.id << '\n';
+      EvalOptions eval;
+      eval.skill = file.string();
+      eval.suite = suite.id;
+      eval.jobs = options.jobs;
+      eval.out = (dir / skill / suite.id).string();
+      eval.renderer = options.renderer;
+      eval.progress_label = "  " + skill + " / " + suite.id;
+      eval.command_line = options.command_line;
+      nlohmann::json result;
+      std::ostringstream quiet;  // the summary line below says it shorter
+      try {
+        result = RunEvaluation(ws, eval, quiet, err);
+      } catch (const PolicyUnavailable& e) {
+        err << "  skipped: " << e.what() << '\n';
+        started += skill_suites.size() - (&suite - skill_suites.data()) - 1;
+        break;  // not runnable here: no suite of this skill is
+      } catch (const MismatchError& e) {
+        rows.push_back(
+            {skill, suite.id, 0, 0, 0, 0, 0, std::string("does not fit: ") + e.what(), true, ""});
+        continue;
+      }
+      Row row = RowOf(skill, suite.id, result, file);
+      if (options.videos) row.video = FilmFirstEpisode(ws, options, file, suite);
+      out << (row.gate_failed ? "FAIL " : "ok   ") << skill << " / " << suite.id << ": score "
+          << row.score << " over " << row.episodes << " episodes (" << row.gate << ")\n";
+      rows.push_back(row);
+    }
+  }
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  WritePages(dir, rows, wall_s, options.command_line);
+  const bool failed =
+      std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.gate_failed; });
   out << "nightly: " << rows.size() << " suite runs in " << std::setprecision(1) << wall_s
       << " s -> " << (dir / "index.html").string() << '\n';
   if (rows.empty()) err << "rsim nightly: no runnable skill found\n";
   return failed ? kExitGateFailed : kExitOk;
 }
 
-namespace {
-
-class NightlyCliCommand : public Command {
- public:
-  CLI::App* Register(CLI::App& app) override {
-    CLI::App* c = app.add_subcommand(
-        "nightly", "Run every runnable skill's suites, gate them, and write a summary page");
-    c->add_option("--out", options_.out, "Output folder, e.g. results/nightly/2026-12-12")
-        ->required();
-    c->add_option("--jobs", options_.jobs, "Worker threads")->capture_default_str();
-    c->add_flag(
-        "--no-videos", [this](std::int64_t) { options_.videos = false; },
-        "Skip filming the first episode of each suite");
-    return c;
-  }
-  int Run(const Workspace& ws, const std::string& command_line, std::ostream& out,
-          std::ostream& err) override {
-    options_.command_line = command_line;
-    return NightlyCommand(ws, options_, out, err);
-  }
-
- private:
-  NightlyOptions options_;
-};
-
-}  // namespace
-
-std::unique_ptr<Command> MakeNightlyCommand() { return std::make_unique<NightlyCliCommand>(); }
+std::unique_ptr<Command> MakeNightlyCommand() {
+  return MakeCommand<NightlyOptions>(
+      {.name = "nightly",
+       .help = "Run every runnable skill's suites, gate them, and write a summary page",
+       .flags =
+           [](CLI::App& c, NightlyOptions& o) {
+             c.add_option("--out", o.out, "Output folder, e.g. results/nightly/2026-12-12")
+                 ->required();
+             c.add_option("--jobs", o.jobs, "Worker threads")->capture_default_str();
+             c.add_flag(
+                 "--no-videos", [&o](std::int64_t) { o.videos = false; },
+                 "Skip filming the first episode of each suite");
+           },
+       .run = [](const Workspace& ws, NightlyOptions& o, std::ostream& out,
+                 std::ostream& err) -> int { return NightlyCommand(ws, o, out, err); }});
+}
 
 }  // namespace rsim::eval

@@ -18,7 +18,8 @@ struct NightlyOptions {
 // Runs every runnable skill's suites (a skill whose own policy rsim can run), compares each with
 // its recorded baseline (the dynamic gate), and writes summary.json, summary.md and index.html
 // (a success-rate chart per skill across the earlier nightlies beside `out`, and the videos).
-// Returns 0, or 1 if a gate failed.
+// Progress goes to `err`: "nightly [i/N] skill / suite", then each episode as `rsim eval` shows
+// it (a bar on a terminal, a line per episode otherwise). Returns 0, or 1 if a gate failed.
 int NightlyCommand(const Workspace& ws, const NightlyOptions& options, std::ostream& out,
                    std::ostream& err);
 

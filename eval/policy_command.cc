@@ -261,9 +261,8 @@ int Conformance(const PolicyOptions& options, std::ostream& out, std::ostream& e
 
 namespace {
 
-CLI::App* AddPolicyCommand(CLI::App& app, PolicyOptions& options) {
-  CLI::App* policy =
-      app.add_subcommand("policy", "ONNX models on rsim's own executor: inspect, run, conformance");
+void AddPolicyFlags(CLI::App& policy_command, PolicyOptions& options) {
+  CLI::App* policy = &policy_command;
   policy->require_subcommand(1);
   CLI::App* inspect = policy->add_subcommand(
       "inspect",
@@ -295,21 +294,7 @@ CLI::App* AddPolicyCommand(CLI::App& app, PolicyOptions& options) {
   conformance->add_option("--skips", options.skips,
                           "Skip list (default: the installed nn/conformance_skips.txt)");
   conformance->callback([&options] { options.action = "conformance"; });
-  return policy;
 }
-
-class PolicyCliCommand : public Command {
- public:
-  CLI::App* Register(CLI::App& app) override { return AddPolicyCommand(app, options_); }
-  int Run(const Workspace&, const std::string&, std::ostream& out, std::ostream& err) override {
-    return PolicyCommand(options_, out, err);
-  }
-  // A model file in, numbers out; only conformance's default skip list is rsim data.
-  bool needs_workspace() const override { return false; }
-
- private:
-  PolicyOptions options_;
-};
 
 }  // namespace
 
@@ -321,6 +306,16 @@ int PolicyCommand(const PolicyOptions& options, std::ostream& out, std::ostream&
   return kExitBadInput;
 }
 
-std::unique_ptr<Command> MakePolicyCommand() { return std::make_unique<PolicyCliCommand>(); }
+std::unique_ptr<Command> MakePolicyCommand() {
+  return MakeCommand<PolicyOptions>(
+      {.name = "policy",
+       .help = "ONNX models on rsim's own executor: inspect, run, conformance",
+       .flags = AddPolicyFlags,
+       .run = [](const Workspace&, PolicyOptions& o, std::ostream& out, std::ostream& err) -> int {
+         return PolicyCommand(o, out, err);
+       },
+       // A model file in, numbers out; only conformance's default skip list is rsim data.
+       .needs_workspace = false});
+}
 
 }  // namespace rsim::eval

@@ -60,33 +60,23 @@ int RenderStillCommand(const Workspace& ws, const RenderStillOptions& options, s
   return kExitOk;
 }
 
-namespace {
-
-class RenderCliCommand : public Command {
- public:
-  CLI::App* Register(CLI::App& app) override {
-    CLI::App* c =
-        app.add_subcommand("render", "Render a task's reset state from a robot camera to a PNG");
-    c->add_option("--embodiment", options_.embodiment, "Embodiment")->required();
-    c->add_option("--task", options_.task, "Task (default: the embodiment's first)");
-    c->add_option("--camera", options_.camera, "Robot camera (default: the first)");
-    c->add_option("--seed", options_.seed, "Episode seed of the reset")->capture_default_str();
-    c->add_option("--width", options_.width, "Width (default: the camera's)");
-    c->add_option("--height", options_.height, "Height (default: the camera's)");
-    c->add_option("--out", options_.out, "PNG file to write")->required();
-    AddRendererOption(*c, options_.renderer);
-    return c;
-  }
-  int Run(const Workspace& ws, const std::string&, std::ostream& out, std::ostream&) override {
-    return RenderStillCommand(ws, options_, out);
-  }
-
- private:
-  RenderStillOptions options_;
-};
-
-}  // namespace
-
-std::unique_ptr<Command> MakeRenderCommand() { return std::make_unique<RenderCliCommand>(); }
+std::unique_ptr<Command> MakeRenderCommand() {
+  return MakeCommand<RenderStillOptions>(
+      {.name = "render",
+       .help = "Render a task's reset state from a robot camera to a PNG",
+       .flags =
+           [](CLI::App& c, RenderStillOptions& o) {
+             c.add_option("--embodiment", o.embodiment, "Embodiment")->required();
+             c.add_option("--task", o.task, "Task (default: the embodiment's first)");
+             c.add_option("--camera", o.camera, "Robot camera (default: the first)");
+             c.add_option("--seed", o.seed, "Episode seed of the reset")->capture_default_str();
+             c.add_option("--width", o.width, "Width (default: the camera's)");
+             c.add_option("--height", o.height, "Height (default: the camera's)");
+             c.add_option("--out", o.out, "PNG file to write")->required();
+             AddRendererOption(c, o.renderer);
+           },
+       .run = [](const Workspace& ws, RenderStillOptions& o, std::ostream& out,
+                 std::ostream&) -> int { return RenderStillCommand(ws, o, out); }});
+}
 
 }  // namespace rsim::eval

@@ -114,23 +114,9 @@ EpisodeResult EpisodeRunner::Run(std::uint64_t seed, StepObserver* observer) {
   result.policy_call_ms.reserve(static_cast<std::size_t>(config_.max_steps));
   Reset();
   mjData& d = *data_;
-  std::string error;
-  // Task code is C++ and may throw: it runs outside any jump region and wraps its own MuJoCo
-  // calls (sim::Forward), whose errors arrive here as sim::MujocoError.
-  try {
-    task_.Reset(model_, d, seed);
-  } catch (const sim::MujocoError& e) {
-    result.outcome = Outcome::kSimError;
-    result.detail = std::string("reset: MuJoCo: ") + e.what();
-    return result;
-  } catch (const std::exception& e) {
-    result.outcome = Outcome::kSimError;
-    result.detail = std::string("reset: ") + e.what();
-    return result;
-  }
+  if (!ResetTask(seed, result)) return result;
   policy_.Reset(seed);
   if (observer) observer->OnReset(d);
-  const std::size_t dim = actions_.dim();
 
   for (int step = 0; step < config_.max_steps; ++step) {
     if (config_.stop != nullptr && config_.stop->load(std::memory_order_relaxed)) {
@@ -142,6 +128,7 @@ EpisodeResult EpisodeRunner::Run(std::uint64_t seed, StepObserver* observer) {
     std::span<const policies::ImageView> images;
     if (frames_ != nullptr) {
       const auto start = Clock::now();
+      std::string error;
       const bool rendered = frames_->Render(d, &error);
       result.total.render_ms += MillisecondsSince(start);
       if (!rendered) {
@@ -153,113 +140,25 @@ EpisodeResult EpisodeRunner::Run(std::uint64_t seed, StepObserver* observer) {
       if (observer) observer->OnObserved(step, images);
     }
     actions_.ReadState(d, state_);
-
     // Decide.
     if (!NextAction(step, action_)) {
-      policies::Observation obs{step, state_, images, &d};
-      const bool first_call = result.policy_calls == 0;
-      const double hard_ms = config_.latency.HardLimitMs(first_call);
-      const auto start = Clock::now();
-      if (config_.watch != nullptr) {
-        const std::int64_t start_ns =
-            std::chrono::duration_cast<std::chrono::nanoseconds>(start.time_since_epoch()).count();
-        config_.watch->started_ns.store(start_ns, std::memory_order_relaxed);
-        config_.watch->deadline_ns.store(start_ns + static_cast<std::int64_t>(hard_ms * 1e6),
-                                         std::memory_order_release);
-      }
-      bool thrown = false;
-      try {
-        policy_.Act(obs, chunk_);
-      } catch (const std::exception& e) {
-        thrown = true;
-        result.detail = std::string("policy: ") + e.what();
-      } catch (...) {
-        thrown = true;
-        result.detail = "policy: unknown exception";
-      }
-      if (config_.watch != nullptr) config_.watch->deadline_ns.store(0, std::memory_order_release);
-      if (thrown) {
-        result.outcome = Outcome::kPolicyError;
-        break;
-      }
-      const double ms = MillisecondsSince(start);
-      result.total.policy_ms += ms;
-      result.policy_call_ms.push_back(ms);
-      ++result.policy_calls;
-      if (ms > hard_ms) {
-        // Its answer comes too late to be used: nothing of it is applied.
-        result.outcome = Outcome::kPolicyTimeout;
-        char text[200];
-        std::snprintf(text, sizeof(text),
-                      "policy call %d at step %d took %.1f ms; hard limit %.1f ms (max(%g x "
-                      "budget %g ms, floor %g ms))",
-                      result.policy_calls, step, ms, hard_ms, config_.latency.hard_factor,
-                      config_.latency.BudgetMs(first_call), config_.latency.hard_floor_ms);
-        result.detail = text;
-        break;
-      }
-      if (ms > config_.latency.ViolationMs(first_call)) ++result.budget_violations;
-      if (chunk_.rows < 1 || chunk_.dim != static_cast<int>(dim) ||
-          chunk_.values.size() != static_cast<std::size_t>(chunk_.rows) * dim) {
-        result.outcome = Outcome::kActionInvalid;
-        result.detail = "policy returned a chunk of " + std::to_string(chunk_.rows) + " x " +
-                        std::to_string(chunk_.dim) + "; expected rows >= 1 x " +
-                        std::to_string(dim);
-        break;
-      }
+      if (!CallPolicy(step, images, result)) break;
       if (config_.chunks.temporal_ensemble_coefficient) {
-        std::swap(history_[history_next_], chunk_);
-        history_start_[history_next_] = step;
-        history_next_ = (history_next_ + 1) % static_cast<int>(history_.size());
-        history_count_ = std::min<int>(history_count_ + 1, static_cast<int>(history_.size()));
-        // Average every stored chunk's prediction for this step, oldest first.
-        std::fill(action_.begin(), action_.end(), 0.0);
-        double weight_sum = 0;
-        int i = 0;
-        for (int k = history_count_; k >= 1; --k) {
-          const int slot = (history_next_ - k + static_cast<int>(history_.size())) %
-                           static_cast<int>(history_.size());
-          const int row = step - history_start_[slot];
-          if (row < 0 || row >= history_[slot].rows) continue;
-          const double w = std::exp(-*config_.chunks.temporal_ensemble_coefficient * i++);
-          const auto values = history_[slot].Row(row);
-          for (std::size_t j = 0; j < dim; ++j) action_[j] += w * values[j];
-          weight_sum += w;
-        }
-        for (double& v : action_) v /= weight_sum;
+        EnsembleAction(step);
       } else {
         chunk_row_ = 0;
         chunk_executed_ = 0;
         NextAction(step, action_);
       }
     }
-    bool finite = true;
-    for (double v : action_) finite = finite && std::isfinite(v);
-    if (!finite) {
+    if (!std::all_of(action_.begin(), action_.end(), [](double v) { return std::isfinite(v); })) {
       result.outcome = Outcome::kActionInvalid;
       result.detail = "policy returned a NaN or infinite action at step " + std::to_string(step);
       break;
     }
-
     // Act.
     result.clamped_values += actions_.Apply(action_, d);
-    const auto start = Clock::now();
-    auto physics = [&] {
-      for (int s = 0; s < config_.substeps; ++s) mj_step(&model_, &d);
-    };
-    const bool stepped = sim::Guarded(physics, &error);
-    result.total.physics_ms += MillisecondsSince(start);
-    if (!stepped) {
-      result.outcome = Outcome::kSimError;
-      result.detail = "MuJoCo: " + error;
-      break;
-    }
-    if (const char* why = DivergenceWarning(d)) {
-      result.outcome = Outcome::kDiverged;
-      result.detail = std::string("diverged at step ") + std::to_string(step) + ": " + why;
-      break;
-    }
-
+    if (!StepPhysics(step, result)) break;
     // Score.
     const double reward = task_.Reward(model_, d);
     result.sum_reward += reward;
@@ -271,6 +170,121 @@ EpisodeResult EpisodeRunner::Run(std::uint64_t seed, StepObserver* observer) {
     if (observer) observer->OnStep(step, d, reward);
   }
   return result;
+}
+
+bool EpisodeRunner::ResetTask(std::uint64_t seed, EpisodeResult& result) {
+  // Task code is C++ and may throw: it runs outside any jump region and wraps its own MuJoCo
+  // calls (sim::Forward), whose errors arrive here as sim::MujocoError.
+  try {
+    task_.Reset(model_, *data_, seed);
+    return true;
+  } catch (const sim::MujocoError& e) {
+    result.detail = std::string("reset: MuJoCo: ") + e.what();
+  } catch (const std::exception& e) {
+    result.detail = std::string("reset: ") + e.what();
+  }
+  result.outcome = Outcome::kSimError;
+  return false;
+}
+
+bool EpisodeRunner::CallPolicy(int step, std::span<const policies::ImageView> images,
+                               EpisodeResult& result) {
+  const std::size_t dim = actions_.dim();
+  policies::Observation obs{step, state_, images, data_.get()};
+  const bool first_call = result.policy_calls == 0;
+  const double hard_ms = config_.latency.HardLimitMs(first_call);
+  const auto start = Clock::now();
+  if (config_.watch != nullptr) {
+    const std::int64_t start_ns =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(start.time_since_epoch()).count();
+    config_.watch->started_ns.store(start_ns, std::memory_order_relaxed);
+    config_.watch->deadline_ns.store(start_ns + static_cast<std::int64_t>(hard_ms * 1e6),
+                                     std::memory_order_release);
+  }
+  bool thrown = false;
+  try {
+    policy_.Act(obs, chunk_);
+  } catch (const std::exception& e) {
+    thrown = true;
+    result.detail = std::string("policy: ") + e.what();
+  } catch (...) {
+    thrown = true;
+    result.detail = "policy: unknown exception";
+  }
+  if (config_.watch != nullptr) config_.watch->deadline_ns.store(0, std::memory_order_release);
+  if (thrown) {
+    result.outcome = Outcome::kPolicyError;
+    return false;
+  }
+  const double ms = MillisecondsSince(start);
+  result.total.policy_ms += ms;
+  result.policy_call_ms.push_back(ms);
+  ++result.policy_calls;
+  if (ms > hard_ms) {
+    // Its answer comes too late to be used: nothing of it is applied.
+    result.outcome = Outcome::kPolicyTimeout;
+    char text[200];
+    std::snprintf(text, sizeof(text),
+                  "policy call %d at step %d took %.1f ms; hard limit %.1f ms (max(%g x "
+                  "budget %g ms, floor %g ms))",
+                  result.policy_calls, step, ms, hard_ms, config_.latency.hard_factor,
+                  config_.latency.BudgetMs(first_call), config_.latency.hard_floor_ms);
+    result.detail = text;
+    return false;
+  }
+  if (ms > config_.latency.ViolationMs(first_call)) ++result.budget_violations;
+  if (chunk_.rows < 1 || chunk_.dim != static_cast<int>(dim) ||
+      chunk_.values.size() != static_cast<std::size_t>(chunk_.rows) * dim) {
+    result.outcome = Outcome::kActionInvalid;
+    result.detail = "policy returned a chunk of " + std::to_string(chunk_.rows) + " x " +
+                    std::to_string(chunk_.dim) + "; expected rows >= 1 x " + std::to_string(dim);
+    return false;
+  }
+  return true;
+}
+
+void EpisodeRunner::EnsembleAction(int step) {
+  std::swap(history_[history_next_], chunk_);
+  history_start_[history_next_] = step;
+  const int slots = static_cast<int>(history_.size());
+  history_next_ = (history_next_ + 1) % slots;
+  history_count_ = std::min<int>(history_count_ + 1, slots);
+  // Average every stored chunk's prediction for this step, oldest first.
+  std::fill(action_.begin(), action_.end(), 0.0);
+  double weight_sum = 0;
+  int i = 0;
+  for (int k = history_count_; k >= 1; --k) {
+    const int slot = (history_next_ - k + slots) % slots;
+    const int row = step - history_start_[slot];
+    if (row < 0 || row >= history_[slot].rows) continue;
+    const double w = std::exp(-*config_.chunks.temporal_ensemble_coefficient * i++);
+    const auto values = history_[slot].Row(row);
+    for (std::size_t j = 0; j < action_.size(); ++j) action_[j] += w * values[j];
+    weight_sum += w;
+  }
+  for (double& v : action_) v /= weight_sum;
+}
+
+bool EpisodeRunner::StepPhysics(int step, EpisodeResult& result) {
+  mjData& d = *data_;
+  std::string error;
+  const auto start = Clock::now();
+  auto physics = [&] {
+    for (int s = 0; s < config_.substeps; ++s) mj_step(&model_, &d);
+  };
+  const bool stepped = sim::Guarded(physics, &error);
+  result.total.physics_ms += MillisecondsSince(start);
+  if (!stepped) {
+    result.outcome = Outcome::kSimError;
+    result.detail = "MuJoCo: " + error;
+    return false;
+  }
+  if (const char* why = DivergenceWarning(d)) {
+    result.outcome = Outcome::kDiverged;
+    result.detail = std::string("diverged at step ") + std::to_string(step) + ": " + why;
+    return false;
+  }
+  return true;
 }
 
 }  // namespace rsim::eval

@@ -150,6 +150,12 @@ class EpisodeRunner {
   // policy must be asked first.
   bool NextAction(int step, std::vector<double>& action);
   void Reset();
+  // Run's steps. Each returns false after writing the outcome and detail into `result`.
+  bool ResetTask(std::uint64_t seed, EpisodeResult& result);
+  bool CallPolicy(int step, std::span<const policies::ImageView> images, EpisodeResult& result);
+  bool StepPhysics(int step, EpisodeResult& result);
+  // action_ = the ensemble of the stored chunks' rows for `step` (after the new chunk_ is stored).
+  void EnsembleAction(int step);
 
   const mjModel& model_;
   const sim::Task& task_;

@@ -63,6 +63,52 @@ class VideoRecorder : public StepObserver {
   std::string error_;
 };
 
+// One line per episode: its seed, outcome, reward, steps and ms per step.
+void PrintEpisode(std::ostream& out, int i, int episodes, const EpisodeResult& r) {
+  const double steps = std::max(1, r.steps);
+  out << "episode " << std::setw(3) << i + 1 << "/" << episodes << "  seed " << r.seed << "  "
+      << (r.success ? "success" : "failure") << "  max reward " << r.max_reward << "  steps "
+      << r.steps << "  " << OutcomeName(r.outcome) << std::fixed << std::setprecision(2)
+      << "  ms/step physics " << r.total.physics_ms / steps << " render "
+      << r.total.render_ms / steps << " policy " << r.total.policy_ms / steps << std::defaultfloat;
+  if (r.clamped_values > 0) out << "  clamped " << r.clamped_values;
+  if (!r.detail.empty()) out << "  (" << r.detail << ")";
+  out << '\n';
+}
+
+void PrintRunSummary(std::ostream& out, const nlohmann::json& summary, std::size_t episodes) {
+  const auto& w = summary["success_rate_wilson95"];
+  out << std::fixed << std::setprecision(1) << "success " << summary["successes"].get<int>() << "/"
+      << episodes << " = " << 100 * summary["success_rate"].get<double>() << "% (95% Wilson "
+      << 100 * w[0].get<double>() << "-" << 100 * w[1].get<double>() << "%), avg max reward "
+      << std::setprecision(2) << summary["avg_max_reward"].get<double>()
+      << ", ms per control step: physics " << summary["step_ms"]["physics"].get<double>()
+      << ", render " << summary["step_ms"]["render"].get<double>() << ", policy "
+      << summary["step_ms"]["policy"].get<double>() << std::defaultfloat << '\n';
+}
+
+// `rsim run --json`: the run's episodes and summary in the results format.
+nlohmann::json RunResult(const Session& session, const RunOptions& options,
+                         const std::vector<EpisodeRecord>& records, const nlohmann::json& summary,
+                         const std::string& gl_renderer, bool partial) {
+  nlohmann::json j;
+  j["kind"] = "run";
+  if (partial) j["partial"] = true;
+  j["provenance"] = BaseProvenance(options.command_line);
+  j["provenance"]["gl_renderer"] = gl_renderer;
+  j["skill"] = session.skill() ? nlohmann::json(session.skill()->manifest.name) : nullptr;
+  j["embodiment"] = session.embodiment();
+  j["tasks"] = {session.spec().name};
+  j["policy"] = session.policy().name;
+  j["control_hz"] = session.spec().control_hz;
+  j["max_steps"] = session.rollout().max_steps;
+  j["latency"] = LatencyToJson(session.rollout().latency);
+  j["episodes"] = nlohmann::json::array();
+  for (const auto& rec : records) j["episodes"].push_back(EpisodeToJson(rec));
+  j["summary"] = summary;
+  return j;
+}
+
 }  // namespace
 
 // The first seed: --seed, else the base seed of the suite that holds this task, else 1000 (ACT).
@@ -155,17 +201,7 @@ int RunCommand(const Workspace& ws, const RunOptions& options, std::ostream& out
     const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(i);
     EpisodeRecord rec{spec.name, i, worker.Run(seed, recorder.get())};
     if (rec.result.interrupted) break;
-    const EpisodeResult& r = rec.result;
-    const double steps = std::max(1, r.steps);
-    out << "episode " << std::setw(3) << i + 1 << "/" << options.episodes << "  seed " << seed
-        << "  " << (r.success ? "success" : "failure") << "  max reward " << r.max_reward
-        << "  steps " << r.steps << "  " << OutcomeName(r.outcome) << std::fixed
-        << std::setprecision(2) << "  ms/step physics " << r.total.physics_ms / steps << " render "
-        << r.total.render_ms / steps << " policy " << r.total.policy_ms / steps
-        << std::defaultfloat;
-    if (r.clamped_values > 0) out << "  clamped " << r.clamped_values;
-    if (!r.detail.empty()) out << "  (" << r.detail << ")";
-    out << '\n';
+    PrintEpisode(out, i, options.episodes, rec.result);
     records.push_back(std::move(rec));
   }
   const double wall_s =
@@ -178,14 +214,7 @@ int RunCommand(const Workspace& ws, const RunOptions& options, std::ostream& out
         << " episodes finished\n";
   }
   const nlohmann::json summary = Aggregate(records, wall_s);
-  const auto& w = summary["success_rate_wilson95"];
-  out << std::fixed << std::setprecision(1) << "success " << summary["successes"].get<int>() << "/"
-      << records.size() << " = " << 100 * summary["success_rate"].get<double>() << "% (95% Wilson "
-      << 100 * w[0].get<double>() << "-" << 100 * w[1].get<double>() << "%), avg max reward "
-      << std::setprecision(2) << summary["avg_max_reward"].get<double>()
-      << ", ms per control step: physics " << summary["step_ms"]["physics"].get<double>()
-      << ", render " << summary["step_ms"]["render"].get<double>() << ", policy "
-      << summary["step_ms"]["policy"].get<double>() << std::defaultfloat << '\n';
+  PrintRunSummary(out, summary, records.size());
   if (recorder && !recorder->error().empty()) {
     err << "rsim run: video stopped: " << recorder->error() << '\n';
   }
@@ -194,65 +223,41 @@ int RunCommand(const Workspace& ws, const RunOptions& options, std::ostream& out
         << ")\n";
   }
   if (!options.json.empty()) {
-    nlohmann::json j;
-    j["kind"] = "run";
-    if (partial) j["partial"] = true;
-    j["provenance"] = BaseProvenance(options.command_line);
-    j["provenance"]["gl_renderer"] =
+    const std::string gl =
         worker.frames() ? worker.frames()->context().gl_renderer() : "none (no camera rendered)";
-    j["skill"] = session->skill() ? nlohmann::json(session->skill()->manifest.name) : nullptr;
-    j["embodiment"] = session->embodiment();
-    j["tasks"] = {spec.name};
-    j["policy"] = session->policy().name;
-    j["control_hz"] = spec.control_hz;
-    j["max_steps"] = session->rollout().max_steps;
-    j["latency"] = LatencyToJson(session->rollout().latency);
-    j["episodes"] = nlohmann::json::array();
-    for (const auto& rec : records) j["episodes"].push_back(EpisodeToJson(rec));
-    j["summary"] = summary;
-    WriteJsonAtomically(options.json, j);
+    WriteJsonAtomically(options.json, RunResult(*session, options, records, summary, gl, partial));
   }
   return partial ? kExitInterrupted : kExitOk;
 }
 
-namespace {
-
-class RunCliCommand : public Command {
- public:
-  CLI::App* Register(CLI::App& app) override {
-    CLI::App* c = app.add_subcommand(
-        "run",
-        "Roll out episodes headless (EGL): a skill on its embodiment, or --embodiment E alone");
-    c->add_option("--skill", options_.skill, "Skill name under rskills/, folder or rskill.yaml");
-    c->add_option("--embodiment", options_.embodiment, "Embodiment (default: the skill's)");
-    c->add_option("--task", options_.task, "Task (default: the skill's evaluated task)");
-    c->add_option("--policy", options_.policy,
-                  "Registered policy instead of the skill's own: scripted, hold, random, zero");
-    c->add_option("--episodes", options_.episodes, "Number of episodes")->capture_default_str();
-    c->add_option("--seed", options_.seed, "Seed of the first episode (episode i: seed + i)");
-    c->add_option("--video", options_.video, "Write an H.264 mp4 of the observed camera");
-    c->add_option("--json", options_.json, "Write per-episode results and the summary as JSON");
-    AddRendererOption(*c, options_.renderer);
-    c->add_option("--width", options_.width, "Render width (default: the cameras' own)");
-    c->add_option("--height", options_.height, "Render height (default: the cameras' own)");
-    return c;
-  }
-  int Run(const Workspace& ws, const std::string& command_line, std::ostream& out,
-          std::ostream& err) override {
-    if (options_.skill.empty() && options_.embodiment.empty()) {
-      err << "rsim run: give --skill S or --embodiment E\n";
-      return kExitBadInput;
-    }
-    options_.command_line = command_line;
-    return RunCommand(ws, options_, out, err);
-  }
-
- private:
-  RunOptions options_;
-};
-
-}  // namespace
-
-std::unique_ptr<Command> MakeRunCommand() { return std::make_unique<RunCliCommand>(); }
+std::unique_ptr<Command> MakeRunCommand() {
+  return MakeCommand<RunOptions>(
+      {.name = "run",
+       .help =
+           "Roll out episodes headless (EGL): a skill on its embodiment, or --embodiment E alone",
+       .flags =
+           [](CLI::App& c, RunOptions& o) {
+             c.add_option("--skill", o.skill, "Skill name under rskills/, folder or rskill.yaml");
+             c.add_option("--embodiment", o.embodiment, "Embodiment (default: the skill's)");
+             c.add_option("--task", o.task, "Task (default: the skill's evaluated task)");
+             c.add_option("--policy", o.policy,
+                          "Registered policy instead of the skill's own: scripted, hold, random, "
+                          "zero");
+             c.add_option("--episodes", o.episodes, "Number of episodes")->capture_default_str();
+             c.add_option("--seed", o.seed, "Seed of the first episode (episode i: seed + i)");
+             c.add_option("--video", o.video, "Write an H.264 mp4 of the observed camera");
+             c.add_option("--json", o.json, "Write per-episode results and the summary as JSON");
+             AddRendererOption(c, o.renderer);
+             c.add_option("--width", o.width, "Render width (default: the cameras' own)");
+             c.add_option("--height", o.height, "Render height (default: the cameras' own)");
+           },
+       .run = [](const Workspace& ws, RunOptions& o, std::ostream& out, std::ostream& err) -> int {
+         if (o.skill.empty() && o.embodiment.empty()) {
+           err << "rsim run: give --skill S or --embodiment E\n";
+           return kExitBadInput;
+         }
+         return RunCommand(ws, o, out, err);
+       }});
+}
 
 }  // namespace rsim::eval

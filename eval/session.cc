@@ -96,158 +96,173 @@ nn::Model LoadEncoder(const manifest::LoadedManifest& skill) {
 std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions& options) {
   std::unique_ptr<Session> s(new Session());
   s->renderer_ = options.renderer;
-  // The skill, if any, and its embodiment.
+  s->LoadSkillAndTask(ws, options);
+  const manifest::Manifest* m = s->skill_ ? &s->skill_->manifest : nullptr;
+  // The scene, checked against the skill before any control is applied.
+  s->model_ = sim::LoadModel(s->spec_.scene_xml, s->embodiment_dir_);
+  // A skill whose own policy is an ONNX export: the model is loaded first because its image
+  // inputs decide the render size (unless --width/--height say otherwise).
+  const bool onnx_policy = m != nullptr && m->runtime == "onnx" &&
+                           (options.policy.empty() || options.policy.starts_with("onnx"));
+  RenderSize size{options.width, options.height};
+  if (onnx_policy) s->LoadOnnxModels(&size);
+  if (!size.width) size.width = options.default_width;
+  if (!size.height) size.height = options.default_height;
+  s->CheckAgainstScene(size);
+  s->ChoosePolicy(ws, options, onnx_policy);
+  s->ChooseCameras(size, options);
+  s->ConfigureRollout(options);
+  return s;
+}
+
+void Session::LoadSkillAndTask(const Workspace& ws, const SessionOptions& options) {
   std::string embodiment = options.embodiment;
   if (!options.skill.empty()) {
-    s->skill_ = manifest::LoadManifest(ws.ResolveSkill(options.skill), ws.ManifestContext());
-    if (embodiment.empty()) embodiment = FirstRegisteredEmbodiment(ws, s->skill_->manifest);
+    skill_ = manifest::LoadManifest(ws.ResolveSkill(options.skill), ws.ManifestContext());
+    if (embodiment.empty()) embodiment = FirstRegisteredEmbodiment(ws, skill_->manifest);
   }
   if (embodiment.empty()) {
     ThrowInputError("--embodiment", "no embodiment to run on",
                     "--skill S with an rsim embodiment, or --embodiment E (one of " +
                         JoinChoices(ws.embodiments().names()) + ")");
   }
-  s->embodiment_ = embodiment;
-  const manifest::Manifest* m = s->skill_ ? &s->skill_->manifest : nullptr;
-  const std::string task_name = ChooseTask(ws, embodiment, options.task, m);
-  s->task_ = &ws.embodiments().FindTask(embodiment, task_name);
-  const fs::path folder = ws.EmbodimentDir(embodiment);
-  s->embodiment_dir_ = folder;
-  s->spec_ = sim::LoadTaskSpec(folder / task_name / "task.yaml");
-  s->robot_ = manifest::LoadRobot(s->spec_.robot_file);
+  embodiment_ = embodiment;
+  const std::string task_name =
+      ChooseTask(ws, embodiment, options.task, skill_ ? &skill_->manifest : nullptr);
+  task_ = &ws.embodiments().FindTask(embodiment, task_name);
+  embodiment_dir_ = ws.EmbodimentDir(embodiment);
+  spec_ = sim::LoadTaskSpec(embodiment_dir_ / task_name / "task.yaml");
+  robot_ = manifest::LoadRobot(spec_.robot_file);
+}
 
-  // The scene, checked against the skill before any control is applied.
-  s->model_ = sim::LoadModel(s->spec_.scene_xml, folder);
-  const manifest::SceneSurface surface =
-      sim::ExtractSurface(*s->model_, s->spec_.scene_xml.string());
-  // A skill whose own policy is an ONNX export: the model is loaded first because its image
-  // inputs decide the render size (unless --width/--height say otherwise).
-  std::optional<int> render_width = options.width, render_height = options.height;
-  const bool onnx_policy = m != nullptr && m->runtime == "onnx" &&
-                           (options.policy.empty() || options.policy.starts_with("onnx"));
-  const bool diffusion = onnx_policy && m->model_family == "diffusion";
-  if (onnx_policy) {
-    if (s->skill_->local_weights.empty() || s->skill_->local_weights.extension() != ".onnx") {
-      ThrowInputError(s->skill_->file.string() + ": weights_uri",
-                      "runtime onnx needs the model inside the skill folder",
-                      "weights_uri: local://MODEL.onnx", {}, m->weights_uri.value_or("none"));
-    }
-    s->onnx_model_ = std::make_shared<const nn::Model>(
-        LoadSkillModel(*s->skill_, s->skill_->local_weights,
-                       s->skill_->file.string() + ": weights_uri", &s->weights_sha256_));
-    const std::string state_key =
-        s->robot_.robot.state ? s->robot_.robot.state->vla_feature_key : "observation.state";
-    s->onnx_contract_ = policies::ContractFor(*m, state_key, 0);
-    if (diffusion) s->onnx_encoder_ = std::make_shared<const nn::Model>(LoadEncoder(*s->skill_));
-    const policies::ImageSize size =
-        policies::OnnxImageSize(diffusion ? *s->onnx_encoder_ : *s->onnx_model_, s->onnx_contract_);
-    if (size.width > 0 && !render_width) render_width = size.width;
-    if (size.height > 0 && !render_height) render_height = size.height;
+void Session::LoadOnnxModels(RenderSize* size) {
+  const manifest::Manifest& m = skill_->manifest;
+  if (skill_->local_weights.empty() || skill_->local_weights.extension() != ".onnx") {
+    ThrowInputError(skill_->file.string() + ": weights_uri",
+                    "runtime onnx needs the model inside the skill folder",
+                    "weights_uri: local://MODEL.onnx", {}, m.weights_uri.value_or("none"));
   }
-  if (!render_width) render_width = options.default_width;
-  if (!render_height) render_height = options.default_height;
-  if (m != nullptr) {
-    s->report_ =
-        manifest::CheckCompatibility(*m, s->robot_.robot, surface, {render_width, render_height});
-    if (!s->report_->ok()) throw MismatchError(*s->report_);
-    s->actions_ = sim::ActionMap::Build(*s->model_, s->robot_.robot, s->report_->actuators);
+  onnx_model_ = std::make_shared<const nn::Model>(LoadSkillModel(
+      *skill_, skill_->local_weights, skill_->file.string() + ": weights_uri", &weights_sha256_));
+  const std::string state_key =
+      robot_.robot.state ? robot_.robot.state->vla_feature_key : "observation.state";
+  onnx_contract_ = policies::ContractFor(m, state_key, 0);
+  if (m.model_family == "diffusion")
+    onnx_encoder_ = std::make_shared<const nn::Model>(LoadEncoder(*skill_));
+  const policies::ImageSize image =
+      policies::OnnxImageSize(onnx_encoder_ ? *onnx_encoder_ : *onnx_model_, onnx_contract_);
+  if (image.width > 0 && !size->width) size->width = image.width;
+  if (image.height > 0 && !size->height) size->height = image.height;
+}
+
+void Session::CheckAgainstScene(const RenderSize& size) {
+  const manifest::SceneSurface surface = sim::ExtractSurface(*model_, spec_.scene_xml.string());
+  if (skill_) {
+    report_ = manifest::CheckCompatibility(skill_->manifest, robot_.robot, surface,
+                                           {size.width, size.height});
+    if (!report_->ok()) throw MismatchError(*report_);
+    actions_ = sim::ActionMap::Build(*model_, robot_.robot, report_->actuators);
   } else {
     manifest::CompatibilityReport verify;
     verify.skill = "(no skill)";
-    verify.robot = s->robot_.robot.name;
-    verify.checks = manifest::VerifyRobotAgainstScene(s->robot_.robot, surface);
+    verify.robot = robot_.robot.name;
+    verify.checks = manifest::VerifyRobotAgainstScene(robot_.robot, surface);
     if (!verify.ok()) throw MismatchError(verify);
-    s->actions_ = sim::ActionMap::BuildAll(*s->model_, s->robot_.robot);
+    actions_ = sim::ActionMap::BuildAll(*model_, robot_.robot);
   }
+}
 
-  // The policy: a registered one, or the skill's own. rsim runs a skill's own policy when the
-  // manifest names a registered one (policy_extras.rsim_policy: rsim's scripted skills);
-  // learned policies need the in-process ONNX runtime.
+// The policy: a registered one, or the skill's own. rsim runs a skill's own policy when the
+// manifest names a registered one (policy_extras.rsim_policy: rsim's scripted skills);
+// learned policies need the in-process ONNX runtime.
+void Session::ChoosePolicy(const Workspace& ws, const SessionOptions& options, bool onnx_policy) {
   std::string policy_name = options.policy;
   if (policy_name.empty()) {
-    if (m == nullptr)
+    if (!skill_)
       ThrowInputError("--policy", "a run without a skill needs a policy", "--policy NAME");
+    const manifest::Manifest& m = skill_->manifest;
+    own_policy_ = true;
+    weights_ = skill_->local_weights;
     if (onnx_policy) {
-      policy_name = diffusion ? "onnx_diffusion" : "onnx";
-      s->own_policy_ = true;
-      s->weights_ = s->skill_->local_weights;
-    } else if (m->policy_extras.contains("rsim_policy") &&
-               m->policy_extras["rsim_policy"].is_string()) {
-      policy_name = m->policy_extras["rsim_policy"].get<std::string>();
-      s->own_policy_ = true;
-      s->weights_ = s->skill_->local_weights;
+      policy_name = onnx_encoder_ ? "onnx_diffusion" : "onnx";
+    } else if (m.policy_extras.contains("rsim_policy") &&
+               m.policy_extras["rsim_policy"].is_string()) {
+      policy_name = m.policy_extras["rsim_policy"].get<std::string>();
       std::error_code ec;
-      if (!s->weights_.empty() && fs::is_regular_file(s->weights_, ec)) {
-        s->weights_sha256_ = Sha256Hex(ConfinedFolder(s->skill_->skill_dir)
-                                           .Read(fs::absolute(s->weights_), nn::kMaxModelBytes,
-                                                 s->skill_->file.string() + ": weights_uri"));
+      if (!weights_.empty() && fs::is_regular_file(weights_, ec)) {
+        weights_sha256_ = Sha256Hex(ConfinedFolder(skill_->skill_dir)
+                                        .Read(fs::absolute(weights_), nn::kMaxModelBytes,
+                                              skill_->file.string() + ": weights_uri"));
       }
     } else {
       throw PolicyUnavailable(
-          "cannot run " + m->name + "'s own policy: its weights (" +
-          m->weights_uri.value_or("none") + ", runtime " + m->runtime +
+          "cannot run " + m.name + "'s own policy: its weights (" + m.weights_uri.value_or("none") +
+          ", runtime " + m.runtime +
           ") are not something rsim runs in-process (rsim runs its registered policies and "
           "ONNX exports: runtime onnx, weights_uri local://MODEL.onnx; see docs/onnx.md).\n"
           "  Run a registered policy instead, e.g. --policy scripted (or hold, random, zero).");
     }
   }
-  s->policy_ = &ws.embodiments().FindPolicy(policy_name, embodiment, task_name);
-  if (s->onnx_model_) {
-    // Checked here, before any worker starts, so a mismatch is reported once, as a mismatch.
-    s->onnx_contract_.n_dof = static_cast<int>(s->actions_.dim());
-    const auto problems = s->onnx_encoder_
-                              ? policies::CheckDiffusionContract(*s->onnx_encoder_, *s->onnx_model_,
-                                                                 s->onnx_contract_)
-                              : policies::CheckOnnxContract(*s->onnx_model_, s->onnx_contract_);
-    if (!problems.empty()) {
-      std::string what = "the model does not follow rsim's ONNX I/O contract for " + m->name + ":";
-      for (const auto& p : problems) what += "\n  - " + p;
-      throw PolicyUnavailable(s->onnx_model_->origin() + ": " + what +
-                              "\n  (docs/onnx.md: inputs named by the manifest's feature keys)");
-    }
+  policy_ = &ws.embodiments().FindPolicy(policy_name, embodiment_, task_->name);
+  if (!onnx_model_) return;
+  // Checked here, before any worker starts, so a mismatch is reported once, as a mismatch.
+  onnx_contract_.n_dof = static_cast<int>(actions_.dim());
+  const auto problems =
+      onnx_encoder_ ? policies::CheckDiffusionContract(*onnx_encoder_, *onnx_model_, onnx_contract_)
+                    : policies::CheckOnnxContract(*onnx_model_, onnx_contract_);
+  if (!problems.empty()) {
+    std::string what =
+        "the model does not follow rsim's ONNX I/O contract for " + skill_->manifest.name + ":";
+    for (const auto& p : problems) what += "\n  - " + p;
+    throw PolicyUnavailable(onnx_model_->origin() + ": " + what +
+                            "\n  (docs/onnx.md: inputs named by the manifest's feature keys)");
   }
+}
 
-  // Cameras: the skill's required ones, rendered at the run's size (at least the manifest's).
-  int width = render_width.value_or(0), height = render_height.value_or(0);
-  if (s->report_) {
-    for (const auto& binding : s->report_->sensors) {
-      const manifest::CameraDescription* cam = s->robot_.robot.FindCamera(binding.camera);
-      s->cameras_.push_back({mj_name2id(s->model_.get(), mjOBJ_CAMERA, cam->mjcf_name().c_str()),
-                             binding.vla_feature_key});
+// Cameras: the skill's required ones, rendered at the run's size (at least the manifest's).
+void Session::ChooseCameras(const RenderSize& size, const SessionOptions& options) {
+  int width = size.width.value_or(0), height = size.height.value_or(0);
+  if (report_) {
+    for (const auto& binding : report_->sensors) {
+      const manifest::CameraDescription* cam = robot_.robot.FindCamera(binding.camera);
+      cameras_.push_back({mj_name2id(model_.get(), mjOBJ_CAMERA, cam->mjcf_name().c_str()),
+                          binding.vla_feature_key});
       width = std::max<int>(width, static_cast<int>(binding.width));
       height = std::max<int>(height, static_cast<int>(binding.height));
     }
   }
-  if (width == 0 && !s->robot_.robot.cameras.empty()) {
-    width = static_cast<int>(s->robot_.robot.cameras.front().width);
-    height = static_cast<int>(s->robot_.robot.cameras.front().height);
+  if (width == 0 && !robot_.robot.cameras.empty()) {
+    width = static_cast<int>(robot_.robot.cameras.front().width);
+    height = static_cast<int>(robot_.robot.cameras.front().height);
   }
-  s->render_ = {width, height, options.shadows, options.msaa_samples};
+  render_ = {width, height, options.shadows, options.msaa_samples};
+}
 
+void Session::ConfigureRollout(const SessionOptions& options) {
   ChunkExecution chunks;
   LatencyLimits latency;
-  if (m != nullptr) {
-    chunks.chunk_size = static_cast<int>(m->chunk_size);
-    chunks.n_action_steps = static_cast<int>(m->n_action_steps.value_or(0));
+  if (skill_) {
+    const manifest::Manifest& m = skill_->manifest;
+    chunks.chunk_size = static_cast<int>(m.chunk_size);
+    chunks.n_action_steps = static_cast<int>(m.n_action_steps.value_or(0));
     // ACT's temporal ensembling, under LeRobot's name for its coefficient.
-    if (m->policy_extras.contains("temporal_ensemble_coeff")) {
-      const auto& coeff = m->policy_extras["temporal_ensemble_coeff"];
+    if (m.policy_extras.contains("temporal_ensemble_coeff")) {
+      const auto& coeff = m.policy_extras["temporal_ensemble_coeff"];
       if (!coeff.is_number() || coeff.get<double>() < 0) {
-        ThrowInputError(s->skill_->file.string() + ": policy_extras.temporal_ensemble_coeff",
+        ThrowInputError(skill_->file.string() + ": policy_extras.temporal_ensemble_coeff",
                         "must be a number >= 0",
                         "e.g. 0.01 (ACT's value: weights exp(-0.01 i), oldest chunk first)", {},
                         coeff.dump());
       }
       chunks.temporal_ensemble_coefficient = coeff.get<double>();
     }
-    latency.budget_ms = m->latency_budget.per_chunk_ms;
-    latency.warmup_ms = m->latency_budget.warmup_ms;
+    latency.budget_ms = m.latency_budget.per_chunk_ms;
+    latency.warmup_ms = m.latency_budget.warmup_ms;
   }
-  s->rollout_ = {.max_steps = options.max_steps.value_or(static_cast<int>(s->spec_.episode_steps)),
-                 .substeps = s->spec_.Substeps(*s->model_),
-                 .chunks = chunks,
-                 .latency = latency};
-  return s;
+  rollout_ = {.max_steps = options.max_steps.value_or(static_cast<int>(spec_.episode_steps)),
+              .substeps = spec_.Substeps(*model_),
+              .chunks = chunks,
+              .latency = latency};
 }
 
 std::vector<fs::path> Session::scene_files() const {

@@ -103,7 +103,19 @@ class Session {
   nlohmann::json SceneFileHashes() const;
 
  private:
+  // The render size asked for; unset: decided by the model's inputs or the suite.
+  struct RenderSize {
+    std::optional<int> width, height;
+  };
   Session() = default;
+  // Open's steps, in order; each throws what Open documents.
+  void LoadSkillAndTask(const Workspace& ws, const SessionOptions& options);
+  void LoadOnnxModels(RenderSize* size);
+  void CheckAgainstScene(const RenderSize& size);
+  void ChoosePolicy(const Workspace& ws, const SessionOptions& options, bool onnx_policy);
+  void ChooseCameras(const RenderSize& size, const SessionOptions& options);
+  void ConfigureRollout(const SessionOptions& options);
+
   sim::ModelPtr model_;
   sim::TaskSpec spec_;
   const embodiments::TaskRegistration* task_ = nullptr;

@@ -62,193 +62,225 @@ Attributes ReadAttributes(const onnx::NodeProto& node, const std::string& node_n
 
 Executor::~Executor() = default;
 
-Executor::Executor(const Model& model, const ExecutorOptions& options)
-    : origin_(model.origin()), inputs_(model.inputs()), outputs_(model.outputs()) {
-  const onnx::GraphProto& graph = model.proto().graph();
-  std::vector<Diagnostic> problems;
-  auto problem = [&](std::string path, std::string what, std::string expected = {},
-                     std::string hint = {}) {
+// Compiling a graph into an Executor, in named steps over shared bookkeeping: the slot of every
+// value, which values are known at load or produced so far, the order, who reads what. Every
+// problem found is collected, so that one InputError lists them all.
+class Compilation {
+ public:
+  Compilation(Executor& ex, const Model& model, const ExecutorOptions& options)
+      : ex_(ex), model_(model), graph_(model.proto().graph()), options_(options) {}
+
+  // Fills ex_ (values, bindings, steps, outputs); returns every problem found.
+  std::vector<Diagnostic> Run() {
+    AssignSlots();
+    BindInputs();
+    LoadInitializers();
+    OrderNodes();
+    PrepareFusion();
+    for (int n : order_) {
+      if (!absorbed_[n]) CompileNode(n);
+    }
+    BindOutputs();
+    return std::move(problems_);
+  }
+
+ private:
+  using Step = Executor::Step;
+  using InputBinding = Executor::InputBinding;
+
+  void Problem(std::string path, std::string what, std::string expected = {},
+               std::string hint = {}) {
     Diagnostic d;
-    d.file = origin_;
+    d.file = ex_.origin_;
     d.path = std::move(path);
     d.what = std::move(what);
     d.expected = std::move(expected);
     d.hint = std::move(hint);
-    problems.push_back(std::move(d));
-  };
-
-  // every value name gets a slot: inputs, initializers, node outputs
-  std::unordered_map<std::string, int> slot_of;
-  auto new_slot = [&](const std::string& name) -> int {
-    const int slot = static_cast<int>(slot_of.size());
-    slot_of.emplace(name, slot);
+    problems_.push_back(std::move(d));
+  }
+  int NewSlot(const std::string& name) {
+    const int slot = static_cast<int>(slot_of_.size());
+    slot_of_.emplace(name, slot);
     return slot;
-  };
-  for (const ValueInfo& input : inputs_) {
-    if (slot_of.count(input.name) != 0) {
-      problem("graph.input '" + input.name + "'", "the input name is used twice");
-      continue;
-    }
-    new_slot(input.name);
   }
-  for (const onnx::TensorProto& init : graph.initializer()) {
-    if (slot_of.count(init.name()) == 0) new_slot(init.name());
-  }
-  std::vector<std::string> node_names;
-  for (int n = 0; n < graph.node_size(); ++n) {
-    const onnx::NodeProto& node = graph.node(n);
-    node_names.push_back(node.name().empty() ? node.op_type() + "_" + std::to_string(n)
-                                             : node.name());
-    for (int o = 0; o < node.output_size(); ++o) {
-      const std::string& out = node.output(o);
-      if (out.empty()) {
-        // an output the graph does not use still gets a buffer, so kernels may always write it
-        new_slot(UnusedOutputName(n, o));
+
+  // Every value name gets a slot: inputs, initializers, node outputs.
+  void AssignSlots() {
+    for (const ValueInfo& input : ex_.inputs_) {
+      if (slot_of_.count(input.name) != 0) {
+        Problem("graph.input '" + input.name + "'", "the input name is used twice");
         continue;
       }
-      if (slot_of.count(out) != 0) {
-        problem("node '" + node_names.back() + "'",
-                "output '" + out + "' is already produced elsewhere in the graph",
-                "each value produced once (SSA form)");
-        continue;
-      }
-      new_slot(out);
+      NewSlot(input.name);
     }
-  }
-  values_.resize(slot_of.size());
-  current_.assign(slot_of.size(), nullptr);
-  std::vector<bool> known(slot_of.size(), false);  // value available at load time
-  std::vector<bool> produced(slot_of.size(), false);
-  for (std::size_t i = 0; i < inputs_.size(); ++i) {
-    const auto it = slot_of.find(inputs_[i].name);
-    InputBinding binding;
-    binding.slot = it->second;
-    produced[it->second] = true;
-    if (inputs_[i].shape) {
-      for (const Dim& d : *inputs_[i].shape) {
-        int symbol = -1;
-        if (!d.known() && !d.symbol.empty()) {
-          const auto found = std::find(symbols_.begin(), symbols_.end(), d.symbol);
-          symbol = static_cast<int>(found - symbols_.begin());
-          if (found == symbols_.end()) symbols_.push_back(d.symbol);
+    for (const onnx::TensorProto& init : graph_.initializer()) {
+      if (slot_of_.count(init.name()) == 0) NewSlot(init.name());
+    }
+    for (int n = 0; n < graph_.node_size(); ++n) {
+      const onnx::NodeProto& node = graph_.node(n);
+      node_names_.push_back(node.name().empty() ? node.op_type() + "_" + std::to_string(n)
+                                                : node.name());
+      for (int o = 0; o < node.output_size(); ++o) {
+        const std::string& out = node.output(o);
+        if (out.empty()) {
+          // an output the graph does not use still gets a buffer, so kernels may always write it
+          NewSlot(UnusedOutputName(n, o));
+          continue;
         }
-        binding.dim_symbols.push_back(symbol);
+        if (slot_of_.count(out) != 0) {
+          Problem("node '" + node_names_.back() + "'",
+                  "output '" + out + "' is already produced elsewhere in the graph",
+                  "each value produced once (SSA form)");
+          continue;
+        }
+        NewSlot(out);
       }
     }
-    if (!inputs_[i].dtype) {
-      problem("graph.input '" + inputs_[i].name + "'",
-              "input type " + inputs_[i].TypeString() + " is not supported",
-              "one of float32, float64, int32, int64, uint8, bool");
-    }
-    input_bindings_.push_back(std::move(binding));
+    ex_.values_.resize(slot_of_.size());
+    ex_.current_.assign(slot_of_.size(), nullptr);
+    known_.assign(slot_of_.size(), false);
+    produced_.assign(slot_of_.size(), false);
   }
-  symbol_values_.assign(symbols_.size(), -1);
-  for (const onnx::TensorProto& init : graph.initializer()) {
-    const int slot = slot_of.at(init.name());
-    if (produced[slot] && !known[slot]) continue;  // a graph input with a default: the input wins
-    try {
-      values_[slot] = TensorFromProto(init, "initializer '" + init.name() + "'");
-      current_[slot] = &values_[slot];
-      known[slot] = produced[slot] = true;
-    } catch (const Error& e) {
-      problem("initializer '" + init.name() + "'", e.what());
-      produced[slot] = true;  // reported; do not cascade
+
+  void BindInputs() {
+    for (std::size_t i = 0; i < ex_.inputs_.size(); ++i) {
+      const auto it = slot_of_.find(ex_.inputs_[i].name);
+      InputBinding binding;
+      binding.slot = it->second;
+      produced_[it->second] = true;
+      if (ex_.inputs_[i].shape) {
+        for (const Dim& d : *ex_.inputs_[i].shape) {
+          int symbol = -1;
+          if (!d.known() && !d.symbol.empty()) {
+            const auto found = std::find(ex_.symbols_.begin(), ex_.symbols_.end(), d.symbol);
+            symbol = static_cast<int>(found - ex_.symbols_.begin());
+            if (found == ex_.symbols_.end()) ex_.symbols_.push_back(d.symbol);
+          }
+          binding.dim_symbols.push_back(symbol);
+        }
+      }
+      if (!ex_.inputs_[i].dtype) {
+        Problem("graph.input '" + ex_.inputs_[i].name + "'",
+                "input type " + ex_.inputs_[i].TypeString() + " is not supported",
+                "one of float32, float64, int32, int64, uint8, bool");
+      }
+      ex_.input_bindings_.push_back(std::move(binding));
+    }
+    ex_.symbol_values_.assign(ex_.symbols_.size(), -1);
+  }
+
+  void LoadInitializers() {
+    for (const onnx::TensorProto& init : graph_.initializer()) {
+      const int slot = slot_of_.at(init.name());
+      if (produced_[slot] && !known_[slot])
+        continue;  // a graph input with a default: the input wins
+      try {
+        ex_.values_[slot] = TensorFromProto(init, "initializer '" + init.name() + "'");
+        ex_.current_[slot] = &ex_.values_[slot];
+        known_[slot] = produced_[slot] = true;
+      } catch (const Error& e) {
+        Problem("initializer '" + init.name() + "'", e.what());
+        produced_[slot] = true;  // reported; do not cascade
+      }
     }
   }
 
-  // topological order (Kahn): a node is ready when all its inputs are produced
-  const int node_count = graph.node_size();
-  std::vector<int> pending(node_count, 0);
-  std::unordered_map<int, std::vector<int>> consumers;  // slot -> nodes waiting for it
-  std::vector<int> ready;
-  for (int n = 0; n < node_count; ++n) {
-    const onnx::NodeProto& node = graph.node(n);
-    for (const std::string& in : node.input()) {
-      if (in.empty()) continue;
-      const auto it = slot_of.find(in);
-      if (it == slot_of.end()) {
-        problem("node '" + node_names[n] + "'",
-                "input '" + in + "' is not a graph input, an initializer or any node's output",
-                "every value defined before use");
-        pending[n] = -1;  // never runs
-        break;
-      }
-      if (!produced[it->second]) {
-        ++pending[n];
-        consumers[it->second].push_back(n);
-      }
-    }
-    if (pending[n] == 0) ready.push_back(n);
-  }
-  std::vector<int> order;
-  for (std::size_t head = 0; head < ready.size(); ++head) {
-    const int n = ready[head];
-    order.push_back(n);
-    for (const std::string& out : graph.node(n).output()) {
-      if (out.empty()) continue;
-      const int slot = slot_of.at(out);
-      for (int c : consumers[slot]) {
-        if (pending[c] > 0 && --pending[c] == 0) ready.push_back(c);
-      }
-    }
-  }
-  if (order.size() != static_cast<std::size_t>(node_count) && problems.empty()) {
-    std::string stuck;
+  // Topological order (Kahn): a node is ready when all its inputs are produced.
+  void OrderNodes() {
+    const int node_count = graph_.node_size();
+    std::vector<int> pending(node_count, 0);
+    std::unordered_map<int, std::vector<int>> consumers;  // slot -> nodes waiting for it
+    std::vector<int> ready;
     for (int n = 0; n < node_count; ++n) {
-      if (pending[n] > 0) stuck += (stuck.empty() ? "" : ", ") + node_names[n];
+      const onnx::NodeProto& node = graph_.node(n);
+      for (const std::string& in : node.input()) {
+        if (in.empty()) continue;
+        const auto it = slot_of_.find(in);
+        if (it == slot_of_.end()) {
+          Problem("node '" + node_names_[n] + "'",
+                  "input '" + in + "' is not a graph input, an initializer or any node's output",
+                  "every value defined before use");
+          pending[n] = -1;  // never runs
+          break;
+        }
+        if (!produced_[it->second]) {
+          ++pending[n];
+          consumers[it->second].push_back(n);
+        }
+      }
+      if (pending[n] == 0) ready.push_back(n);
     }
-    problem("graph", "the graph has a cycle through nodes " + stuck, "an acyclic graph");
+    for (std::size_t head = 0; head < ready.size(); ++head) {
+      const int n = ready[head];
+      order_.push_back(n);
+      for (const std::string& out : graph_.node(n).output()) {
+        if (out.empty()) continue;
+        const int slot = slot_of_.at(out);
+        for (int c : consumers[slot]) {
+          if (pending[c] > 0 && --pending[c] == 0) ready.push_back(c);
+        }
+      }
+    }
+    if (order_.size() != static_cast<std::size_t>(node_count) && problems_.empty()) {
+      std::string stuck;
+      for (int n = 0; n < node_count; ++n) {
+        if (pending[n] > 0) stuck += (stuck.empty() ? "" : ", ") + node_names_[n];
+      }
+      Problem("graph", "the graph has a cycle through nodes " + stuck, "an acyclic graph");
+    }
   }
 
-  // for fusion: which nodes read each value (once per use), and which values leave the graph
-  std::vector<std::vector<int>> readers(slot_of.size());
-  for (int n = 0; n < node_count; ++n) {
-    for (const std::string& in : graph.node(n).input()) {
-      const auto it = slot_of.find(in);
-      if (!in.empty() && it != slot_of.end()) readers[it->second].push_back(n);
+  // For fusion: which nodes read each value (once per use), and which values leave the graph.
+  void PrepareFusion() {
+    readers_.resize(slot_of_.size());
+    for (int n = 0; n < graph_.node_size(); ++n) {
+      for (const std::string& in : graph_.node(n).input()) {
+        const auto it = slot_of_.find(in);
+        if (!in.empty() && it != slot_of_.end()) readers_[it->second].push_back(n);
+      }
     }
+    leaves_graph_.assign(slot_of_.size(), false);
+    for (const ValueInfo& output : ex_.outputs_) {
+      const auto it = slot_of_.find(output.name);
+      if (it != slot_of_.end()) leaves_graph_[it->second] = true;
+    }
+    absorbed_.assign(static_cast<std::size_t>(graph_.node_size()), false);
   }
-  std::vector<bool> leaves_graph(slot_of.size(), false);
-  for (const ValueInfo& output : outputs_) {
-    const auto it = slot_of.find(output.name);
-    if (it != slot_of.end()) leaves_graph[it->second] = true;
-  }
-  std::vector<bool> absorbed(node_count, false);  // computed by the kernel of an earlier node
 
   // The NodeInfo of node n; its constant_inputs point at values known at load.
-  auto node_info = [&](int n, int version) {
-    const onnx::NodeProto& node = graph.node(n);
+  NodeInfo InfoOf(int n, int version) const {
+    const onnx::NodeProto& node = graph_.node(n);
     NodeInfo info;
-    info.name = node_names[n];
+    info.name = node_names_[n];
     info.op = node.op_type();
     info.version = version;
     for (const std::string& in : node.input()) {
       info.inputs.push_back(in);
-      const bool is_known = !in.empty() && known[slot_of.at(in)];
-      info.constant_inputs.push_back(is_known ? current_[slot_of.at(in)] : nullptr);
+      const bool is_known = !in.empty() && known_[slot_of_.at(in)];
+      info.constant_inputs.push_back(is_known ? ex_.current_[slot_of_.at(in)] : nullptr);
     }
     for (const std::string& out : node.output()) info.outputs.push_back(out);
     info.attributes = ReadAttributes(node, info.name);
     return info;
-  };
+  }
 
   // Offers `step`'s kernel the node that alone reads its output, again and again while it takes
   // them: MatMul + bias Add + Relu become one step. A node is offered only if rsim could run it
   // on its own (default domain, a version in the registry's range) and all its other inputs are
   // constants, so dropping it changes neither the order nor what is computed.
-  auto fuse_followers = [&](Step& step) {
-    if (!options.fuse) return;
+  void FuseFollowers(Step& step) {
+    if (!options_.fuse) return;
     while (step.outputs.size() == 1) {
       const int slot = step.outputs[0];
-      if (leaves_graph[slot] || readers[slot].size() != 1) return;
-      const int next = readers[slot][0];
-      const onnx::NodeProto& node = graph.node(next);
-      if (absorbed[next] || !IsDefaultDomain(node.domain()) || node.output_size() != 1 ||
+      if (leaves_graph_[slot] || readers_[slot].size() != 1) return;
+      const int next = readers_[slot][0];
+      const onnx::NodeProto& node = graph_.node(next);
+      if (absorbed_[next] || !IsDefaultDomain(node.domain()) || node.output_size() != 1 ||
           node.output(0).empty()) {
         return;
       }
       const OpEntry* entry = FindOp(node.op_type());
-      const int version = OpSchemaVersion(node.op_type(), model.opset());
+      const int version = OpSchemaVersion(node.op_type(), model_.opset());
       if (entry == nullptr || version < entry->first_version || version > entry->last_version) {
         return;
       }
@@ -256,121 +288,152 @@ Executor::Executor(const Model& model, const ExecutorOptions& options)
       for (int i = 0; i < node.input_size(); ++i) {
         const std::string& in = node.input(i);
         if (in.empty()) continue;
-        const auto found = slot_of.find(in);
-        if (found == slot_of.end()) return;  // an undefined input: reported with the node
+        const auto found = slot_of_.find(in);
+        if (found == slot_of_.end()) return;  // an undefined input: reported with the node
         if (found->second == slot) {
           at = static_cast<std::size_t>(i);
-        } else if (!known[found->second]) {
+        } else if (!known_[found->second]) {
           return;
         }
       }
       try {
-        if (!step.kernel->Absorb(node_info(next, version), at)) return;
+        if (!step.kernel->Absorb(InfoOf(next, version), at)) return;
       } catch (const Error&) {
         return;  // a malformed attribute: the node is reported when it is compiled on its own
       }
-      absorbed[next] = true;
-      const int out = slot_of.at(node.output(0));
+      absorbed_[next] = true;
+      const int out = slot_of_.at(node.output(0));
       step.outputs[0] = out;
-      current_[out] = &values_[out];
-      produced[out] = true;
+      ex_.current_[out] = &ex_.values_[out];
+      produced_[out] = true;
       step.op += "+" + node.op_type();
     }
-  };
+  }
 
-  // resolve each node's kernel; fold nodes whose inputs are all known at load
-  for (int n : order) {
-    if (absorbed[n]) continue;
-    const onnx::NodeProto& node = graph.node(n);
-    const std::string& name = node_names[n];
-    const std::string where = "node '" + name + "'";
+  // The registry entry that runs node n at the model's opset, or null after reporting why not.
+  const OpEntry* Resolve(int n, const std::string& where, int* version) {
+    const onnx::NodeProto& node = graph_.node(n);
     if (!IsDefaultDomain(node.domain())) {
-      problem(where,
+      Problem(where,
               "unsupported op " + node.domain() + "." + node.op_type() + " (domain '" +
                   node.domain() + "')",
               "ops of the default ONNX domain, opset " + std::to_string(kMinOpset) + " to " +
                   std::to_string(kMaxOpset));
-      continue;
+      return nullptr;
     }
     const OpEntry* entry = FindOp(node.op_type());
-    const int version = OpSchemaVersion(node.op_type(), model.opset());
+    *version = OpSchemaVersion(node.op_type(), model_.opset());
     if (entry == nullptr) {
-      problem(where,
-              "unsupported op " + node.op_type() +
-                  (version > 0 ? "-" + std::to_string(version) : std::string(" (not an ONNX op)")),
-              "an op in rsim's registry (the table in nn/ops/registry.cc)");
-      continue;
+      Problem(
+          where,
+          "unsupported op " + node.op_type() +
+              (*version > 0 ? "-" + std::to_string(*version) : std::string(" (not an ONNX op)")),
+          "an op in rsim's registry (the table in nn/ops/registry.cc)");
+      return nullptr;
     }
-    if (version < entry->first_version || version > entry->last_version) {
-      problem(where,
-              "unsupported version " + std::to_string(version) + " of op " + node.op_type() +
-                  " (opset " + std::to_string(model.opset()) + ")",
+    if (*version < entry->first_version || *version > entry->last_version) {
+      Problem(where,
+              "unsupported version " + std::to_string(*version) + " of op " + node.op_type() +
+                  " (opset " + std::to_string(model_.opset()) + ")",
               "versions " + std::to_string(entry->first_version) + " to " +
                   std::to_string(entry->last_version));
-      continue;
+      return nullptr;
     }
+    return entry;
+  }
+
+  // Resolves node n's kernel; folds it when all its inputs are known at load, else appends it
+  // (with the followers it absorbs) to the steps.
+  void CompileNode(int n) {
+    const onnx::NodeProto& node = graph_.node(n);
+    const std::string& name = node_names_[n];
+    const std::string where = "node '" + name + "'";
+    int version = 0;
+    const OpEntry* entry = Resolve(n, where, &version);
+    if (entry == nullptr) return;
     bool inputs_known = true;
     bool inputs_present = true;
     for (const std::string& in : node.input()) {
       if (in.empty()) continue;
-      const int slot = slot_of.at(in);
-      if (!known[slot]) inputs_known = false;
-      if (current_[slot] == nullptr && !known[slot] && !produced[slot]) inputs_present = false;
+      const int slot = slot_of_.at(in);
+      if (!known_[slot]) inputs_known = false;
+      if (ex_.current_[slot] == nullptr && !known_[slot] && !produced_[slot])
+        inputs_present = false;
     }
     Step step;
     step.name = name;
     step.op = node.op_type();
     try {
-      step.kernel = entry->create(node_info(n, version));
+      step.kernel = entry->create(InfoOf(n, version));
     } catch (const UnsupportedError& e) {
-      problem(where, std::string("unsupported ") + node.op_type() + "-" + std::to_string(version) +
+      Problem(where, std::string("unsupported ") + node.op_type() + "-" + std::to_string(version) +
                          ": " + e.what());
-      continue;
+      return;
     } catch (const Error& e) {
-      problem(where, std::string("invalid ") + node.op_type() + ": " + e.what());
-      continue;
+      Problem(where, std::string("invalid ") + node.op_type() + ": " + e.what());
+      return;
     }
     for (const std::string& in : node.input()) {
-      step.inputs.push_back(in.empty() ? -1 : slot_of.at(in));
+      step.inputs.push_back(in.empty() ? -1 : slot_of_.at(in));
     }
     for (int o = 0; o < node.output_size(); ++o) {
       const std::string& out = node.output(o);
-      const int slot = slot_of.at(out.empty() ? UnusedOutputName(n, o) : out);
+      const int slot = slot_of_.at(out.empty() ? UnusedOutputName(n, o) : out);
       step.outputs.push_back(slot);
-      current_[slot] = &values_[slot];
-      produced[slot] = true;
+      ex_.current_[slot] = &ex_.values_[slot];
+      produced_[slot] = true;
     }
-    if (inputs_known && inputs_present && problems.empty()) {
+    if (inputs_known && inputs_present && problems_.empty()) {
       // constant subgraph: evaluate once now
       std::vector<const Tensor*> in;
       std::vector<Tensor*> out;
-      for (int slot : step.inputs) in.push_back(slot < 0 ? nullptr : current_[slot]);
-      for (int slot : step.outputs) out.push_back(&values_[slot]);
+      for (int slot : step.inputs) in.push_back(slot < 0 ? nullptr : ex_.current_[slot]);
+      for (int slot : step.outputs) out.push_back(&ex_.values_[slot]);
       try {
         step.kernel->Run(in, out);
-        for (int slot : step.outputs) known[slot] = true;
-        ++folded_;
-        continue;
+        for (int slot : step.outputs) known_[slot] = true;
+        ++ex_.folded_;
+        return;
       } catch (const Error& e) {
-        problem(where, std::string(node.op_type()) + " fails on its constant inputs: " + e.what());
-        continue;
+        Problem(where, std::string(node.op_type()) + " fails on its constant inputs: " + e.what());
+        return;
       }
     }
-    fuse_followers(step);
-    steps_.push_back(std::move(step));
+    FuseFollowers(step);
+    ex_.steps_.push_back(std::move(step));
   }
 
-  for (const ValueInfo& output : outputs_) {
-    const auto it = slot_of.find(output.name);
-    if (it == slot_of.end()) {
-      problem("graph.output '" + output.name + "'", "no node, input or initializer produces it");
-      continue;
+  void BindOutputs() {
+    for (const ValueInfo& output : ex_.outputs_) {
+      const auto it = slot_of_.find(output.name);
+      if (it == slot_of_.end()) {
+        Problem("graph.output '" + output.name + "'", "no node, input or initializer produces it");
+        continue;
+      }
+      ex_.output_slots_.push_back(it->second);
     }
-    output_slots_.push_back(it->second);
   }
+
+  Executor& ex_;
+  const Model& model_;
+  const onnx::GraphProto& graph_;
+  const ExecutorOptions& options_;
+  std::vector<Diagnostic> problems_;
+  std::unordered_map<std::string, int> slot_of_;
+  std::vector<std::string> node_names_;
+  std::vector<bool> known_;     // value available at load time
+  std::vector<bool> produced_;  // value produced by an input, initializer or earlier step
+  std::vector<int> order_;
+  std::vector<std::vector<int>> readers_;
+  std::vector<bool> leaves_graph_;
+  std::vector<bool> absorbed_;  // computed by the kernel of an earlier node
+};
+
+Executor::Executor(const Model& model, const ExecutorOptions& options)
+    : origin_(model.origin()), inputs_(model.inputs()), outputs_(model.outputs()) {
+  std::vector<Diagnostic> problems = Compilation(*this, model, options).Run();
   if (!problems.empty()) throw InputError(std::move(problems));
   ShareBuffers();
-
   std::size_t max_in = 0, max_out = 0;
   for (const Step& s : steps_) {
     max_in = std::max(max_in, s.inputs.size());

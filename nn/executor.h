@@ -75,6 +75,7 @@ class Executor {
   std::vector<NodeTime> node_times() const;  // execution order
 
  private:
+  friend class Compilation;  // builds the executor (executor.cc)
   struct Step {
     std::string name;
     std::string op;

@@ -7,8 +7,9 @@
 #   2. the manifest unit tests under ASan+UBSan (same clang tree as the fuzzers), and with
 #      RSIM_HARDENING_FULL=1 (nightly) the whole ctest suite (benchmarks aside): that needs the
 #      whole project built with ASan, too slow for every commit on a 2-core runner;
-#   3. the parallel evaluator tests (EvalTest.*, 2 workers, journal and resume) and the
-#      latency/watchdog tests (LatencyTest.*, a watchdog thread beside the rollout) under TSan.
+#   3. the parallel evaluator tests (EvalTest.*, 2 workers, journal and resume; ExecuteTest.*,
+#      the worker pool alone) and the latency/watchdog tests (LatencyTest.*, a watchdog thread
+#      beside the rollout) under TSan.
 # Only the targets these checks need are built. Any sanitizer report, crash or failing test
 # fails the script. Findings land in build-asan/fuzz-artifacts/.
 # Nightly: RSIM_FUZZ_SECONDS=3600 RSIM_FUZZ_SEED=0 RSIM_HARDENING_FULL=1 scripts/ci_hardening.sh
@@ -91,13 +92,14 @@ else
   done
 fi
 
-step "configure + build the TSan tree ($tsan: eval_test, latency_test)"
+step "configure + build the TSan tree ($tsan: eval_test, execute_test, latency_test)"
 cmake -S . -B "$tsan" "${common[@]}" -DRSIM_SANITIZE=thread >/dev/null
-cmake --build "$tsan" -j "$jobs" --target eval_test latency_test
+cmake --build "$tsan" -j "$jobs" --target eval_test execute_test latency_test
 
-step "TSan: EvalTest.* (2 workers), LatencyTest.* (watchdog thread)"
+step "TSan: EvalTest.* (2 workers), ExecuteTest.* (1-4 workers), LatencyTest.* (watchdog thread)"
 export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
 "$tsan/tests/eval/eval_test" --gtest_filter='EvalTest.*' --gtest_brief=1
+"$tsan/tests/eval/execute_test" --gtest_filter='ExecuteTest.*' --gtest_brief=1
 "$tsan/tests/eval/latency_test" --gtest_filter='LatencyTest.*' --gtest_brief=1
 
 step "all hardening checks passed"

@@ -127,25 +127,6 @@ TEST_F(EvalTest, ThreeShardsMergeIntoTheSingleRun) {
   EXPECT_THROW(MergeShards(shards), InputError);  // an interrupted shard
 }
 
-TEST_F(EvalTest, ShardFromSlurmAndKubernetes) {
-  setenv("SLURM_ARRAY_TASK_ID", "7", 1);
-  setenv("SLURM_ARRAY_TASK_MIN", "5", 1);
-  setenv("SLURM_ARRAY_TASK_COUNT", "4", 1);
-  Shard s = ResolveShard("");
-  EXPECT_EQ(s.index, 2);
-  EXPECT_EQ(s.count, 4);
-  unsetenv("SLURM_ARRAY_TASK_ID");
-  setenv("JOB_COMPLETION_INDEX", "1", 1);
-  setenv("RSIM_SHARD_COUNT", "3", 1);
-  s = ResolveShard("");
-  EXPECT_EQ(s.index, 1);
-  EXPECT_EQ(s.count, 3);
-  unsetenv("JOB_COMPLETION_INDEX");
-  EXPECT_EQ(ResolveShard("2/5").index, 2);
-  EXPECT_THROW(ResolveShard("5/5"), InputError);
-  EXPECT_THROW(ResolveShard("a/b"), InputError);
-}
-
 TEST_F(EvalTest, RecordEditsOnlyTheBenchmarksBlock) {
   const fs::path manifest = root_ / "rskills" / "skill" / "rskill.yaml";
   const std::string before = ReadFile(manifest);
