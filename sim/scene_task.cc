@@ -67,6 +67,27 @@ bool InContact(const mjData& data, const std::set<int>& a, const std::set<int>& 
   return false;
 }
 
+void PositionInFrame(const mjData& data, int body, int frame, double local[3]) {
+  const double* p = data.xpos + 3 * body;
+  const double* f = data.xpos + 3 * frame;
+  const double* r = data.xmat + 9 * frame;  // the frame's axes are the columns
+  const double d[3] = {p[0] - f[0], p[1] - f[1], p[2] - f[2]};
+  for (int i = 0; i < 3; ++i) local[i] = r[i] * d[0] + r[3 + i] * d[1] + r[6 + i] * d[2];
+}
+
+TwoFingerGrasp::TwoFingerGrasp(const mjModel& model, const TaskSpec& spec,
+                               const std::string& object_geom, const std::string& table_geom,
+                               const std::string& finger_a_body, const std::string& finger_b_body)
+    : object_({RequireId(model, spec, mjOBJ_GEOM, object_geom)}),
+      table_({RequireId(model, spec, mjOBJ_GEOM, table_geom)}),
+      finger_a_(GeomsOfBodies(model, spec, {finger_a_body})),
+      finger_b_(GeomsOfBodies(model, spec, {finger_b_body})) {}
+
+TwoFingerGrasp::Contacts TwoFingerGrasp::Read(const mjData& data) const {
+  return {InContact(data, object_, finger_a_), InContact(data, object_, finger_b_),
+          InContact(data, object_, table_)};
+}
+
 void PlaceFree(const mjModel& model, mjData& data, int joint, double x, double y) {
   double* q = data.qpos + model.jnt_qposadr[joint];
   q[0] = x;

@@ -54,6 +54,35 @@ std::set<int> GeomsOfBodies(const mjModel& model, const TaskSpec& spec,
 // True when any active contact pairs a geom of `a` with a geom of `b`.
 bool InContact(const mjData& data, const std::set<int>& a, const std::set<int>& b);
 
+// The position of body `body` in the frame of body `frame`: R_frame^T (p_body - p_frame).
+void PositionInFrame(const mjData& data, int body, int frame, double local[3]);
+
+// A two-finger grasp of one object that rests on a table, judged by contacts: the first reward
+// stages that rsim's pick tasks share.
+class TwoFingerGrasp {
+ public:
+  struct Contacts {
+    bool a = false, b = false;  // finger a, finger b touch the object
+    bool table = false;         // the object touches the table
+    bool any() const { return a || b; }
+    bool both() const { return a && b; }
+    // 1 a finger touches the object, 2 both do, 3 both and it is off the table; else 0.
+    int Stage() const { return both() ? (table ? 2 : 3) : (any() ? 1 : 0); }
+  };
+
+  // The object and the table are geoms; each finger is the geoms of its body. Throws
+  // rsim::Error naming the task file and the missing name.
+  TwoFingerGrasp(const mjModel& model, const TaskSpec& spec, const std::string& object_geom,
+                 const std::string& table_geom, const std::string& finger_a_body,
+                 const std::string& finger_b_body);
+  Contacts Read(const mjData& data) const;
+  const std::set<int>& object() const { return object_; }
+  int object_geom() const { return *object_.begin(); }
+
+ private:
+  std::set<int> object_, table_, finger_a_, finger_b_;
+};
+
 // Puts free joint `joint` at (x, y), keeping the keyframe's height and orientation; with `yaw`,
 // also turns it to that angle about the world z axis, flat.
 void PlaceFree(const mjModel& model, mjData& data, int joint, double x, double y);

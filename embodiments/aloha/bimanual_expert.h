@@ -15,15 +15,15 @@
 
 namespace rsim::embodiments::aloha {
 
+// Normalised gripper action: kOpen fully open, kClosed closed (squeezing whatever is between the
+// pads).
+using policies::scripted::kClosed;
+using policies::scripted::kOpen;
 using policies::scripted::Quat;
 using policies::scripted::Vec3;
 using policies::scripted::operator+;
 using policies::scripted::operator-;
 using policies::scripted::operator*;
-
-// Normalised gripper action: 1 fully open, 0 closed (squeezing whatever is between the pads).
-inline constexpr double kOpen = 1.0;
-inline constexpr double kClosed = 0.0;
 
 struct BimanualArm {
   policies::scripted::ExpertArm ik;

@@ -7,8 +7,6 @@
 #include "sim/scene_task.h"
 
 namespace rsim::embodiments::aloha::insertion {
-namespace {
-
 class Insertion : public sim::SceneTask {
  public:
   Insertion(const sim::TaskSpec& spec, const mjModel& model)
@@ -45,8 +43,6 @@ class Insertion : public sim::SceneTask {
  private:
   std::set<int> peg_, pin_, socket_, table_, left_, right_;
 };
-
-}  // namespace
 
 std::unique_ptr<sim::Task> CreateTask(const sim::TaskSpec& spec, const mjModel& model) {
   return std::make_unique<Insertion>(spec, model);

@@ -6,16 +6,14 @@
 #include "sim/scene_task.h"
 
 namespace rsim::embodiments::aloha::transfer_cube {
-namespace {
-
 class TransferCube : public sim::SceneTask {
  public:
   TransferCube(const sim::TaskSpec& spec, const mjModel& model)
       : SceneTask(spec, model),
-        cube_({Require(model, mjOBJ_GEOM, "cube")}),
-        table_({Require(model, mjOBJ_GEOM, "table")}),
         left_(Geoms(model, kLeftFingers)),
-        right_(Geoms(model, kRightFingers)) {
+        right_(Geoms(model, kRightFingers)),
+        cube_({Require(model, mjOBJ_GEOM, "cube")}),
+        table_({Require(model, mjOBJ_GEOM, "table")}) {
     PlaceFreeJoint(model, "cube_joint", "cube_x", "cube_y");
   }
 
@@ -33,10 +31,8 @@ class TransferCube : public sim::SceneTask {
   double max_reward() const override { return 4; }
 
  private:
-  std::set<int> cube_, table_, left_, right_;
+  std::set<int> left_, right_, cube_, table_;
 };
-
-}  // namespace
 
 std::unique_ptr<sim::Task> CreateTask(const sim::TaskSpec& spec, const mjModel& model) {
   return std::make_unique<TransferCube>(spec, model);

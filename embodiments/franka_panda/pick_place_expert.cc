@@ -10,11 +10,11 @@
 namespace rsim::embodiments::franka_panda::pick_place {
 namespace {
 
+using policies::scripted::kClosed;
+using policies::scripted::kOpen;
 using policies::scripted::Quat;
 using policies::scripted::Vec3;
 
-constexpr double kOpen = 1.0;
-constexpr double kClosed = 0.0;
 // Grasp-point heights: the cube's centre is grasped 5 mm above its middle (deeper in the pads);
 // it is carried with its bottom 11 cm above the basket's rim and let go 4 cm above the basket's
 // floor.

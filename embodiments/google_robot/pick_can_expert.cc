@@ -10,6 +10,8 @@
 namespace rsim::embodiments::google_robot::pick_can {
 namespace {
 
+using policies::scripted::kClosed;
+using policies::scripted::kOpen;
 using policies::scripted::Vec3;
 
 constexpr double kAbove = 0.10;  // reach: TCP this far above the can's top
@@ -19,7 +21,6 @@ constexpr double kMaxSpeed = 0.15;  // m/s of the commanded TCP
 constexpr int kCloseSteps = 3;
 constexpr int kReachMaxSteps = 20;
 constexpr int kDescendMaxSteps = 10;
-constexpr double kOpen = 1.0, kClosed = 0.0;
 // Joint frictionloss (1 N m) over the soft servos (kp 10-40) leaves a dead band of up to 0.1 rad.
 // Once the commanded TCP stops, the expert integrates the joint error into a bias added to the
 // targets (gain per control step, clamped); the bias restarts at every phase change.

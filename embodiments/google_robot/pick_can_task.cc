@@ -11,16 +11,11 @@
 #include "sim/scene_task.h"
 
 namespace rsim::embodiments::google_robot::pick_can {
-namespace {
-
 class PickCan : public sim::SceneTask {
  public:
   PickCan(const sim::TaskSpec& spec, const mjModel& model)
       : SceneTask(spec, model),
-        can_({Require(model, mjOBJ_GEOM, "can")}),
-        table_({Require(model, mjOBJ_GEOM, "table")}),
-        right_(Geoms(model, {"link_finger_right"})),
-        left_(Geoms(model, {"link_finger_left"})),
+        grasp_(model, spec, "can", "table", "link_finger_right", "link_finger_left"),
         half_height_(0.5 * spec.ObjectNumber("/can/height_m")),
         radius_(spec.ObjectNumber("/can/radius_m")),
         table_top_(spec.ObjectNumber("/table_top_z_m")),
@@ -29,9 +24,7 @@ class PickCan : public sim::SceneTask {
   }
 
   double Reward(const mjModel&, const mjData& data) const override {
-    const bool right = sim::InContact(data, can_, right_);
-    const bool left = sim::InContact(data, can_, left_);
-    const bool table = sim::InContact(data, can_, table_);
+    const sim::TwoFingerGrasp::Contacts fingers = grasp_.Read(data);
     // The can's lowest point, allowing for tilt: centre height minus the half-height projected on z
     // and the radius's reach below the centre.
     const double* xmat = data.xmat + 9 * can_body_;
@@ -39,22 +32,16 @@ class PickCan : public sim::SceneTask {
     const double radius_reach = radius_ * std::sqrt(std::max(0.0, 1.0 - axis_z * axis_z));
     const double bottom =
         data.xpos[3 * can_body_ + 2] - half_height_ * std::abs(axis_z) - radius_reach;
-    double reward = 0;
-    if (right || left) reward = 1;
-    if (right && left) reward = 2;
-    if (right && left && !table) reward = 3;
-    if (right && left && !table && bottom - table_top_ >= lift_) reward = 4;
-    return reward;
+    if (fingers.both() && !fingers.table && bottom - table_top_ >= lift_) return 4;
+    return fingers.Stage();
   }
   double max_reward() const override { return 4; }
 
  private:
-  std::set<int> can_, table_, right_, left_;
+  sim::TwoFingerGrasp grasp_;  // the can, the table, the right and the left finger
   double half_height_, radius_, table_top_, lift_;
   int can_body_ = -1;
 };
-
-}  // namespace
 
 std::unique_ptr<sim::Task> CreateTask(const sim::TaskSpec& spec, const mjModel& model) {
   return std::make_unique<PickCan>(spec, model);

@@ -12,8 +12,6 @@
 #include "sim/scene_task.h"
 
 namespace rsim::embodiments::pusht::push_t {
-namespace {
-
 constexpr double kPusherRadius = 15;  // units
 constexpr double kPusherClearance = 2;
 
@@ -72,8 +70,6 @@ class PushT : public sim::SceneTask {
   sim::UniformRange pusher_x_, pusher_y_, block_x_, block_y_;
   sim::UniformRange angle_normal_;  // lo: the mean, hi: the standard deviation
 };
-
-}  // namespace
 
 std::unique_ptr<sim::Task> CreateTask(const sim::TaskSpec& spec, const mjModel& model) {
   return std::make_unique<PushT>(spec, model);

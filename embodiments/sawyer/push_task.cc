@@ -8,8 +8,6 @@
 #include "sim/scene_task.h"
 
 namespace rsim::embodiments::sawyer::push {
-namespace {
-
 constexpr double kSuccessDistance = 0.05;  // m, puck centre to goal, in the table plane
 constexpr double kShapingDistance = 0.3;   // m beyond the success radius where shaping reaches 0
 
@@ -33,8 +31,6 @@ class Push : public sim::SceneTask {
  private:
   int puck_body_, goal_mocap_ = -1;
 };
-
-}  // namespace
 
 std::unique_ptr<sim::Task> CreateTask(const sim::TaskSpec& spec, const mjModel& model) {
   return std::make_unique<Push>(spec, model);

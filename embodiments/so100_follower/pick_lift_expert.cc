@@ -62,13 +62,8 @@ class PickLiftExpert : public policies::scripted::WaypointExpert {
 
     plan.pose(0).gripper = data.qpos[actions().dofs()[*arm().gripper].qpos_address];
     const Vec3 at = {cube[0], cube[1], cube[2] + kGraspAbove};
-    const Vec3 above = {at[0], at[1], at[2] + kAbove};
-    const Vec3 lifted = {at[0], at[1], at[2] + kLift};
-    plan.To(1.0, above, grasp, kJawOpen);
-    plan.To(1.8, at, grasp, kJawOpen);
-    plan.To(2.3, at, grasp, kJawClosed);
-    plan.To(2.5, at, grasp, kJawClosed);
-    plan.To(3.5, lifted, grasp, kJawClosed);
+    plan.Pick({.above = 1.0, .at = 1.8, .closed = 2.3, .held = 2.5, .lifted = 3.5}, at, kAbove,
+              kLift, grasp, kJawOpen, kJawClosed);
   }
 
   int cube_;

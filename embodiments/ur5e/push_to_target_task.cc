@@ -9,8 +9,6 @@
 #include "sim/scene_task.h"
 
 namespace rsim::embodiments::ur5e::push_to_target {
-namespace {
-
 class PushToTarget : public sim::SceneTask {
  public:
   PushToTarget(const sim::TaskSpec& spec, const mjModel& model)
@@ -37,8 +35,6 @@ class PushToTarget : public sim::SceneTask {
   double rest_height_, success_distance_;
   int block_body_ = -1, goal_mocap_ = -1;
 };
-
-}  // namespace
 
 std::unique_ptr<sim::Task> CreateTask(const sim::TaskSpec& spec, const mjModel& model) {
   return std::make_unique<PushToTarget>(spec, model);

@@ -12,11 +12,11 @@
 namespace rsim::embodiments::widowx::put_on_towel {
 namespace {
 
+using policies::scripted::kClosed;
+using policies::scripted::kOpen;
 using policies::scripted::Quat;
 using policies::scripted::Vec3;
 
-constexpr double kOpen = 1.0;
-constexpr double kClosed = 0.0;
 constexpr double kGraspAbove = 0.002;  // site above the spoon centre at the grasp
 constexpr double kClearance = 0.004;   // spoon bottom above the towel top at the release
 constexpr double kHover = 0.08;        // m above the grasp for the approach and the lift
@@ -78,18 +78,14 @@ class PutOnTowelExpert : public policies::scripted::WaypointExpert {
     plan.pose(0).gripper = NormalisedOpening(data, *arm().gripper);
 
     const Vec3 at = {s[0], s[1], s[2] + kGraspAbove};
-    const Vec3 up = {at[0], at[1], at[2] + kHover};
     // Release: the spoon's centre over the towel's, its bottom kClearance above the towel top.
     const double towel_top = t[2] + model().geom_size[3 * towel_ + 2];
     const double spoon_half = model().geom_size[3 * spoon_ + 2];
     const Vec3 drop = {t[0], t[1], towel_top + spoon_half + kClearance + kGraspAbove};
     const Vec3 over = {drop[0], drop[1], drop[2] + kPlaceHover};
     const Vec3 away = {drop[0], drop[1], drop[2] + kHover};
-    plan.To(1.6, up, grasp, kOpen);
-    plan.To(2.6, at, grasp, kOpen);
-    plan.To(3.4, at, grasp, kClosed);
-    plan.To(3.6, at, grasp, kClosed);
-    plan.To(4.6, up, grasp, kClosed);
+    plan.Pick({.above = 1.6, .at = 2.6, .closed = 3.4, .held = 3.6, .lifted = 4.6}, at, kHover,
+              kHover, grasp, kOpen, kClosed);
     plan.To(6.4, over, place, kClosed);
     plan.To(7.4, drop, place, kClosed);
     plan.To(8.0, drop, place, kOpen);

@@ -30,6 +30,10 @@
 
 namespace rsim::policies::scripted {
 
+// A gripper's opening in normalised units (NormalisedOpening, WaypointExpert::GripperAction).
+inline constexpr double kOpen = 1.0;
+inline constexpr double kClosed = 0.0;
+
 // Which DoFs of the action an arm drives with IK.
 struct ArmJoints {
   // The joints by name, in IK order; empty: every non-gripper DoF whose joint name starts with
@@ -89,7 +93,8 @@ class ScriptedExpert : public Policy {
   // Writes joint values `q` (joint units) of `arm` into `row` through the action map.
   void WriteArm(const ExpertArm& arm, std::span<const double> q, std::span<double> row) const;
 
-  // The gripper opening of the DoF at `row` in normalised units, read from the state.
+  // The gripper opening of the DoF at `row` in normalised units (kOpen .. kClosed), read from
+  // the state.
   double NormalisedOpening(const mjData& data, std::size_t row) const;
   // The site's current pose as a trajectory start (opening left at 0 for the caller).
   EePose SitePose(const mjData& data, int site) const;

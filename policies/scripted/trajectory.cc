@@ -51,6 +51,17 @@ std::size_t Trajectory::To(double time, std::optional<Vec3> pos, std::optional<Q
   return points_.size() - 1;
 }
 
+void Trajectory::Pick(const PickTimes& times, const Vec3& at, double hover, double lift,
+                      const Quat& grasp, double open, double closed) {
+  const Vec3 above = {at[0], at[1], at[2] + hover};
+  const Vec3 lifted = {at[0], at[1], at[2] + lift};
+  To(times.above, above, grasp, open);
+  To(times.at, at, grasp, open);
+  To(times.closed, at, grasp, closed);
+  To(times.held, at, grasp, closed);
+  To(times.lifted, lifted, grasp, closed);
+}
+
 EePose Trajectory::At(double time) const {
   if (time <= points_.front().time) return points_.front().pose;
   for (std::size_t i = 1; i < points_.size(); ++i) {

@@ -51,6 +51,15 @@ class Trajectory {
   std::size_t To(double time, std::optional<Vec3> pos = {}, std::optional<Quat> quat = {},
                  std::optional<double> gripper = {});
 
+  // A top-down pick in five waypoints, all with orientation `grasp`: over `at` (`hover` higher,
+  // open) by times.above, down to `at` by times.at, closed by times.closed, held until
+  // times.held, and up by `lift` by times.lifted.
+  struct PickTimes {
+    double above, at, closed, held, lifted;
+  };
+  void Pick(const PickTimes& times, const Vec3& at, double hover, double lift, const Quat& grasp,
+            double open, double closed);
+
   std::size_t size() const { return points_.size(); }
   EePose& pose(std::size_t i) { return points_[i].pose; }
   const EePose& pose(std::size_t i) const { return points_[i].pose; }
