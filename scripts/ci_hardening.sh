@@ -7,9 +7,11 @@
 #   2. the manifest unit tests under ASan+UBSan (same clang tree as the fuzzers), and with
 #      RSIM_HARDENING_FULL=1 (nightly) the whole ctest suite (benchmarks aside): that needs the
 #      whole project built with ASan, too slow for every commit on a 2-core runner;
-#   3. the parallel evaluator tests (EvalTest.*, 2 workers, journal and resume; ExecuteTest.*,
-#      the worker pool alone) and the latency/watchdog tests (LatencyTest.*, a watchdog thread
-#      beside the rollout) under TSan.
+#   3. with RSIM_HARDENING_FULL=1 (nightly) or RSIM_HARDENING_TSAN=1: the parallel evaluator
+#      tests (EvalTest.*, 2 workers, journal and resume; ExecuteTest.*, the worker pool alone)
+#      and the latency/watchdog tests (LatencyTest.*, a watchdog thread beside the rollout) under
+#      TSan. The TSan tree is a second build of the whole stack (6-7 minutes on a 2-core runner),
+#      so it left the per-commit run when CI neared 30 minutes.
 # Only the targets these checks need are built. Any sanitizer report, crash or failing test
 # fails the script. Findings land in build-asan/fuzz-artifacts/.
 # Nightly: RSIM_FUZZ_SECONDS=3600 RSIM_FUZZ_SEED=0 RSIM_HARDENING_FULL=1 scripts/ci_hardening.sh
@@ -90,6 +92,11 @@ else
       exit 1
     }
   done
+fi
+
+if [ "$full" != 1 ] && [ "${RSIM_HARDENING_TSAN:-0}" != 1 ]; then
+  step "all hardening checks passed (TSan: nightly, or RSIM_HARDENING_TSAN=1)"
+  exit 0
 fi
 
 step "configure + build the TSan tree ($tsan: eval_test, execute_test, latency_test)"
