@@ -7,7 +7,8 @@ namespace rsim::nn {
 
 // To add an op: write its factory in nn/ops/<family>.cc, declare it in nn/ops/ops.h, and add ONE
 // line below: {op, first schema version, last schema version, factory}. The versions are those the
-// kernel implements; nn_registry_test checks them against ONNX's schemas for opsets 13 to 17.
+// kernel implements; RegistryTest.VersionRangesMatchOnnxSchemas (tests/nn/executor_test.cc)
+// checks them against ONNX's schemas for opsets 13 to 17.
 const std::vector<OpEntry>& BuiltinOps() {
   static const std::vector<OpEntry> kOps = [] {
     std::vector<OpEntry> ops = {
