@@ -12,6 +12,7 @@ rsim_add_test(plan_test SRCS plan_test.cc LIBS rsim::eval)
 rsim_add_test(execute_test SRCS execute_test.cc LIBS rsim::eval)
 rsim_add_test(report_test SRCS report_test.cc LIBS rsim::eval)
 rsim_add_test(gate_test SRCS gate_test.cc LIBS rsim::eval)
+rsim_add_test(nightly_test SRCS nightly_test.cc LIBS rsim::eval)
 rsim_add_test(matrix_test SRCS matrix_test.cc LIBS rsim::eval)
 rsim_add_test(video_writer_test SRCS video_writer_test.cc LIBS rsim::eval)
 # Soak: 200 episodes with rendering in one process (RSS and fd growth). Select it with -R SoakTest.
