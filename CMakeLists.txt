@@ -3,8 +3,11 @@ cmake_minimum_required(VERSION 3.25)
 # compiles the heavy translation units (nlohmann-json, CLI11, gtest) 25-35 % faster, and
 # backtraces and sanitizer reports still name file:line. A cache entry set on the command line
 # wins; use CMAKE_BUILD_TYPE=Debug for variables in a debugger.
-set(CMAKE_C_FLAGS_RELWITHDEBINFO_INIT "-O2 -g1 -DNDEBUG")
-set(CMAKE_CXX_FLAGS_RELWITHDEBINFO_INIT "-O2 -g1 -DNDEBUG")
+# Cache entries, not the *_INIT variables: CMake appends its own "-O2 -g -DNDEBUG" to an _INIT
+# value, and the later -g then wins on the compiler's command line.
+set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "C flags of RelWithDebInfo builds")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING
+    "C++ flags of RelWithDebInfo builds")
 project(rsim VERSION 0.1.0 LANGUAGES C CXX)
 
 # Options (see README "Building").

@@ -203,20 +203,12 @@ int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream&
   return 0;
 }
 
-std::unique_ptr<Command> MakeBenchCommand() {
-  return MakeCommand<BenchOptions>(
-      {.name = "bench",
-       .help = "Measure rsim's overheads against bare MuJoCo (physics, rendering, 2 workers)",
-       .flags =
-           [](CLI::App& c, BenchOptions& o) {
-             c.add_flag("--quick", o.quick, "Fewer repeats and episodes (minutes on 2 cores)");
-             c.add_option("--json", o.json, "Write the report as JSON");
-             c.add_option("--peer-python", o.peer_python,
-                          "Python for the peers (onnxruntime, gym-aloha); default: the first of "
-                          ".venv-peers, .venv-export and python3 that imports each");
-           },
-       .run = [](const Workspace& ws, BenchOptions& o, std::ostream& out,
-                 std::ostream& err) -> int { return BenchCommand(ws, o, out, err); }});
+void AddBenchFlags(CLI::App& c, BenchOptions& o) {
+  c.add_flag("--quick", o.quick, "Fewer repeats and episodes (minutes on 2 cores)");
+  c.add_option("--json", o.json, "Write the report as JSON");
+  c.add_option("--peer-python", o.peer_python,
+               "Python for the peers (onnxruntime, gym-aloha); default: the first of .venv-peers, "
+               ".venv-export and python3 that imports each");
 }
 
 }  // namespace rsim::eval

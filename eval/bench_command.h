@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "eval/cli_forward.h"
 #include "eval/workspace.h"
 
 namespace rsim::eval {
@@ -45,5 +46,8 @@ bool HostWasBusy(const HostNoise& noise);
 // Runs every measurement and writes the JSON report; returns 0, or throws rsim::Error.
 int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream& out,
                  std::ostream& err);
+
+// `rsim bench`'s flags (eval/cli.cc registers the command).
+void AddBenchFlags(CLI::App& command, BenchOptions& options);
 
 }  // namespace rsim::eval

@@ -66,15 +66,6 @@ int CheckCommand(const Workspace& ws, const CheckOptions& options, std::ostream&
   return report.ok() ? kExitOk : kExitMismatch;
 }
 
-namespace {
-
-// `rsim check`'s flags: one skill's check, or the whole matrix.
-struct CheckCliOptions {
-  CheckOptions check;
-  bool all = false;
-  std::string expected;  // the matrix expectations for --all
-};
-
 void AddCheckFlags(CLI::App& c, CheckCliOptions& o) {
   c.add_option("--skill", o.check.skill, "Skill name under rskills/, folder or rskill.yaml");
   c.add_flag("--all", o.all,
@@ -91,28 +82,18 @@ void AddCheckFlags(CLI::App& c, CheckCliOptions& o) {
   c.add_flag("--json", o.check.json, "Print the report as JSON");
 }
 
-}  // namespace
-
-std::unique_ptr<Command> MakeCheckCommand() {
-  return MakeCommand<CheckCliOptions>(
-      {.name = "check",
-       .help = "Check a skill against an embodiment's scene: sensors onto cameras, actuators onto "
-               "actuator groups; every mismatch at once (exit 3 on any)",
-       .flags = AddCheckFlags,
-       .run = [](const Workspace& ws, CheckCliOptions& o, std::ostream& out,
-                 std::ostream& err) -> int {
-         if (o.all) {
-           const std::string expected =
-               o.expected.empty() ? (ws.skills_dir() / "compatibility_matrix.yaml").string()
-                                  : o.expected;
-           return CheckAllCommand(ws, expected, out);
-         }
-         if (o.check.skill.empty()) {
-           err << "rsim check: give --skill S or --all\n";
-           return kExitBadInput;
-         }
-         return CheckCommand(ws, o.check, out);
-       }});
+int RunCheckCli(const Workspace& ws, const CheckCliOptions& o, std::ostream& out,
+                std::ostream& err) {
+  if (o.all) {
+    const std::string expected =
+        o.expected.empty() ? (ws.skills_dir() / "compatibility_matrix.yaml").string() : o.expected;
+    return CheckAllCommand(ws, expected, out);
+  }
+  if (o.check.skill.empty()) {
+    err << "rsim check: give --skill S or --all\n";
+    return kExitBadInput;
+  }
+  return CheckCommand(ws, o.check, out);
 }
 
 }  // namespace rsim::eval

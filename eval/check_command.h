@@ -5,6 +5,7 @@
 #include <ostream>
 #include <string>
 
+#include "eval/cli_forward.h"
 #include "eval/workspace.h"
 #include "manifest/compatibility.h"
 
@@ -25,5 +26,16 @@ manifest::CompatibilityReport RunCheck(const Workspace& ws, const CheckOptions& 
 
 // `rsim check`: prints the report; returns 0 when compatible, 3 on any mismatch.
 int CheckCommand(const Workspace& ws, const CheckOptions& options, std::ostream& out);
+
+// `rsim check` as typed: one skill's check, or the whole matrix (--all).
+struct CheckCliOptions {
+  CheckOptions check;
+  bool all = false;
+  std::string expected;  // the matrix expectations for --all
+};
+void AddCheckFlags(CLI::App& command, CheckCliOptions& options);
+// Exit codes as CheckCommand's; --all as CheckAllCommand's (eval/matrix.h); neither: 2.
+int RunCheckCli(const Workspace& ws, const CheckCliOptions& options, std::ostream& out,
+                std::ostream& err);
 
 }  // namespace rsim::eval

@@ -2,34 +2,71 @@
 
 #include <CLI/CLI.hpp>
 
+#include <iterator>
 #include <sstream>
 
 #include "core/error.h"
+#include "eval/bench_command.h"
 #include "eval/build_info.h"
+#include "eval/check_command.h"
+#include "eval/collect_command.h"
 #include "eval/command.h"
+#include "eval/eval_command.h"
+#include "eval/gate_command.h"
+#include "eval/inventory_command.h"
+#include "eval/nightly_command.h"
+#include "eval/policy_command.h"
+#include "eval/render_command.h"
+#include "eval/run_command.h"
+#include "eval/session.h"
 #include "eval/workspace.h"
 #include "sim/scene.h"
 
 namespace rsim::eval {
 namespace {
 
-// Every subcommand, one line each, in the order `rsim --help` lists them.
+// Every subcommand, in the order `rsim --help` lists them: its name, its help line, the function
+// that adds its flags and the one that runs it (eval/<name>_command.h).
 std::vector<std::unique_ptr<Command>> AllCommands() {
-  std::vector<std::unique_ptr<Command>> commands;
-  commands.push_back(MakeValidateCommand());
-  commands.push_back(MakeListCommand());
-  commands.push_back(MakeSchemaCommand());
-  commands.push_back(MakeCheckCommand());
-  commands.push_back(MakeRunCommand());
-  commands.push_back(MakeRenderCommand());
-  commands.push_back(MakeEvalCommand());
-  commands.push_back(MakeGateCommand());
-  commands.push_back(MakeNightlyCommand());
-  commands.push_back(MakeMergeCommand());
-  commands.push_back(MakeBenchCommand());
-  commands.push_back(MakeCollectCommand());
-  commands.push_back(MakePolicyCommand());
-  return commands;
+  std::unique_ptr<Command> table[] = {
+      MakeCommand("validate",
+                  "Validate rSkill manifests, robot files and suite files (default: all in-tree)",
+                  AddValidateFlags, ValidateCommand),
+      MakeCommand("list", "List in-tree skills, embodiments or suites", AddListFlags, ListCommand),
+      MakeCommand("schema", "Print a JSON Schema (draft 2020-12)", AddSchemaFlags, SchemaCommand),
+      MakeCommand("check",
+                  "Check a skill against an embodiment's scene: sensors onto cameras, actuators "
+                  "onto actuator groups; every mismatch at once (exit 3 on any)",
+                  AddCheckFlags, RunCheckCli),
+      MakeCommand("run",
+                  "Roll out episodes headless (EGL): a skill on its embodiment, or --embodiment E "
+                  "alone",
+                  AddRunFlags, RunCommand),
+      MakeCommand("render", "Render a task's reset state from a robot camera to a PNG",
+                  AddRenderFlags, RenderStillCommand),
+      MakeCommand("eval",
+                  "Evaluate a skill on a benchmark suite over N workers (same results for any N)",
+                  AddEvalFlags, RunEvalCli),
+      MakeCommand("gate",
+                  "Regression gate: static checks for every skill; --dynamic re-runs recorded "
+                  "suites",
+                  AddGateFlags, GateCommand),
+      MakeCommand("nightly",
+                  "Run every runnable skill's suites, gate them, and write a summary page",
+                  AddNightlyFlags, NightlyCommand),
+      MakeCommand("merge",
+                  "Merge shard results (rsim eval --shard K/N) into the single run's result",
+                  AddMergeFlags, MergeCommand, /*needs_workspace=*/false),
+      MakeCommand("bench",
+                  "Measure rsim's overheads against bare MuJoCo (physics, rendering, 2 workers)",
+                  AddBenchFlags, BenchCommand),
+      MakeCommand("collect",
+                  "Record demonstrations (HDF5 episodes, docs/datasets.md) from a scripted expert",
+                  AddCollectFlags, CollectCommand),
+      MakeCommand("policy", "ONNX models on rsim's own executor: inspect, run, conformance",
+                  AddPolicyFlags, RunPolicyCli, /*needs_workspace=*/false),
+  };
+  return {std::make_move_iterator(std::begin(table)), std::make_move_iterator(std::end(table))};
 }
 
 std::string JoinArguments(const std::vector<std::string>& args) {
@@ -68,13 +105,20 @@ int RunCli(const std::vector<std::string>& args, const embodiments::Registry& re
     return code == 0 ? kExitOk : kExitBadInput;
   }
 
+  std::size_t chosen = 0;
+  while (chosen < commands.size() && !subcommands[chosen]->parsed()) ++chosen;
+  if (chosen == commands.size()) return kExitBadInput;
+  const std::string prefix = "rsim " + subcommands[chosen]->get_name() + ": ";
   try {
-    for (std::size_t i = 0; i < commands.size(); ++i) {
-      if (!subcommands[i]->parsed()) continue;
-      const Workspace ws =
-          commands[i]->needs_workspace() ? Workspace::Discover(registry) : Workspace{{}, &registry};
-      return commands[i]->Run(ws, JoinArguments(args), out, err);
-    }
+    const Workspace ws = commands[chosen]->needs_workspace() ? Workspace::Discover(registry)
+                                                             : Workspace{{}, &registry};
+    return commands[chosen]->Run(ws, JoinArguments(args), out, err);
+  } catch (const MismatchError& e) {  // the skill does not fit the scene: the report says why
+    err << prefix << e.what() << '\n';
+    return kExitMismatch;
+  } catch (const PolicyUnavailable& e) {
+    err << prefix << e.what() << '\n';
+    return kExitBadInput;
   } catch (const InputError& e) {
     err << e.what() << '\n';
     return kExitBadInput;
@@ -88,7 +132,6 @@ int RunCli(const std::vector<std::string>& args, const embodiments::Registry& re
     err << "internal error: " << e.what() << '\n';
     return kExitRuntime;
   }
-  return kExitBadInput;
 }
 
 int RunCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {

@@ -218,16 +218,7 @@ int CollectCommand(const Workspace& ws, const CollectOptions& options, std::ostr
   so.height = options.height;
   so.renderer = options.renderer;
   so.max_steps = options.max_steps;
-  std::unique_ptr<Session> session;
-  try {
-    session = Session::Open(ws, so);
-  } catch (const MismatchError& e) {
-    err << "rsim collect: " << e.what() << '\n';
-    return kExitMismatch;
-  } catch (const PolicyUnavailable& e) {
-    err << "rsim collect: " << e.what() << '\n';
-    return kExitBadInput;
-  }
+  const std::unique_ptr<Session> session = Session::Open(ws, so);
   if (session->cameras().empty()) {
     err << "rsim collect: skill " << options.skill
         << " observes no camera (sensors_required); a dataset needs at least one\n";
@@ -314,28 +305,19 @@ int CollectCommand(const Workspace& ws, const CollectOptions& options, std::ostr
   return kExitOk;
 }
 
-std::unique_ptr<Command> MakeCollectCommand() {
-  return MakeCommand<CollectOptions>(
-      {.name = "collect",
-       .help = "Record demonstrations (HDF5 episodes, docs/datasets.md) from a scripted expert",
-       .flags =
-           [](CLI::App& c, CollectOptions& o) {
-             c.add_option("--skill", o.skill, "Skill whose cameras and actions the data serves")
-                 ->required();
-             c.add_option("--policy", o.policy, "Demonstrating policy (default: scripted)");
-             c.add_option("--task", o.task, "Task (default: the skill's evaluated task)");
-             c.add_option("--episodes", o.episodes, "Episodes")->capture_default_str();
-             c.add_option("--seed", o.seed, "Seed of the first episode (training seeds)")
-                 ->capture_default_str();
-             c.add_option("--width", o.width, "Render width (default: the cameras' own)");
-             c.add_option("--height", o.height, "Render height (default: the cameras' own)");
-             c.add_option("--max-steps", o.max_steps, "Steps per episode (default: task's)");
-             c.add_option("--out", o.out, "Dataset folder to create")->required();
-             c.add_flag("--only-successes", o.only_successes, "Keep successful episodes only");
-             AddRendererOption(c, o.renderer);
-           },
-       .run = [](const Workspace& ws, CollectOptions& o, std::ostream& out,
-                 std::ostream& err) -> int { return CollectCommand(ws, o, out, err); }});
+void AddCollectFlags(CLI::App& c, CollectOptions& o) {
+  c.add_option("--skill", o.skill, "Skill whose cameras and actions the data serves")->required();
+  c.add_option("--policy", o.policy, "Demonstrating policy (default: scripted)");
+  c.add_option("--task", o.task, "Task (default: the skill's evaluated task)");
+  c.add_option("--episodes", o.episodes, "Episodes")->capture_default_str();
+  c.add_option("--seed", o.seed, "Seed of the first episode (training seeds)")
+      ->capture_default_str();
+  c.add_option("--width", o.width, "Render width (default: the cameras' own)");
+  c.add_option("--height", o.height, "Render height (default: the cameras' own)");
+  c.add_option("--max-steps", o.max_steps, "Steps per episode (default: task's)");
+  c.add_option("--out", o.out, "Dataset folder to create")->required();
+  c.add_flag("--only-successes", o.only_successes, "Keep successful episodes only");
+  AddRendererOption(c, o.renderer);
 }
 
 }  // namespace rsim::eval

@@ -19,6 +19,7 @@
 #include <ostream>
 #include <string>
 
+#include "eval/cli_forward.h"
 #include "eval/workspace.h"
 
 namespace rsim::eval {
@@ -39,9 +40,13 @@ struct CollectOptions {
 };
 
 // Returns the exit code: 0 when the dataset was written, 2 on bad input (an out folder that
-// already holds episodes, a skill without cameras), 3 on a compatibility mismatch, 4 when a file
-// cannot be written. Every file is written to a temporary name and renamed when complete.
+// already holds episodes, a skill without cameras), 4 when a file cannot be written. Throws
+// MismatchError and PolicyUnavailable from Session::Open (RunCli: exit 3 and 2). Every file is
+// written to a temporary name and renamed when complete.
 int CollectCommand(const Workspace& ws, const CollectOptions& options, std::ostream& out,
                    std::ostream& err);
+
+// `rsim collect`'s flags (eval/cli.cc registers the command).
+void AddCollectFlags(CLI::App& command, CollectOptions& options);
 
 }  // namespace rsim::eval

@@ -1,13 +1,12 @@
 #pragma once
 
 // One small object per rsim subcommand: it registers itself and its flags on the command line
-// parser, and runs once parsed. eval/cli.cc lists them, one line each; each lives beside the
-// code it runs (eval/<name>_command.cc).
+// parser, and runs once parsed. eval/cli.cc lists them; each lives beside the code it runs
+// (eval/<name>_command.{h,cc}, which declares its Make<Name>Command()).
 
 #include <memory>
 #include <ostream>
 #include <string>
-#include <utility>
 
 #include <CLI/CLI.hpp>
 
@@ -32,57 +31,49 @@ class Command {
   virtual bool needs_workspace() const { return true; }
 };
 
-// The usual command: its flags fill an Options struct, and once parsed `run` gets it, with
-// Options::command_line set to the whole command when Options has one.
+// The usual command: `flags` registers its flags into an Options struct, and once parsed `run`
+// gets it, with Options::command_line set to the whole command when Options has one.
 template <typename Options>
-struct CommandSpec {
-  const char* name = "";
-  const char* help = "";
-  void (*flags)(CLI::App& command, Options& options) = nullptr;
-  int (*run)(const Workspace& ws, Options& options, std::ostream& out, std::ostream& err) = nullptr;
-  bool needs_workspace = true;
-};
+using FlagsFunction = void (*)(CLI::App& command, Options& options);
+template <typename Options>
+using RunFunction = int (*)(const Workspace& ws, const Options& options, std::ostream& out,
+                            std::ostream& err);
 
 template <typename Options>
 class OptionsCommand : public Command {
  public:
-  explicit OptionsCommand(CommandSpec<Options> spec) : spec_(std::move(spec)) {}
+  OptionsCommand(const char* name, const char* help, FlagsFunction<Options> flags,
+                 RunFunction<Options> run, bool needs_workspace)
+      : name_(name), help_(help), flags_(flags), run_(run), needs_workspace_(needs_workspace) {}
   CLI::App* Register(CLI::App& app) override {
-    CLI::App* command = app.add_subcommand(spec_.name, spec_.help);
-    spec_.flags(*command, options_);
+    CLI::App* command = app.add_subcommand(name_, help_);
+    flags_(*command, options_);
     return command;
   }
   int Run(const Workspace& ws, const std::string& command_line, std::ostream& out,
           std::ostream& err) override {
     if constexpr (requires { options_.command_line = command_line; })
       options_.command_line = command_line;
-    return spec_.run(ws, options_, out, err);
+    return run_(ws, options_, out, err);
   }
-  bool needs_workspace() const override { return spec_.needs_workspace; }
+  bool needs_workspace() const override { return needs_workspace_; }
 
  private:
-  CommandSpec<Options> spec_;
+  const char* name_;
+  const char* help_;
+  FlagsFunction<Options> flags_;
+  RunFunction<Options> run_;
+  bool needs_workspace_;
   Options options_;
 };
 
+// `needs_workspace` false: the command reads no rsim data (see Command::needs_workspace).
 template <typename Options>
-std::unique_ptr<Command> MakeCommand(CommandSpec<Options> spec) {
-  return std::make_unique<OptionsCommand<Options>>(std::move(spec));
+std::unique_ptr<Command> MakeCommand(const char* name, const char* help,
+                                     FlagsFunction<Options> flags, RunFunction<Options> run,
+                                     bool needs_workspace = true) {
+  return std::make_unique<OptionsCommand<Options>>(name, help, flags, run, needs_workspace);
 }
-
-std::unique_ptr<Command> MakeValidateCommand();
-std::unique_ptr<Command> MakeListCommand();
-std::unique_ptr<Command> MakeSchemaCommand();
-std::unique_ptr<Command> MakeCheckCommand();
-std::unique_ptr<Command> MakeRunCommand();
-std::unique_ptr<Command> MakeRenderCommand();
-std::unique_ptr<Command> MakeEvalCommand();
-std::unique_ptr<Command> MakeMergeCommand();
-std::unique_ptr<Command> MakeGateCommand();
-std::unique_ptr<Command> MakeNightlyCommand();
-std::unique_ptr<Command> MakeBenchCommand();
-std::unique_ptr<Command> MakeCollectCommand();
-std::unique_ptr<Command> MakePolicyCommand();
 
 // "--renderer": auto | gpu | cpu, shared by the commands that render.
 void AddRendererOption(CLI::App& command, std::string& renderer);

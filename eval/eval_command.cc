@@ -33,32 +33,14 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
 
 int EvalCommand(const Workspace& ws, const EvalOptions& options, std::ostream& out,
                 std::ostream& err) {
-  try {
-    // SIGINT: finish nothing more, write the partial results, exit 130.
-    InterruptScope interrupt;
-    EvalOptions with_interrupt = options;
-    with_interrupt.interrupt = &InterruptScope::flag();
-    const nlohmann::json result = RunEvaluation(ws, with_interrupt, out, err);
-    if (result.value("partial", false)) return kExitInterrupted;
-  } catch (const MismatchError& e) {
-    err << "rsim eval: " << e.what() << '\n';
-    return kExitMismatch;
-  } catch (const PolicyUnavailable& e) {
-    err << "rsim eval: " << e.what() << '\n';
-    return kExitBadInput;
-  }
+  // SIGINT: finish nothing more, write the partial results, exit 130.
+  InterruptScope interrupt;
+  EvalOptions with_interrupt = options;
+  with_interrupt.interrupt = &InterruptScope::flag();
+  const nlohmann::json result = RunEvaluation(ws, with_interrupt, out, err);
+  if (result.value("partial", false)) return kExitInterrupted;
   return kExitOk;
 }
-
-namespace {
-
-// `rsim eval`'s flags, and --resume's optional folder.
-struct EvalCliOptions {
-  EvalOptions eval;
-  std::string resume_dir;
-  CLI::Option* resume = nullptr;
-  std::string command_line;
-};
 
 void AddEvalFlags(CLI::App& c, EvalCliOptions& o) {
   EvalOptions& e = o.eval;
@@ -82,28 +64,29 @@ void AddEvalFlags(CLI::App& c, EvalCliOptions& o) {
                  ->expected(0, 1);
 }
 
-int RunEvalCli(const Workspace& ws, EvalCliOptions& o, std::ostream& out, std::ostream& err) {
-  o.eval.command_line = o.command_line;
+int RunEvalCli(const Workspace& ws, const EvalCliOptions& o, std::ostream& out, std::ostream& err) {
+  EvalOptions eval = o.eval;
+  eval.command_line = o.command_line;
   if (o.resume->count() > 0) {
-    o.eval.resume = true;
+    eval.resume = true;
     if (!o.resume_dir.empty()) {
-      if (!o.eval.out.empty() && fs::path(o.eval.out) != fs::path(o.resume_dir)) {
-        err << "rsim eval: --resume " << o.resume_dir << " and --out " << o.eval.out
+      if (!eval.out.empty() && fs::path(eval.out) != fs::path(o.resume_dir)) {
+        err << "rsim eval: --resume " << o.resume_dir << " and --out " << eval.out
             << " name different folders; expected one run folder\n";
         return kExitBadInput;
       }
-      o.eval.out = o.resume_dir;
+      eval.out = o.resume_dir;
     }
   }
-  return EvalCommand(ws, o.eval, out, err);
+  return EvalCommand(ws, eval, out, err);
 }
 
-struct MergeOptions {
-  std::string out;
-  std::vector<std::string> inputs;
-};
+void AddMergeFlags(CLI::App& c, MergeOptions& o) {
+  c.add_option("--out", o.out, "Merged result.json to write")->required();
+  c.add_option("shards", o.inputs, "Shard result.json files")->required();
+}
 
-int RunMerge(const Workspace&, MergeOptions& o, std::ostream& out, std::ostream&) {
+int MergeCommand(const Workspace&, const MergeOptions& o, std::ostream& out, std::ostream&) {
   std::vector<nlohmann::json> shards;
   for (const auto& f : o.inputs) shards.push_back(ReadJsonFile(f));
   const nlohmann::json merged = MergeShards(shards);
@@ -112,29 +95,6 @@ int RunMerge(const Workspace&, MergeOptions& o, std::ostream& out, std::ostream&
       << " episodes, score " << merged["summary"]["score"].get<double>() << ") into " << o.out
       << '\n';
   return kExitOk;
-}
-
-}  // namespace
-
-std::unique_ptr<Command> MakeEvalCommand() {
-  return MakeCommand<EvalCliOptions>(
-      {.name = "eval",
-       .help = "Evaluate a skill on a benchmark suite over N workers (same results for any N)",
-       .flags = AddEvalFlags,
-       .run = RunEvalCli});
-}
-
-std::unique_ptr<Command> MakeMergeCommand() {
-  return MakeCommand<MergeOptions>(
-      {.name = "merge",
-       .help = "Merge shard results (rsim eval --shard K/N) into the single run's result",
-       .flags =
-           [](CLI::App& c, MergeOptions& o) {
-             c.add_option("--out", o.out, "Merged result.json to write")->required();
-             c.add_option("shards", o.inputs, "Shard result.json files")->required();
-           },
-       .run = RunMerge,
-       .needs_workspace = false});
 }
 
 }  // namespace rsim::eval

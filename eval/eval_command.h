@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "eval/cli_forward.h"
 #include "eval/plan.h"
 #include "eval/report.h"
 #include "eval/workspace.h"
@@ -23,8 +24,30 @@ nlohmann::json RunEvaluation(const Workspace& ws, const EvalOptions& options, st
                              std::ostream& err);
 
 // RunEvaluation with SIGINT handled: returns kExitInterrupted (130) after writing the partial
-// results, kExitMismatch, kExitBadInput (the skill's policy cannot run), else kExitOk.
+// results, else kExitOk. Throws as RunEvaluation (RunCli maps the exceptions to exit codes).
 int EvalCommand(const Workspace& ws, const EvalOptions& options, std::ostream& out,
                 std::ostream& err);
+
+// `rsim eval` as typed: its options, and --resume's optional folder.
+struct EvalCliOptions {
+  EvalOptions eval;
+  std::string resume_dir;
+  CLI::Option* resume = nullptr;
+  std::string command_line;
+};
+void AddEvalFlags(CLI::App& command, EvalCliOptions& options);
+// EvalCommand with --resume applied; 2 when --resume and --out name different folders.
+int RunEvalCli(const Workspace& ws, const EvalCliOptions& options, std::ostream& out,
+               std::ostream& err);
+
+// `rsim merge`: shard results (rsim eval --shard K/N) into the single run's result. Throws
+// InputError for shards that do not belong together (report.h's MergeShards).
+struct MergeOptions {
+  std::string out;
+  std::vector<std::string> inputs;
+};
+void AddMergeFlags(CLI::App& command, MergeOptions& options);
+int MergeCommand(const Workspace& ws, const MergeOptions& options, std::ostream& out,
+                 std::ostream& err);
 
 }  // namespace rsim::eval

@@ -232,25 +232,15 @@ int GateCommand(const Workspace& ws, const GateOptions& options, std::ostream& o
   return failed == 0 ? kExitOk : kExitGateFailed;
 }
 
-std::unique_ptr<Command> MakeGateCommand() {
-  return MakeCommand<GateOptions>(
-      {.name = "gate",
-       .help = "Regression gate: static checks for every skill; --dynamic re-runs recorded suites",
-       .flags =
-           [](CLI::App& c, GateOptions& o) {
-             c.add_option("--skill", o.skill, "One skill");
-             c.add_flag("--all", o.all, "Every skill under rskills/");
-             c.add_flag("--dynamic", o.dynamic,
-                        "Re-run each recorded suite on the same seeds and test for a real drop");
-             c.add_option("--episodes", o.episodes, "Dynamic: the first N episodes of each suite");
-             c.add_option("--policy", o.policy,
-                          "Dynamic: a candidate policy in place of the skill's own");
-             c.add_option("--jobs", o.jobs, "Worker threads")->capture_default_str();
-             c.add_option("--junit", o.junit, "Write JUnit XML");
-           },
-       .run = [](const Workspace& ws, GateOptions& o, std::ostream& out, std::ostream& err) -> int {
-         return GateCommand(ws, o, out, err);
-       }});
+void AddGateFlags(CLI::App& c, GateOptions& o) {
+  c.add_option("--skill", o.skill, "One skill");
+  c.add_flag("--all", o.all, "Every skill under rskills/");
+  c.add_flag("--dynamic", o.dynamic,
+             "Re-run each recorded suite on the same seeds and test for a real drop");
+  c.add_option("--episodes", o.episodes, "Dynamic: the first N episodes of each suite");
+  c.add_option("--policy", o.policy, "Dynamic: a candidate policy in place of the skill's own");
+  c.add_option("--jobs", o.jobs, "Worker threads")->capture_default_str();
+  c.add_option("--junit", o.junit, "Write JUnit XML");
 }
 
 }  // namespace rsim::eval

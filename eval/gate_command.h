@@ -4,6 +4,7 @@
 #include <ostream>
 #include <string>
 
+#include "eval/cli_forward.h"
 #include "eval/gate.h"
 #include "eval/workspace.h"
 
@@ -26,5 +27,8 @@ int GateCommand(const Workspace& ws, const GateOptions& options, std::ostream& o
                 std::ostream& err);
 
 std::vector<GateCase> RunGate(const Workspace& ws, const GateOptions& options);
+
+// `rsim gate`'s flags (eval/cli.cc registers the command).
+void AddGateFlags(CLI::App& command, GateOptions& options);
 
 }  // namespace rsim::eval

@@ -1,5 +1,7 @@
 // The inventory commands: `rsim validate`, `rsim list`, `rsim schema`.
 
+#include "eval/inventory_command.h"
+
 #include <filesystem>
 #include <iomanip>
 
@@ -26,14 +28,10 @@ DocumentKind GuessKind(const fs::path& file) {
   return DocumentKind::kManifest;
 }
 
-struct ValidateOptions {
-  std::vector<std::string> files;
-  std::string as;
-  bool explain = false;
-};
+}  // namespace
 
-int Validate(const Workspace& ws, const ValidateOptions& options, std::ostream& out,
-             std::ostream& err) {
+int ValidateCommand(const Workspace& ws, const ValidateOptions& options, std::ostream& out,
+                    std::ostream& err) {
   std::vector<fs::path> files(options.files.begin(), options.files.end());
   if (files.empty()) {
     // Everything in-tree: skills, robots, suites.
@@ -81,7 +79,8 @@ int Validate(const Workspace& ws, const ValidateOptions& options, std::ostream& 
   return failed == 0 ? kExitOk : kExitBadInput;
 }
 
-int List(const Workspace& ws, const std::string& what, std::ostream& out) {
+int ListCommand(const Workspace& ws, const WhatOptions& options, std::ostream& out, std::ostream&) {
+  const std::string& what = options.what;
   if (what == "skills") {
     const manifest::ManifestContext context = ws.ManifestContext();
     for (const auto& file : ws.SkillManifests()) {
@@ -118,7 +117,9 @@ int List(const Workspace& ws, const std::string& what, std::ostream& out) {
   return kExitOk;
 }
 
-int Schema(const Workspace& ws, const std::string& what, std::ostream& out) {
+int SchemaCommand(const Workspace& ws, const WhatOptions& options, std::ostream& out,
+                  std::ostream&) {
+  const std::string& what = options.what;
   if (what == "manifest") {
     out << manifest::ManifestJsonSchema(manifest::SuiteIds(ws.suites_dir()),
                                         ws.embodiments().names())
@@ -130,58 +131,24 @@ int Schema(const Workspace& ws, const std::string& what, std::ostream& out) {
   return kExitOk;
 }
 
-// `rsim list` and `rsim schema` take one word.
-struct WhatOptions {
-  std::string what;
-};
-
-}  // namespace
-
-std::unique_ptr<Command> MakeValidateCommand() {
-  return MakeCommand<ValidateOptions>(
-      {.name = "validate",
-       .help = "Validate rSkill manifests, robot files and suite files (default: all in-tree)",
-       .flags =
-           [](CLI::App& c, ValidateOptions& o) {
-             c.add_option("files", o.files, "Files to validate");
-             c.add_option("--as", o.as, "Treat every file as this kind")
-                 ->check(CLI::IsMember({"manifest", "robot", "suite"}));
-             c.add_flag(
-                 "--explain", o.explain,
-                 "Print each manifest normalised: defaults, derived fields, resolved weights");
-           },
-       .run = [](const Workspace& ws, ValidateOptions& o, std::ostream& out,
-                 std::ostream& err) -> int { return Validate(ws, o, out, err); }});
+void AddValidateFlags(CLI::App& c, ValidateOptions& o) {
+  c.add_option("files", o.files, "Files to validate");
+  c.add_option("--as", o.as, "Treat every file as this kind")
+      ->check(CLI::IsMember({"manifest", "robot", "suite"}));
+  c.add_flag("--explain", o.explain,
+             "Print each manifest normalised: defaults, derived fields, resolved weights");
 }
 
-std::unique_ptr<Command> MakeListCommand() {
-  return MakeCommand<WhatOptions>(
-      {.name = "list",
-       .help = "List in-tree skills, embodiments or suites",
-       .flags =
-           [](CLI::App& c, WhatOptions& o) {
-             c.add_option("what", o.what, "skills | embodiments | suites")
-                 ->required()
-                 ->check(CLI::IsMember({"skills", "embodiments", "suites"}));
-           },
-       .run = [](const Workspace& ws, WhatOptions& o, std::ostream& out, std::ostream&) -> int {
-         return List(ws, o.what, out);
-       }});
+void AddListFlags(CLI::App& c, WhatOptions& o) {
+  c.add_option("what", o.what, "skills | embodiments | suites")
+      ->required()
+      ->check(CLI::IsMember({"skills", "embodiments", "suites"}));
 }
 
-std::unique_ptr<Command> MakeSchemaCommand() {
-  return MakeCommand<WhatOptions>(
-      {.name = "schema",
-       .help = "Print a JSON Schema (draft 2020-12)",
-       .flags =
-           [](CLI::App& c, WhatOptions& o) {
-             c.add_option("what", o.what, "manifest | robot | suite")
-                 ->required()
-                 ->check(CLI::IsMember({"manifest", "robot", "suite"}));
-           },
-       .run = [](const Workspace& ws, WhatOptions& o, std::ostream& out, std::ostream&) -> int {
-         return Schema(ws, o.what, out);
-       }});
+void AddSchemaFlags(CLI::App& c, WhatOptions& o) {
+  c.add_option("what", o.what, "manifest | robot | suite")
+      ->required()
+      ->check(CLI::IsMember({"manifest", "robot", "suite"}));
 }
 
 }  // namespace rsim::eval

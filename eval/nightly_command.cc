@@ -241,21 +241,12 @@ int NightlyCommand(const Workspace& ws, const NightlyOptions& options, std::ostr
   return failed ? kExitGateFailed : kExitOk;
 }
 
-std::unique_ptr<Command> MakeNightlyCommand() {
-  return MakeCommand<NightlyOptions>(
-      {.name = "nightly",
-       .help = "Run every runnable skill's suites, gate them, and write a summary page",
-       .flags =
-           [](CLI::App& c, NightlyOptions& o) {
-             c.add_option("--out", o.out, "Output folder, e.g. results/nightly/2026-12-12")
-                 ->required();
-             c.add_option("--jobs", o.jobs, "Worker threads")->capture_default_str();
-             c.add_flag(
-                 "--no-videos", [&o](std::int64_t) { o.videos = false; },
-                 "Skip filming the first episode of each suite");
-           },
-       .run = [](const Workspace& ws, NightlyOptions& o, std::ostream& out,
-                 std::ostream& err) -> int { return NightlyCommand(ws, o, out, err); }});
+void AddNightlyFlags(CLI::App& c, NightlyOptions& o) {
+  c.add_option("--out", o.out, "Output folder, e.g. results/nightly/2026-12-12")->required();
+  c.add_option("--jobs", o.jobs, "Worker threads")->capture_default_str();
+  c.add_flag(
+      "--no-videos", [&o](std::int64_t) { o.videos = false; },
+      "Skip filming the first episode of each suite");
 }
 
 }  // namespace rsim::eval

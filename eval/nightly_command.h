@@ -3,6 +3,7 @@
 #include <ostream>
 #include <string>
 
+#include "eval/cli_forward.h"
 #include "eval/workspace.h"
 
 namespace rsim::eval {
@@ -22,5 +23,8 @@ struct NightlyOptions {
 // it (a bar on a terminal, a line per episode otherwise). Returns 0, or 1 if a gate failed.
 int NightlyCommand(const Workspace& ws, const NightlyOptions& options, std::ostream& out,
                    std::ostream& err);
+
+// `rsim nightly`'s flags (eval/cli.cc registers the command).
+void AddNightlyFlags(CLI::App& command, NightlyOptions& options);
 
 }  // namespace rsim::eval

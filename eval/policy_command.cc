@@ -33,6 +33,33 @@ std::string Names(const std::vector<nn::ValueInfo>& values) {
   return names;
 }
 
+// A --input/--output binding "NAME=FILE" (or a bare FILE for a one-value model) resolved to the
+// value's index in `values`; `kind` is "input" or "output". Throws InputError naming the flag, the
+// binding and the model's value names.
+struct Binding {
+  std::size_t index = 0;
+  std::string file;
+};
+Binding ResolveBinding(const std::string& binding, const std::vector<nn::ValueInfo>& values,
+                       const std::string& kind) {
+  auto [name, file] = SplitBinding(binding);
+  const std::string flag = "--" + kind + " " + binding;
+  if (name.empty()) {
+    if (values.size() != 1) {
+      ThrowInputError(flag,
+                      "the " + kind + " needs a name: the model has " +
+                          std::to_string(values.size()) + " " + kind + "s",
+                      "NAME=FILE.npy with NAME one of: " + Names(values));
+    }
+    name = values[0].name;
+  }
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (values[i].name == name) return {i, file};
+  }
+  ThrowInputError(flag, "the model has no " + kind + " named '" + name + "'",
+                  "one of: " + Names(values));
+}
+
 // The first values of a tensor, for printing.
 std::string Preview(const nn::Tensor& t) {
   std::ostringstream text;
@@ -134,25 +161,13 @@ int Run(const PolicyOptions& options, std::ostream& out) {
   std::vector<nn::Tensor> tensors(executor.inputs().size());
   std::vector<bool> given(executor.inputs().size(), false);
   for (const std::string& binding : options.inputs) {
-    auto [name, file] = SplitBinding(binding);
-    if (name.empty()) {
-      if (executor.inputs().size() != 1) {
-        ThrowInputError("--input " + binding,
-                        "the input needs a name: the model has " +
-                            std::to_string(executor.inputs().size()) + " inputs",
-                        "NAME=FILE.npy with NAME one of: " + Names(executor.inputs()));
-      }
-      name = executor.inputs()[0].name;
+    const auto [index, file] = ResolveBinding(binding, executor.inputs(), "input");
+    if (given[index]) {
+      ThrowInputError("--input " + binding,
+                      "input '" + executor.inputs()[index].name + "' given twice", "once");
     }
-    const std::optional<std::size_t> index = executor.FindInput(name);
-    if (!index) {
-      ThrowInputError("--input " + binding, "the model has no input named '" + name + "'",
-                      "one of: " + Names(executor.inputs()));
-    }
-    if (given[*index])
-      ThrowInputError("--input " + binding, "input '" + name + "' given twice", "once");
-    tensors[*index] = nn::ReadNpy(file);
-    given[*index] = true;
+    tensors[index] = nn::ReadNpy(file);
+    given[index] = true;
   }
   for (std::size_t i = 0; i < given.size(); ++i) {
     if (!given[i]) {
@@ -164,22 +179,8 @@ int Run(const PolicyOptions& options, std::ostream& out) {
   // where each output goes, checked before running
   std::vector<std::string> destinations(executor.outputs().size());
   for (const std::string& binding : options.outputs) {
-    auto [name, file] = SplitBinding(binding);
-    if (name.empty()) {
-      if (executor.outputs().size() != 1) {
-        ThrowInputError("--output " + binding,
-                        "the output needs a name: the model has " +
-                            std::to_string(executor.outputs().size()) + " outputs",
-                        "NAME=FILE.npy with NAME one of: " + Names(executor.outputs()));
-      }
-      name = executor.outputs()[0].name;
-    }
-    const std::optional<std::size_t> index = executor.FindOutput(name);
-    if (!index) {
-      ThrowInputError("--output " + binding, "the model has no output named '" + name + "'",
-                      "one of: " + Names(executor.outputs()));
-    }
-    destinations[*index] = file;
+    const auto [index, file] = ResolveBinding(binding, executor.outputs(), "output");
+    destinations[index] = file;
   }
   if (options.repeat < 1) {
     ThrowInputError("--repeat", "must be at least 1", "a positive count", {},
@@ -259,8 +260,6 @@ int Conformance(const PolicyOptions& options, std::ostream& out, std::ostream& e
 
 }  // namespace
 
-namespace {
-
 void AddPolicyFlags(CLI::App& policy_command, PolicyOptions& options) {
   CLI::App* policy = &policy_command;
   policy->require_subcommand(1);
@@ -296,7 +295,9 @@ void AddPolicyFlags(CLI::App& policy_command, PolicyOptions& options) {
   conformance->callback([&options] { options.action = "conformance"; });
 }
 
-}  // namespace
+int RunPolicyCli(const Workspace&, const PolicyOptions& o, std::ostream& out, std::ostream& err) {
+  return PolicyCommand(o, out, err);
+}
 
 int PolicyCommand(const PolicyOptions& options, std::ostream& out, std::ostream& err) {
   if (options.action == "inspect") return Inspect(options, out, err);
@@ -304,18 +305,6 @@ int PolicyCommand(const PolicyOptions& options, std::ostream& out, std::ostream&
   if (options.action == "conformance") return Conformance(options, out, err);
   err << "rsim policy: give a subcommand: inspect, run or conformance\n";
   return kExitBadInput;
-}
-
-std::unique_ptr<Command> MakePolicyCommand() {
-  return MakeCommand<PolicyOptions>(
-      {.name = "policy",
-       .help = "ONNX models on rsim's own executor: inspect, run, conformance",
-       .flags = AddPolicyFlags,
-       .run = [](const Workspace&, PolicyOptions& o, std::ostream& out, std::ostream& err) -> int {
-         return PolicyCommand(o, out, err);
-       },
-       // A model file in, numbers out; only conformance's default skip list is rsim data.
-       .needs_workspace = false});
 }
 
 }  // namespace rsim::eval

@@ -12,7 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "eval/cli_forward.h"
+
 namespace rsim::eval {
+
+struct Workspace;
 
 struct PolicyOptions {
   std::string action;                // "inspect", "run" or "conformance" (set by the parser)
@@ -30,5 +34,11 @@ struct PolicyOptions {
 // conformance finds a case that fails without a skip entry. Throws InputError for a bad model or
 // .npy file or a wrong input (the CLI exits 2) and rsim::Error for a failure while running (4).
 int PolicyCommand(const PolicyOptions& options, std::ostream& out, std::ostream& err);
+
+// `rsim policy`'s subcommands and flags, and its entry for eval/cli.cc's table (the workspace is
+// unused: a model file in, numbers out).
+void AddPolicyFlags(CLI::App& command, PolicyOptions& options);
+int RunPolicyCli(const Workspace& ws, const PolicyOptions& options, std::ostream& out,
+                 std::ostream& err);
 
 }  // namespace rsim::eval

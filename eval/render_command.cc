@@ -14,7 +14,8 @@
 
 namespace rsim::eval {
 
-int RenderStillCommand(const Workspace& ws, const RenderStillOptions& options, std::ostream& out) {
+int RenderStillCommand(const Workspace& ws, const RenderStillOptions& options, std::ostream& out,
+                       std::ostream& /*err*/) {
   std::string task_name = options.task;
   const embodiments::Embodiment& embodiment = ws.embodiments().Find(options.embodiment);
   if (task_name.empty() && !embodiment.tasks.empty()) task_name = embodiment.tasks.front().name;
@@ -60,23 +61,15 @@ int RenderStillCommand(const Workspace& ws, const RenderStillOptions& options, s
   return kExitOk;
 }
 
-std::unique_ptr<Command> MakeRenderCommand() {
-  return MakeCommand<RenderStillOptions>(
-      {.name = "render",
-       .help = "Render a task's reset state from a robot camera to a PNG",
-       .flags =
-           [](CLI::App& c, RenderStillOptions& o) {
-             c.add_option("--embodiment", o.embodiment, "Embodiment")->required();
-             c.add_option("--task", o.task, "Task (default: the embodiment's first)");
-             c.add_option("--camera", o.camera, "Robot camera (default: the first)");
-             c.add_option("--seed", o.seed, "Episode seed of the reset")->capture_default_str();
-             c.add_option("--width", o.width, "Width (default: the camera's)");
-             c.add_option("--height", o.height, "Height (default: the camera's)");
-             c.add_option("--out", o.out, "PNG file to write")->required();
-             AddRendererOption(c, o.renderer);
-           },
-       .run = [](const Workspace& ws, RenderStillOptions& o, std::ostream& out,
-                 std::ostream&) -> int { return RenderStillCommand(ws, o, out); }});
+void AddRenderFlags(CLI::App& c, RenderStillOptions& o) {
+  c.add_option("--embodiment", o.embodiment, "Embodiment")->required();
+  c.add_option("--task", o.task, "Task (default: the embodiment's first)");
+  c.add_option("--camera", o.camera, "Robot camera (default: the first)");
+  c.add_option("--seed", o.seed, "Episode seed of the reset")->capture_default_str();
+  c.add_option("--width", o.width, "Width (default: the camera's)");
+  c.add_option("--height", o.height, "Height (default: the camera's)");
+  c.add_option("--out", o.out, "PNG file to write")->required();
+  AddRendererOption(c, o.renderer);
 }
 
 }  // namespace rsim::eval

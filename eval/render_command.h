@@ -6,6 +6,7 @@
 #include <ostream>
 #include <string>
 
+#include "eval/cli_forward.h"
 #include "eval/workspace.h"
 
 namespace rsim::eval {
@@ -23,6 +24,10 @@ struct RenderStillOptions {
 };
 
 // Writes the PNG; returns 0, or throws rsim::InputError / rsim::Error.
-int RenderStillCommand(const Workspace& ws, const RenderStillOptions& options, std::ostream& out);
+int RenderStillCommand(const Workspace& ws, const RenderStillOptions& options, std::ostream& out,
+                       std::ostream& err);
+
+// `rsim render`'s flags (eval/cli.cc registers the command).
+void AddRenderFlags(CLI::App& command, RenderStillOptions& options);
 
 }  // namespace rsim::eval

@@ -125,6 +125,10 @@ std::uint64_t DefaultSeed(const Workspace& ws, const std::string& embodiment,
 
 int RunCommand(const Workspace& ws, const RunOptions& options, std::ostream& out,
                std::ostream& err) {
+  if (options.skill.empty() && options.embodiment.empty()) {
+    err << "rsim run: give --skill S or --embodiment E\n";
+    return kExitBadInput;
+  }
   if (options.episodes < 1) {
     err << "rsim run: --episodes must be at least 1\n";
     return kExitBadInput;
@@ -137,16 +141,7 @@ int RunCommand(const Workspace& ws, const RunOptions& options, std::ostream& out
   so.width = options.width;
   so.height = options.height;
   so.renderer = options.renderer;
-  std::unique_ptr<Session> session;
-  try {
-    session = Session::Open(ws, so);
-  } catch (const MismatchError& e) {
-    err << "rsim run: " << e.what() << '\n';
-    return kExitMismatch;
-  } catch (const PolicyUnavailable& e) {
-    err << "rsim run: " << e.what() << '\n';
-    return kExitBadInput;
-  }
+  const std::unique_ptr<Session> session = Session::Open(ws, so);
   const sim::TaskSpec& spec = session->spec();
   const bool video_wanted = !options.video.empty();
   if (video_wanted && session->robot().robot.cameras.empty()) {
@@ -230,34 +225,19 @@ int RunCommand(const Workspace& ws, const RunOptions& options, std::ostream& out
   return partial ? kExitInterrupted : kExitOk;
 }
 
-std::unique_ptr<Command> MakeRunCommand() {
-  return MakeCommand<RunOptions>(
-      {.name = "run",
-       .help =
-           "Roll out episodes headless (EGL): a skill on its embodiment, or --embodiment E alone",
-       .flags =
-           [](CLI::App& c, RunOptions& o) {
-             c.add_option("--skill", o.skill, "Skill name under rskills/, folder or rskill.yaml");
-             c.add_option("--embodiment", o.embodiment, "Embodiment (default: the skill's)");
-             c.add_option("--task", o.task, "Task (default: the skill's evaluated task)");
-             c.add_option("--policy", o.policy,
-                          "Registered policy instead of the skill's own: scripted, hold, random, "
-                          "zero");
-             c.add_option("--episodes", o.episodes, "Number of episodes")->capture_default_str();
-             c.add_option("--seed", o.seed, "Seed of the first episode (episode i: seed + i)");
-             c.add_option("--video", o.video, "Write an H.264 mp4 of the observed camera");
-             c.add_option("--json", o.json, "Write per-episode results and the summary as JSON");
-             AddRendererOption(c, o.renderer);
-             c.add_option("--width", o.width, "Render width (default: the cameras' own)");
-             c.add_option("--height", o.height, "Render height (default: the cameras' own)");
-           },
-       .run = [](const Workspace& ws, RunOptions& o, std::ostream& out, std::ostream& err) -> int {
-         if (o.skill.empty() && o.embodiment.empty()) {
-           err << "rsim run: give --skill S or --embodiment E\n";
-           return kExitBadInput;
-         }
-         return RunCommand(ws, o, out, err);
-       }});
+void AddRunFlags(CLI::App& c, RunOptions& o) {
+  c.add_option("--skill", o.skill, "Skill name under rskills/, folder or rskill.yaml");
+  c.add_option("--embodiment", o.embodiment, "Embodiment (default: the skill's)");
+  c.add_option("--task", o.task, "Task (default: the skill's evaluated task)");
+  c.add_option("--policy", o.policy,
+               "Registered policy instead of the skill's own: scripted, hold, random, zero");
+  c.add_option("--episodes", o.episodes, "Number of episodes")->capture_default_str();
+  c.add_option("--seed", o.seed, "Seed of the first episode (episode i: seed + i)");
+  c.add_option("--video", o.video, "Write an H.264 mp4 of the observed camera");
+  c.add_option("--json", o.json, "Write per-episode results and the summary as JSON");
+  AddRendererOption(c, o.renderer);
+  c.add_option("--width", o.width, "Render width (default: the cameras' own)");
+  c.add_option("--height", o.height, "Render height (default: the cameras' own)");
 }
 
 }  // namespace rsim::eval

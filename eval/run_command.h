@@ -7,6 +7,7 @@
 #include <ostream>
 #include <string>
 
+#include "eval/cli_forward.h"
 #include "eval/workspace.h"
 
 namespace rsim::eval {
@@ -25,9 +26,13 @@ struct RunOptions {
   std::string command_line;  // recorded in the JSON
 };
 
-// Returns the exit code: 0 when every episode ran (whatever its success), 2 on bad input or a
-// skill whose own policy cannot run, 3 on a compatibility mismatch, 4 on a runtime failure.
+// Returns the exit code: 0 when every episode ran (whatever its success), 2 on bad input (no
+// --skill and no --embodiment, --episodes < 1). Throws MismatchError and PolicyUnavailable from
+// Session::Open, InputError and rsim::Error: RunCli maps them to 3, 2, 2 and 4.
 int RunCommand(const Workspace& ws, const RunOptions& options, std::ostream& out,
                std::ostream& err);
+
+// `rsim run`'s flags (eval/cli.cc registers the command).
+void AddRunFlags(CLI::App& command, RunOptions& options);
 
 }  // namespace rsim::eval

@@ -10,10 +10,9 @@
 namespace rsim::embodiments::franka_panda::pick_place {
 namespace {
 
-using policies::scripted::kClosed;
-using policies::scripted::kOpen;
-using policies::scripted::Quat;
-using policies::scripted::Vec3;
+namespace scripted = policies::scripted;
+using scripted::Quat;
+using scripted::Vec3;
 
 // Grasp-point heights: the cube's centre is grasped 5 mm above its middle (deeper in the pads);
 // it is carried with its bottom 11 cm above the basket's rim and let go 4 cm above the basket's
@@ -27,11 +26,7 @@ constexpr double kReleaseZ = 0.105;
 // (cos yaw, sin yaw, 0) (site y); yaw 0 is the home pose's orientation.
 Quat DownAt(double yaw) {
   const double c = std::cos(yaw), s = std::sin(yaw);
-  // Columns x = (-s, c, 0), y = (c, s, 0), z = (0, 0, -1), row-major.
-  const double mat[9] = {-s, c, 0, c, s, 0, 0, 0, -1};
-  Quat q;
-  mju_mat2Quat(q.data(), mat);
-  return q;
+  return scripted::QuatFromAxes({-s, c, 0}, {c, s, 0});  // site z = x * y = world -z
 }
 
 // The cube's yaw folded into [-pi/4, pi/4] (a cube looks the same every quarter turn).
@@ -43,7 +38,7 @@ double GraspYaw(const mjData& data, int body) {
   return yaw;
 }
 
-class PickPlaceExpert : public policies::scripted::WaypointExpert {
+class PickPlaceExpert : public scripted::WaypointExpert {
  public:
   explicit PickPlaceExpert(const policies::PolicyContext& context)
       : WaypointExpert(context, "scripted_pick_place", "grip_site", {.count = 7, .gripper = true},
@@ -53,12 +48,12 @@ class PickPlaceExpert : public policies::scripted::WaypointExpert {
         basket_(Require(mjOBJ_BODY, "basket")) {}
 
  private:
-  void Plan(const mjData& data, policies::scripted::Trajectory& plan) override {
-    const Vec3 cube = policies::scripted::BodyPos(data, cube_);
-    const Vec3 basket = policies::scripted::BodyPos(data, basket_);
+  void Plan(const mjData& data, scripted::Trajectory& plan) override {
+    const Vec3 cube = scripted::BodyPos(data, cube_);
+    const Vec3 basket = scripted::BodyPos(data, basket_);
     const Quat grasp = DownAt(GraspYaw(data, cube_));
     const Quat place = DownAt(0.0);
-    plan.pose(0).gripper = kOpen;
+    plan.pose(0).gripper = scripted::kOpen;
     double t = 0;
     auto to = [&](double dt, const Vec3& pos, const Quat& quat, double gripper) {
       t += dt;
@@ -69,15 +64,15 @@ class PickPlaceExpert : public policies::scripted::WaypointExpert {
     const Vec3 lifted = {cube[0], cube[1], kCarryZ};
     const Vec3 over_basket = {basket[0], basket[1], basket[2] + kCarryZ};
     const Vec3 release = {basket[0], basket[1], basket[2] + kReleaseZ};
-    to(1.5, above_cube, grasp, kOpen);     // above the cube
-    to(1.0, at_cube, grasp, kOpen);        // down around it
-    to(0.5, at_cube, grasp, kClosed);      // close
-    to(0.3, at_cube, grasp, kClosed);      // squeeze
-    to(1.0, lifted, grasp, kClosed);       // lift
-    to(1.5, over_basket, place, kClosed);  // carry
-    to(0.8, release, place, kClosed);      // lower into the basket
-    to(0.5, release, place, kOpen);        // let go
-    to(1.0, over_basket, place, kOpen);    // back up
+    to(1.5, above_cube, grasp, scripted::kOpen);     // above the cube
+    to(1.0, at_cube, grasp, scripted::kOpen);        // down around it
+    to(0.5, at_cube, grasp, scripted::kClosed);      // close
+    to(0.3, at_cube, grasp, scripted::kClosed);      // squeeze
+    to(1.0, lifted, grasp, scripted::kClosed);       // lift
+    to(1.5, over_basket, place, scripted::kClosed);  // carry
+    to(0.8, release, place, scripted::kClosed);      // lower into the basket
+    to(0.5, release, place, scripted::kOpen);        // let go
+    to(1.0, over_basket, place, scripted::kOpen);    // back up
   }
 
   int cube_, basket_;
