@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "eval/rollout.h"
@@ -30,6 +31,38 @@ std::string Escape(const std::string& s) {
     }
   }
   return out;
+}
+
+// A record's scene hashes keyed by the path below the embodiments folder. Records made before the
+// embodiment folders moved out of scenes/ key them "scenes/<embodiment>/..."; the files hashed
+// are the same.
+nlohmann::json SceneHashes(const nlohmann::json& provenance) {
+  nlohmann::json out = nlohmann::json::object();
+  const nlohmann::json hashes = provenance.value("scene_sha256", nlohmann::json::object());
+  for (const auto& [key, sha] : hashes.items()) {
+    out[key.starts_with("scenes/") ? key.substr(7) : key] = sha;
+  }
+  return out;
+}
+
+// Why a recorded baseline cannot be compared with a fresh run here, or "" when it can.
+std::string Staleness(const nlohmann::json& recorded, const nlohmann::json& fresh,
+                      bool same_policy) {
+  const auto& a = recorded["provenance"];
+  const auto& b = fresh["provenance"];
+  if (a.value("mujoco_version", "") != b.value("mujoco_version", "")) {
+    return "recorded with MuJoCo " + a.value("mujoco_version", "?") + ", this build has " +
+           b.value("mujoco_version", "?");
+  }
+  if (SceneHashes(a) != SceneHashes(b)) return "the scene files changed since the recording";
+  if (a.value("suite_sha256", "") != b.value("suite_sha256", "")) {
+    return "the suite file changed since the recording";
+  }
+  // A candidate policy (--policy) is compared with the recorded one on purpose.
+  if (same_policy && a.value("policy_weights_sha256", "") != b.value("policy_weights_sha256", "")) {
+    return "the policy weights changed since the recording";
+  }
+  return "";
 }
 
 }  // namespace
@@ -105,6 +138,73 @@ PairedScoreVerdict ComparePairedScores(const std::vector<double>& recorded,
       << alpha << ")";
   v.reason = why.str();
   return v;
+}
+
+SuiteVerdict JudgeAgainstRecord(const nlohmann::json& recorded, const nlohmann::json& fresh,
+                                const std::string& skill, bool same_policy, double alpha) {
+  SuiteVerdict v;
+  if (const std::string stale = Staleness(recorded, fresh, same_policy); !stale.empty()) {
+    v.verdict = Verdict::kNotComparable;
+    v.reason = stale + "; re-record with rsim eval --skill " + skill + " --suite " +
+               recorded.value("suite", "?") + " --record";
+    return v;
+  }
+  std::map<std::pair<std::string, int>, const nlohmann::json*> recorded_episodes;
+  for (const auto& e : recorded["episodes"]) {
+    recorded_episodes[{e["task"].get<std::string>(), e["index"].get<int>()}] = &e;
+  }
+  std::vector<bool> recorded_success, fresh_success;
+  std::vector<double> recorded_reward, fresh_reward;
+  for (const auto& e : fresh["episodes"]) {
+    const auto it = recorded_episodes.find({e["task"].get<std::string>(), e["index"].get<int>()});
+    if (it == recorded_episodes.end()) continue;
+    recorded_success.push_back((*it->second)["success"].get<bool>());
+    fresh_success.push_back(e["success"].get<bool>());
+    recorded_reward.push_back((*it->second)["max_reward"].get<double>());
+    fresh_reward.push_back(e["max_reward"].get<double>());
+  }
+  if (recorded["summary"].value("score_metric", "success_rate") == "avg_max_reward") {
+    const PairedScoreVerdict s =
+        ComparePairedScores(recorded_reward, fresh_reward, kScoreTolerance, alpha);
+    v = {.verdict = s.regression ? Verdict::kDrop : Verdict::kPass,
+         .statistic = "exact sign test on per-episode max reward",
+         .pairs = s.pairs,
+         .worse = s.worse,
+         .better = s.better,
+         .p_value = s.p_value,
+         .recorded_score = s.recorded_mean,
+         .fresh_score = s.fresh_mean,
+         .reason = s.reason};
+  } else {
+    const PairedVerdict p = ComparePaired(recorded_success, fresh_success, alpha);
+    v = {.verdict = p.regression ? Verdict::kDrop : Verdict::kPass,
+         .statistic = "exact McNemar + Wilson 95%",
+         .pairs = p.pairs,
+         .worse = p.worse,
+         .better = p.better,
+         .p_value = p.p_value,
+         .recorded_score = p.recorded_rate,
+         .fresh_score = p.fresh_rate,
+         .reason = p.reason};
+  }
+  return v;
+}
+
+std::string SuiteVerdict::Message() const {
+  switch (verdict) {
+    case Verdict::kPass:
+      return "no real drop (" + statistic + "): " + reason;
+    case Verdict::kDrop:
+      return "statistically real drop (" + statistic + "): " + reason;
+    case Verdict::kNotComparable:
+      return "baseline not comparable: " + reason;
+  }
+  return reason;
+}
+
+std::string_view VerdictName(Verdict verdict) {
+  constexpr std::string_view kNames[] = {"pass", "drop", "not comparable"};
+  return kNames[static_cast<int>(verdict)];
 }
 
 std::string JunitXml(const std::vector<GateCase>& cases) {

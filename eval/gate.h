@@ -9,6 +9,7 @@
 // hashes or another MuJoCo version are flagged as not comparable, never silently compared.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -60,6 +61,36 @@ PairedScoreVerdict ComparePairedScores(const std::vector<double>& recorded,
                                        const std::vector<double>& fresh,
                                        double tolerance = kScoreTolerance,
                                        double alpha = kGateAlpha);
+
+// The dynamic verdict on a fresh run of a recorded suite: the one function `rsim gate
+// --dynamic`, `rsim nightly` and CI's gate_dynamic_* tests call. It first refuses a record made
+// on other inputs (MuJoCo version, scene, suite or, when `same_policy`, weight hashes differ:
+// kNotComparable, with what changed). Then it pairs episodes by (task, episode index), the
+// fresh run possibly covering only the first N of each task, and tests by the suite's score:
+// success rate, ComparePaired (exact McNemar + Wilson, alpha/2 each); a bounded per-episode
+// score (avg_max_reward, e.g. coverage), ComparePairedScores (exact sign test at alpha).
+// Either way the false-alarm rate on an unchanged policy is at most kGateAlpha.
+enum class Verdict { kPass, kDrop, kNotComparable };
+
+struct SuiteVerdict {
+  Verdict verdict = Verdict::kPass;
+  std::string statistic;  // the test used, e.g. "exact McNemar + Wilson 95%"
+  int pairs = 0, worse = 0, better = 0;
+  double p_value = 1.0;
+  double recorded_score = 0, fresh_score = 0;  // over the paired episodes
+  std::string reason;                          // the numbers behind the verdict, one line
+  // "no real drop (...): reason", "statistically real drop (...): reason" or
+  // "baseline not comparable: reason": what gate, nightly and CI print.
+  std::string Message() const;
+};
+
+// `skill` is the skill's folder name, for the re-record command a kNotComparable reason ends
+// with. Throws nlohmann::json::exception on a result JSON without the fields rsim eval writes.
+SuiteVerdict JudgeAgainstRecord(const nlohmann::json& recorded, const nlohmann::json& fresh,
+                                const std::string& skill, bool same_policy,
+                                double alpha = kGateAlpha);
+
+std::string_view VerdictName(Verdict verdict);  // "pass", "drop", "not comparable"
 
 struct GateCase {
   std::string skill;

@@ -22,38 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A record's scene hashes keyed by the path below the embodiments folder. Records made before the
-// embodiment folders moved out of scenes/ key them "scenes/<embodiment>/..."; the files hashed
-// are the same.
-nlohmann::json SceneHashes(const nlohmann::json& provenance) {
-  nlohmann::json out = nlohmann::json::object();
-  const nlohmann::json hashes = provenance.value("scene_sha256", nlohmann::json::object());
-  for (const auto& [key, sha] : hashes.items()) {
-    out[key.starts_with("scenes/") ? key.substr(7) : key] = sha;
-  }
-  return out;
-}
-
-// Why a recorded baseline cannot be compared with a fresh run here, or "" when it can.
-std::string Staleness(const nlohmann::json& recorded, const nlohmann::json& fresh,
-                      bool same_policy) {
-  const auto& a = recorded["provenance"];
-  const auto& b = fresh["provenance"];
-  if (a.value("mujoco_version", "") != b.value("mujoco_version", "")) {
-    return "recorded with MuJoCo " + a.value("mujoco_version", "?") + ", this build has " +
-           b.value("mujoco_version", "?");
-  }
-  if (SceneHashes(a) != SceneHashes(b)) return "the scene files changed since the recording";
-  if (a.value("suite_sha256", "") != b.value("suite_sha256", "")) {
-    return "the suite file changed since the recording";
-  }
-  // A candidate policy (--policy) is compared with the recorded one on purpose.
-  if (same_policy && a.value("policy_weights_sha256", "") != b.value("policy_weights_sha256", "")) {
-    return "the policy weights changed since the recording";
-  }
-  return "";
-}
-
 void StaticCases(const Workspace& ws, const fs::path& file, std::vector<GateCase>& cases) {
   const std::string skill = file.parent_path().filename().string();
   manifest::LoadedManifest loaded;
@@ -140,46 +108,10 @@ void DynamicCases(const Workspace& ws, const GateOptions& options, const fs::pat
       eval.out = (ws.root / "results" / "runs" / ("gate__" + skill + "__" + eval.suite)).string();
       std::ostringstream quiet_out, quiet_err;
       const nlohmann::json fresh = RunEvaluation(ws, eval, quiet_out, quiet_err);
-      if (const std::string stale = Staleness(recorded, fresh, options.policy.empty());
-          !stale.empty()) {
-        c.passed = false;
-        c.message = "baseline not comparable: " + stale + "; re-record with rsim eval --skill " +
-                    skill + " --suite " + eval.suite + " --record";
-      } else {
-        // Pair by (task, index): the fresh run may cover only the first N episodes. The suite's
-        // score decides what is compared: successes, or per-episode max rewards.
-        const bool by_reward =
-            recorded["summary"].value("score_metric", "success_rate") == "avg_max_reward";
-        std::map<std::pair<std::string, int>, const nlohmann::json*> old_episodes;
-        for (const auto& e : recorded["episodes"]) {
-          old_episodes[{e["task"].get<std::string>(), e["index"].get<int>()}] = &e;
-        }
-        std::vector<bool> a, b;
-        std::vector<double> a_reward, b_reward;
-        for (const auto& e : fresh["episodes"]) {
-          auto it = old_episodes.find({e["task"].get<std::string>(), e["index"].get<int>()});
-          if (it == old_episodes.end()) continue;
-          a.push_back((*it->second)["success"].get<bool>());
-          b.push_back(e["success"].get<bool>());
-          if (by_reward) {
-            a_reward.push_back((*it->second)["max_reward"].get<double>());
-            b_reward.push_back(e["max_reward"].get<double>());
-          }
-        }
-        bool regression = false;
-        std::string reason;
-        if (by_reward) {
-          const PairedScoreVerdict v = ComparePairedScores(a_reward, b_reward);
-          regression = v.regression;
-          reason = v.reason;
-        } else {
-          const PairedVerdict v = ComparePaired(a, b);
-          regression = v.regression;
-          reason = v.reason;
-        }
-        c.passed = !regression;
-        c.message = (regression ? "statistically real drop: " : "no real drop: ") + reason;
-      }
+      const SuiteVerdict verdict =
+          JudgeAgainstRecord(recorded, fresh, skill, options.policy.empty());
+      c.passed = verdict.verdict == Verdict::kPass;
+      c.message = verdict.Message();
     } catch (const std::exception& e) {
       c.passed = false;
       c.message = e.what();

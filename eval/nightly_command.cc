@@ -89,15 +89,10 @@ Row RowOf(const std::string& skill, const std::string& suite, const nlohmann::js
   row.wall_s = result["summary"]["wall_s"].get<double>();
   row.episodes = result["summary"]["episodes"].get<int>();
   if (const std::optional<nlohmann::json> record = ReadRecord(manifest, suite)) {
-    const nlohmann::json& base = *record;
-    std::vector<bool> a, b;
-    for (std::size_t i = 0; i < std::min(base["episodes"].size(), result["episodes"].size()); ++i) {
-      a.push_back(base["episodes"][i]["success"].get<bool>());
-      b.push_back(result["episodes"][i]["success"].get<bool>());
-    }
-    const PairedVerdict v = ComparePaired(a, b);
-    row.gate_failed = v.regression;
-    row.gate = (v.regression ? "FAIL: " : "pass: ") + v.reason;
+    // The verdict rsim gate --dynamic gives on the same two runs (eval/gate.h).
+    const SuiteVerdict v = JudgeAgainstRecord(*record, result, skill, /*same_policy=*/true);
+    row.gate_failed = v.verdict != Verdict::kPass;
+    row.gate = v.Message();
   }
   return row;
 }

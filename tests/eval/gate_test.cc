@@ -171,10 +171,12 @@ TEST(GateRewardTest, CoverageSuiteIsGatedOnPerEpisodeMaxCoverage) {
   };
   const auto [held, held_report] = gate("hold");
   EXPECT_EQ(held, 1) << held_report;
-  EXPECT_THAT(held_report, AllOf(HasSubstr("FAIL diffusion-pusht  dynamic: rsim_pusht"),
-                                 HasSubstr("statistically real drop: average max reward recorded"),
-                                 HasSubstr("6 lower by more than 0.01, 0 higher"),
-                                 HasSubstr("sign test p = 0.015625")));
+  EXPECT_THAT(
+      held_report,
+      AllOf(HasSubstr("FAIL diffusion-pusht  dynamic: rsim_pusht"),
+            HasSubstr("statistically real drop (exact sign test on per-episode max reward): "
+                      "average max reward recorded"),
+            HasSubstr("6 lower by more than 0.01, 0 higher"), HasSubstr("sign test p = 0.015625")));
   const auto [expert, expert_report] = gate("scripted");
   EXPECT_EQ(expert, 0) << expert_report;
   EXPECT_THAT(expert_report, HasSubstr("0 lower by more than 0.01, 6 higher"));
@@ -252,7 +254,8 @@ TEST_F(GateEndToEndTest, PassesUnchangedFailsWeakenedAndWrongShape) {
   EXPECT_THAT(
       report,
       HasSubstr(
-          "PASS skill  dynamic: rsim_gate_transfer  (no real drop: recorded 40/40, fresh 40/40"));
+          "PASS skill  dynamic: rsim_gate_transfer  (no real drop (exact McNemar + Wilson 95%): "
+          "recorded 40/40, fresh 40/40"));
   EXPECT_TRUE(fs::is_regular_file(root_ / "junit.xml"));
 
   auto [weakened, why] = Gate({.dynamic = true, .policy = "scripted_weakened"});

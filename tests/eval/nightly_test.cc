@@ -1,5 +1,6 @@
 // rsim nightly on a private workspace: one scripted skill, one short suite. It says which suite
-// run it is on and shows the episodes as rsim eval does, and it writes its three pages.
+// run it is on and shows the episodes as rsim eval does, and it writes its three pages. Its
+// verdict on a recorded suite is rsim gate --dynamic's, word for word, for both kinds of score.
 
 #include "eval/nightly_command.h"
 
@@ -11,6 +12,8 @@
 #include <sstream>
 
 #include "eval/cli.h"
+#include "eval/eval_command.h"
+#include "eval/gate_command.h"
 #include "tests/temp_path.h"
 
 namespace rsim::eval {
@@ -51,6 +54,80 @@ TEST(NightlyTest, ShowsProgressPerSuiteAndPerEpisodeAndWritesItsPages) {
     EXPECT_TRUE(fs::is_regular_file(fs::path(options.out) / page)) << page;
   fs::remove_all(root);
 }
+
+// The text between `marker` and the end of its line, less the closing parenthesis.
+std::string VerdictAfter(const std::string& text, const std::string& marker) {
+  const std::size_t at = text.find(marker);
+  if (at == std::string::npos) return "(no '" + marker + "' in: " + text + ")";
+  const std::size_t begin = at + marker.size();
+  std::size_t end = text.find('\n', begin);
+  if (end == std::string::npos) end = text.size();
+  if (end > begin && text[end - 1] == ')') --end;
+  return text.substr(begin, end - begin);
+}
+
+struct SharedVerdictCase {
+  const char* skill;  // in-tree skill folder
+  const char* suite;  // its short suite, written below
+  const char* statistic;
+};
+
+class SharedVerdictTest : public ::testing::TestWithParam<SharedVerdictCase> {};
+
+TEST_P(SharedVerdictTest, NightlyAndGatePrintTheSameVerdictOnARecordedSuite) {
+  const SharedVerdictCase& c = GetParam();
+  const fs::path root = rsim::testing::MakeTempWorkspace("rsim_shared_verdict", false);
+  const std::string suite = c.suite;
+  if (suite == "rsim_short_pusht") {
+    std::ofstream(root / "eval" / "suites" / "rsim_short_pusht.yaml")
+        << "id: rsim_short_pusht\ndescription: Short PushT suite, coverage-scored.\nembodiment: "
+           "pusht\n"
+           "tasks: [push_t]\nepisodes: 3\nbase_seed: 1000\nmax_steps: 120\n"
+           "score: avg_max_reward\nrender: {width: 96, height: 96, shadows: false, "
+           "msaa_samples: 0}\n";
+  } else {
+    std::ofstream(root / "eval" / "suites" / "rsim_short_transfer.yaml")
+        << "id: rsim_short_transfer\ndescription: Short transfer-cube suite.\nembodiment: aloha\n"
+           "tasks: [transfer_cube]\nepisodes: 3\nbase_seed: 2000\n";
+  }
+  fs::copy(fs::path(RSIM_SOURCE_DIR) / "rskills" / c.skill, root / "rskills" / "skill",
+           fs::copy_options::recursive);
+  fs::remove_all(root / "rskills" / "skill" / "eval");
+  const fs::path manifest = root / "rskills" / "skill" / "rskill.yaml";
+  std::stringstream text;
+  text << std::ifstream(manifest).rdbuf();
+  const std::string yaml = text.str();
+  ASSERT_NE(yaml.find("benchmarks:"), std::string::npos);
+  std::ofstream(manifest) << yaml.substr(0, yaml.find("benchmarks:")) << "benchmarks: {}\n";
+  Workspace ws;
+  ws.root = root;
+  std::ostringstream record_out, record_err;
+  RunEvaluation(
+      ws, {.skill = "skill", .suite = suite, .jobs = 2, .record = true, .progress_bar = false},
+      record_out, record_err);
+
+  const NightlyOptions nightly{
+      .out = (root / "results" / "nightly" / "night").string(), .jobs = 2, .videos = false};
+  std::ostringstream nightly_out, nightly_err;
+  EXPECT_EQ(NightlyCommand(ws, nightly, nightly_out, nightly_err), kExitOk) << nightly_err.str();
+  GateOptions gate{.skill = "skill", .dynamic = true, .jobs = 2};
+  std::ostringstream gate_out, gate_err;
+  EXPECT_EQ(GateCommand(ws, gate, gate_out, gate_err), kExitOk) << gate_err.str();
+
+  const std::string from_nightly = VerdictAfter(nightly_out.str(), "3 episodes (");
+  const std::string from_gate = VerdictAfter(gate_out.str(), "dynamic: " + suite + "  (");
+  EXPECT_EQ(from_nightly, from_gate);
+  EXPECT_THAT(from_gate, HasSubstr(std::string("no real drop (") + c.statistic + "): "));
+  fs::remove_all(root);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BothScores, SharedVerdictTest,
+    ::testing::Values(SharedVerdictCase{"scripted-aloha-transfer-cube", "rsim_short_transfer",
+                                        "exact McNemar + Wilson 95%"},
+                      SharedVerdictCase{"diffusion-pusht", "rsim_short_pusht",
+                                        "exact sign test on per-episode max reward"}),
+    [](const auto& param_info) { return std::string(param_info.param.suite); });
 
 }  // namespace
 }  // namespace rsim::eval
