@@ -1,7 +1,7 @@
 #pragma once
 
-// Small string helpers every layer's messages use: the closest of a set of names to a typo, and
-// a readable list of choices.
+// Small string helpers every layer's messages use: the closest of a set of names to a typo, a
+// readable list of choices, and text made safe inside XML or HTML.
 
 #include <string>
 #include <string_view>
@@ -18,5 +18,8 @@ std::string DidYouMean(std::string_view value, const std::vector<std::string>& c
 
 // "a, b or c".
 std::string JoinChoices(const std::vector<std::string>& choices);
+
+// `text` with &, <, > and " escaped: safe as XML or HTML text and inside a quoted attribute.
+std::string EscapeXml(std::string_view text);
 
 }  // namespace rsim

@@ -27,6 +27,7 @@ add_library(rsim_eval
   journal.cc
   matrix.cc
   nightly_command.cc
+  nightly_page.cc
   plan.cc
   policy_command.cc
   progress.cc

@@ -2,36 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <map>
 #include <sstream>
 
+#include "core/strings.h"
 #include "eval/rollout.h"
 
 namespace rsim::eval {
 namespace {
-
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += ch;
-    }
-  }
-  return out;
-}
 
 // A record's scene hashes keyed by the path below the embodiments folder. Records made before the
 // embodiment folders moved out of scenes/ key them "scenes/<embodiment>/..."; the files hashed
@@ -202,6 +181,16 @@ std::string SuiteVerdict::Message() const {
   return reason;
 }
 
+std::string SuiteVerdict::Headline() const {
+  if (verdict == Verdict::kNotComparable) return reason;
+  std::ostringstream line;
+  line << std::fixed << std::setprecision(2) << recorded_score << " recorded, " << fresh_score
+       << " now over " << pairs << " pairs; " << worse << " worse, " << better
+       << " better; p = " << std::setprecision(p_value < 0.01 ? 4 : 2) << p_value << " ("
+       << statistic << ")";
+  return line.str();
+}
+
 std::string_view VerdictName(Verdict verdict) {
   constexpr std::string_view kNames[] = {"pass", "drop", "not comparable"};
   return kNames[static_cast<int>(verdict)];
@@ -220,15 +209,16 @@ std::string JunitXml(const std::vector<GateCase>& cases) {
     << "  <testsuite name=\"rsim gate\" tests=\"" << cases.size() << "\" failures=\"" << failures
     << "\" skipped=\"" << skipped << "\">\n";
   for (const auto& c : cases) {
-    x << "    <testcase classname=\"" << Escape(c.skill) << "\" name=\"" << Escape(c.name) << "\"";
+    x << "    <testcase classname=\"" << EscapeXml(c.skill) << "\" name=\"" << EscapeXml(c.name)
+      << "\"";
     if (c.passed && !c.skipped) {
       x << "/>\n";
       continue;
     }
     x << ">\n";
-    if (c.skipped) x << "      <skipped message=\"" << Escape(c.message) << "\"/>\n";
+    if (c.skipped) x << "      <skipped message=\"" << EscapeXml(c.message) << "\"/>\n";
     if (!c.passed) {
-      x << "      <failure message=\"" << Escape(c.message) << "\">" << Escape(c.message)
+      x << "      <failure message=\"" << EscapeXml(c.message) << "\">" << EscapeXml(c.message)
         << "</failure>\n";
     }
     x << "    </testcase>\n";

@@ -82,6 +82,9 @@ struct SuiteVerdict {
   // "no real drop (...): reason", "statistically real drop (...): reason" or
   // "baseline not comparable: reason": what gate, nightly and CI print.
   std::string Message() const;
+  // One line for a table cell: "0.71 recorded, 0.70 now over 50 pairs; p = 0.38 (exact sign
+  // test on per-episode max reward)", or the staleness reason.
+  std::string Headline() const;
 };
 
 // `skill` is the skill's folder name, for the re-record command a kNotComparable reason ends

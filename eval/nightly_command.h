@@ -11,16 +11,16 @@ namespace rsim::eval {
 struct NightlyOptions {
   std::string out;  // results/nightly/<date>
   int jobs = 2;
-  bool videos = true;  // film the first episode of each suite
+  bool videos = true;  // film up to two failed episodes of each suite (else its first)
   std::string renderer = "auto";
   std::string command_line;
 };
 
-// Runs every runnable skill's suites (a skill whose own policy rsim can run), compares each with
-// its recorded baseline (the dynamic gate), and writes summary.json, summary.md and index.html
-// (a success-rate chart per skill across the earlier nightlies beside `out`, and the videos).
-// Progress goes to `err`: "nightly [i/N] skill / suite", then each episode as `rsim eval` shows
-// it (a bar on a terminal, a line per episode otherwise). Returns 0, or 1 if a gate failed.
+// Runs every runnable skill's suites (a skill whose own policy rsim can run), judges each against
+// its recorded baseline with rsim gate --dynamic's verdict (eval/gate.h), and writes
+// summary.json, summary.md and index.html (eval/nightly_page.h). Progress goes to `err`:
+// "nightly [i/N] skill / suite", then each episode as `rsim eval` shows it (a bar on a
+// terminal, a line per episode otherwise). Returns 0, or 1 if a verdict is not a pass.
 int NightlyCommand(const Workspace& ws, const NightlyOptions& options, std::ostream& out,
                    std::ostream& err);
 

@@ -23,18 +23,8 @@
 namespace rsim::eval {
 namespace {
 
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(v.size() - 1, lo + 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-
 Outcome OutcomeFromName(const std::string& name, const std::string& file) {
-  for (Outcome o : {Outcome::kCompleted, Outcome::kDiverged, Outcome::kPolicyError,
-                    Outcome::kActionInvalid, Outcome::kSimError, Outcome::kPolicyTimeout}) {
+  for (const Outcome o : kAllOutcomes) {
     if (OutcomeName(o) == name) return o;
   }
   Diagnostic d;
@@ -54,6 +44,15 @@ std::string CpuModel() {
 }
 
 }  // namespace
+
+double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(v.size() - 1, lo + 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
 
 nlohmann::json EpisodeToJson(const EpisodeRecord& rec) {
   const EpisodeResult& r = rec.result;

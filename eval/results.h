@@ -23,6 +23,10 @@ struct EpisodeRecord {
   EpisodeResult result;
 };
 
+// The q-quantile (0..1) of `values` with linear interpolation between order statistics; 0 for
+// none.
+double Percentile(std::vector<double> values, double q);
+
 nlohmann::json EpisodeToJson(const EpisodeRecord& record);
 // Throws rsim::InputError naming `file` and the field when a record is malformed.
 EpisodeRecord EpisodeFromJson(const nlohmann::json& j, const std::string& file);

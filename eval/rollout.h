@@ -31,6 +31,10 @@ enum class Outcome {
   kSimError,
   kPolicyTimeout
 };
+// Every outcome, in declaration order (the order reports list them in).
+inline constexpr Outcome kAllOutcomes[] = {Outcome::kCompleted,   Outcome::kDiverged,
+                                           Outcome::kPolicyError, Outcome::kActionInvalid,
+                                           Outcome::kSimError,    Outcome::kPolicyTimeout};
 std::string_view OutcomeName(Outcome outcome);
 
 struct StepTimings {

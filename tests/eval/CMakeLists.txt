@@ -13,6 +13,13 @@ rsim_add_test(execute_test SRCS execute_test.cc LIBS rsim::eval)
 rsim_add_test(report_test SRCS report_test.cc LIBS rsim::eval)
 rsim_add_test(gate_test SRCS gate_test.cc LIBS rsim::eval)
 rsim_add_test(nightly_test SRCS nightly_test.cc LIBS rsim::eval)
+rsim_add_test(nightly_page_test SRCS nightly_page_test.cc LIBS rsim::eval)
+# The nightly page in a real headless browser (Debian's chromium): parsed structure and a
+# screenshot (tests/eval/nightly_page_browser_test.sh).
+add_test(NAME nightly_page_browser
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nightly_page_browser_test.sh $<TARGET_FILE:rsim>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(nightly_page_browser PROPERTIES LABELS "unit" TIMEOUT 300)
 rsim_add_test(matrix_test SRCS matrix_test.cc LIBS rsim::eval)
 rsim_add_test(video_writer_test SRCS video_writer_test.cc LIBS rsim::eval)
 # Soak: 200 episodes with rendering in one process (RSS and fd growth). Select it with -R SoakTest.
