@@ -72,4 +72,12 @@ void SetFaultInjection(long n, std::size_t chunk_bytes) {
   if (chunk_bytes > 0) g_chunk = chunk_bytes;
 }
 
+bool PerturbActions() {
+  static const bool perturb = [] {
+    const char* text = std::getenv("RSIM_FAULT_PERTURB_ACTIONS");
+    return text != nullptr && std::string_view(text) == "1";
+  }();
+  return perturb;
+}
+
 }  // namespace rsim::eval

@@ -25,6 +25,11 @@ long WriteStepsSoFar();
 // The chunk size of file writes: 4096, or RSIM_FAULT_CHUNK_BYTES.
 std::size_t WriteChunkBytes();
 
+// RSIM_FAULT_PERTURB_ACTIONS=1 (read once): every applied action's first value moves by one ulp,
+// a stand-in for an executor or kernel change that moves outputs by rounding, so that a test can
+// show the replay check reporting the drift (tests/eval/gate_test.cc). Unset: false.
+bool PerturbActions();
+
 // For in-process tests (typically in a fork()ed child): abort at step `n` of the steps counted
 // from now on (0: never), chunks of `chunk_bytes` (0: keep). Overrides the environment.
 void SetFaultInjection(long n, std::size_t chunk_bytes);

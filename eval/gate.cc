@@ -134,13 +134,38 @@ SuiteVerdict JudgeAgainstRecord(const nlohmann::json& recorded, const nlohmann::
   }
   std::vector<bool> recorded_success, fresh_success;
   std::vector<double> recorded_reward, fresh_reward;
+  std::vector<std::string> drifted;
+  int replayed = 0;
   for (const auto& e : fresh["episodes"]) {
     const auto it = recorded_episodes.find({e["task"].get<std::string>(), e["index"].get<int>()});
     if (it == recorded_episodes.end()) continue;
+    if (same_policy && it->second->contains("digest")) {
+      ++replayed;
+      if ((*it->second)["digest"] != e.value("digest", "")) {
+        drifted.push_back(e["task"].get<std::string>() + " #" +
+                          std::to_string(e["index"].get<int>()));
+      }
+    }
     recorded_success.push_back((*it->second)["success"].get<bool>());
     fresh_success.push_back(e["success"].get<bool>());
     recorded_reward.push_back((*it->second)["max_reward"].get<double>());
     fresh_reward.push_back(e["max_reward"].get<double>());
+  }
+  if (!drifted.empty()) {
+    v.verdict = Verdict::kDrifted;
+    v.statistic = "bit-identical replay";
+    v.pairs = replayed;
+    v.worse = static_cast<int>(drifted.size());
+    std::string episodes;
+    for (std::size_t i = 0; i < std::min<std::size_t>(drifted.size(), 8); ++i) {
+      episodes += (i > 0 ? ", " : "") + drifted[i];
+    }
+    if (drifted.size() > 8) episodes += ", ...";
+    v.reason = recorded.value("suite", "?") + ": " + std::to_string(drifted.size()) + " of " +
+               std::to_string(replayed) + " replayed episodes differ from the record (" + episodes +
+               "); re-record with rsim eval --skill " + skill + " --suite " +
+               recorded.value("suite", "?") + " --record";
+    return v;
   }
   if (recorded["summary"].value("score_metric", "success_rate") == "avg_max_reward") {
     const PairedScoreVerdict s =
@@ -166,6 +191,10 @@ SuiteVerdict JudgeAgainstRecord(const nlohmann::json& recorded, const nlohmann::
          .fresh_score = p.fresh_rate,
          .reason = p.reason};
   }
+  if (replayed > 0) {
+    v.reason += "; " + std::to_string(replayed) + " of " + std::to_string(replayed) +
+                " episodes replayed bit-identically";
+  }
   return v;
 }
 
@@ -177,12 +206,14 @@ std::string SuiteVerdict::Message() const {
       return "statistically real drop (" + statistic + "): " + reason;
     case Verdict::kNotComparable:
       return "baseline not comparable: " + reason;
+    case Verdict::kDrifted:
+      return "record drifted: re-record in this change: " + reason;
   }
   return reason;
 }
 
 std::string SuiteVerdict::Headline() const {
-  if (verdict == Verdict::kNotComparable) return reason;
+  if (verdict == Verdict::kNotComparable || verdict == Verdict::kDrifted) return reason;
   std::ostringstream line;
   line << std::fixed << std::setprecision(2) << recorded_score << " recorded, " << fresh_score
        << " now over " << pairs << " pairs; " << worse << " worse, " << better
@@ -192,7 +223,7 @@ std::string SuiteVerdict::Headline() const {
 }
 
 std::string_view VerdictName(Verdict verdict) {
-  constexpr std::string_view kNames[] = {"pass", "drop", "not comparable"};
+  constexpr std::string_view kNames[] = {"pass", "drop", "not comparable", "drifted"};
   return kNames[static_cast<int>(verdict)];
 }
 

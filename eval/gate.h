@@ -69,8 +69,11 @@ PairedScoreVerdict ComparePairedScores(const std::vector<double>& recorded,
 // fresh run possibly covering only the first N of each task, and tests by the suite's score:
 // success rate, ComparePaired (exact McNemar + Wilson, alpha/2 each); a bounded per-episode
 // score (avg_max_reward, e.g. coverage), ComparePairedScores (exact sign test at alpha).
-// Either way the false-alarm rate on an unchanged policy is at most kGateAlpha.
-enum class Verdict { kPass, kDrop, kNotComparable };
+// Either way the false-alarm rate on an unchanged policy is at most kGateAlpha. Before the
+// statistics, with the skill's own policy, every paired episode whose record holds a digest must
+// replay bit-identically (EpisodeResult::digest): otherwise the verdict is kDrifted, naming the
+// episodes, whatever the statistics say. Code that changes results re-records in the same change.
+enum class Verdict { kPass, kDrop, kNotComparable, kDrifted };
 
 struct SuiteVerdict {
   Verdict verdict = Verdict::kPass;
@@ -79,8 +82,9 @@ struct SuiteVerdict {
   double p_value = 1.0;
   double recorded_score = 0, fresh_score = 0;  // over the paired episodes
   std::string reason;                          // the numbers behind the verdict, one line
-  // "no real drop (...): reason", "statistically real drop (...): reason" or
-  // "baseline not comparable: reason": what gate, nightly and CI print.
+  // "no real drop (...): reason", "statistically real drop (...): reason", "baseline not
+  // comparable: reason" or "record drifted: re-record in this change ...": what gate, nightly
+  // and CI print.
   std::string Message() const;
   // One line for a table cell: "0.71 recorded, 0.70 now over 50 pairs; p = 0.38 (exact sign
   // test on per-episode max reward)", or the staleness reason.
@@ -93,7 +97,7 @@ SuiteVerdict JudgeAgainstRecord(const nlohmann::json& recorded, const nlohmann::
                                 const std::string& skill, bool same_policy,
                                 double alpha = kGateAlpha);
 
-std::string_view VerdictName(Verdict verdict);  // "pass", "drop", "not comparable"
+std::string_view VerdictName(Verdict verdict);  // "pass", "drop", "not comparable", "drifted"
 
 struct GateCase {
   std::string skill;

@@ -26,13 +26,16 @@ std::string Fixed(double value, int digits) {
 
 std::string Anchor(const NightlyRun& run) { return run.skill + "--" + run.suite; }
 
-// "pass", "drop", "not comparable", "no baseline" or "did not run", and its badge's class.
+// "pass", "drop", "drifted", "not comparable", "no baseline" or "did not run", and its badge's
+// class.
 std::pair<std::string, std::string> VerdictLabel(const NightlyRun& run) {
   if (!run.problem.empty()) return {"did not run", "fail"};
   if (!run.verdict) return {"no baseline", "none"};
   const std::string name(VerdictName(run.verdict->verdict));
   if (run.verdict->verdict == Verdict::kPass) return {name, "pass"};
-  if (run.verdict->verdict == Verdict::kDrop) return {name, "fail"};
+  if (run.verdict->verdict == Verdict::kDrop || run.verdict->verdict == Verdict::kDrifted) {
+    return {name, "fail"};
+  }
   return {name, "stale"};
 }
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <iomanip>
@@ -54,6 +55,12 @@ double Percentile(std::vector<double> v, double q) {
   return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
+std::string DigestHex(std::uint64_t digest) {
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(digest));
+  return hex;
+}
+
 nlohmann::json EpisodeToJson(const EpisodeRecord& rec) {
   const EpisodeResult& r = rec.result;
   std::vector<double> calls = r.policy_call_ms;
@@ -71,6 +78,7 @@ nlohmann::json EpisodeToJson(const EpisodeRecord& rec) {
       {"clamped_values", r.clamped_values},
       {"budget_violations", r.budget_violations},
       {"detail", r.detail},
+      {"digest", DigestHex(r.digest)},
       {"timings_ms",
        {{"physics", r.total.physics_ms},
         {"render", r.total.render_ms},
@@ -96,6 +104,8 @@ EpisodeRecord EpisodeFromJson(const nlohmann::json& j, const std::string& file) 
     r.clamped_values = j.value("clamped_values", std::int64_t{0});
     r.budget_violations = j.value("budget_violations", 0);  // absent from records before it
     r.detail = j.value("detail", "");
+    // Records made before digests have none (0 here); replay checks skip those episodes.
+    if (j.contains("digest")) r.digest = std::stoull(j["digest"].get<std::string>(), nullptr, 16);
     if (j.contains("timings_ms")) {
       r.total.physics_ms = j["timings_ms"].value("physics", 0.0);
       r.total.render_ms = j["timings_ms"].value("render", 0.0);

@@ -27,6 +27,9 @@ struct EpisodeRecord {
 // none.
 double Percentile(std::vector<double> values, double q);
 
+// An episode digest (EpisodeResult::digest) as the 16 hex digits records hold.
+std::string DigestHex(std::uint64_t digest);
+
 nlohmann::json EpisodeToJson(const EpisodeRecord& record);
 // Throws rsim::InputError naming `file` and the field when a record is malformed.
 EpisodeRecord EpisodeFromJson(const nlohmann::json& j, const std::string& file);

@@ -52,10 +52,13 @@ struct EpisodeResult {
   double sum_reward = 0;
   int steps = 0;
   int policy_calls = 0;
-  std::int64_t clamped_values = 0;     // action values outside ctrlrange, clamped before applying
-  int budget_violations = 0;           // policy calls over the latency budget x violation_factor
-  bool interrupted = false;            // stopped by RolloutConfig::stop: not a finished episode
-  std::string detail;                  // why the episode ended early, if it did
+  std::int64_t clamped_values = 0;  // action values outside ctrlrange, clamped before applying
+  int budget_violations = 0;        // policy calls over the latency budget x violation_factor
+  bool interrupted = false;         // stopped by RolloutConfig::stop: not a finished episode
+  std::string detail;               // why the episode ended early, if it did
+  // FNV-1a 64 over the bytes of every step's reward and ctrl, then the final qpos and qvel: two
+  // runs with equal digests took the same trajectory to the bit (what replay checks compare).
+  std::uint64_t digest = 0;
   StepTimings total;                   // summed over the episode
   std::vector<double> policy_call_ms;  // one entry per policy call
 };
@@ -133,6 +136,8 @@ struct RolloutConfig {
   CallWatch* watch = nullptr;  // announced policy calls (may be null)
 };
 
+class TraceDigest;  // eval/rollout.cc
+
 class EpisodeRunner {
  public:
   // `model`, `task`, `actions`, `policy` and `frames` must outlive the runner. `frames` may be
@@ -154,7 +159,9 @@ class EpisodeRunner {
   // policy must be asked first.
   bool NextAction(int step, std::vector<double>& action);
   void Reset();
-  // Run's steps. Each returns false after writing the outcome and detail into `result`.
+  // Run's step loop; every step's reward and ctrl go into `digest`.
+  EpisodeResult RunSteps(std::uint64_t seed, StepObserver* observer, TraceDigest& digest);
+  // The loop's steps. Each returns false after writing the outcome and detail into `result`.
   bool ResetTask(std::uint64_t seed, EpisodeResult& result);
   bool CallPolicy(int step, std::span<const policies::ImageView> images, EpisodeResult& result);
   bool StepPhysics(int step, EpisodeResult& result);

@@ -57,4 +57,4 @@ action_contract:
   dim: 2
   representation: joint_positions
 benchmarks:
-  rsim_pusht: 0.709888
+  rsim_pusht: 0.704162

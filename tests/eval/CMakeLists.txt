@@ -89,6 +89,15 @@ foreach(_record IN LISTS _recorded_skills)
   list(APPEND _gated_tests gate_dynamic_${_id})
 endforeach()
 set_tests_properties(${_gated_tests} PROPERTIES LABELS "gate" TIMEOUT 300)
+# The replay check bites: with every action nudged by one ulp (a stand-in for an executor change
+# that moves outputs by rounding), the dynamic gate reports the record as drifted, naming the
+# suite and its episodes.
+add_test(NAME gate_replay_reports_drift
+         COMMAND rsim gate --skill scripted-aloha-transfer-cube --dynamic --episodes 2 --jobs 2)
+set_tests_properties(gate_replay_reports_drift PROPERTIES
+                     LABELS "gate" TIMEOUT 120 ENVIRONMENT "RSIM_FAULT_PERTURB_ACTIONS=1"
+                     PASS_REGULAR_EXPRESSION
+                     "record drifted: re-record in this change: rsim_aloha_transfer_cube: 2 of 2 replayed episodes differ from the record \\(transfer_cube #0, transfer_cube #1\\)")
 
 # The compatibility matrix as users run it: exit 1 if any verdict differs from the expectation.
 add_test(NAME check_all_matrix COMMAND rsim check --all)

@@ -183,6 +183,39 @@ TEST(GateRewardTest, CoverageSuiteIsGatedOnPerEpisodeMaxCoverage) {
   fs::remove_all(root);
 }
 
+// Two runs of three episodes that differ only in the digest of episode 1.
+nlohmann::json RunWithDigests(const std::string& digest_of_episode_1) {
+  nlohmann::json run = {{"suite", "rsim_s"},
+                        {"summary", {{"score_metric", "success_rate"}}},
+                        {"provenance", {{"mujoco_version", "3.17.0"}}},
+                        {"episodes", nlohmann::json::array()}};
+  for (int i = 0; i < 3; ++i) {
+    run["episodes"].push_back({{"task", "t"},
+                               {"index", i},
+                               {"success", true},
+                               {"max_reward", 1.0},
+                               {"digest", i == 1 ? digest_of_episode_1 : "00000000000000aa"}});
+  }
+  return run;
+}
+
+TEST(GateTest, AReplayThatIsNotBitIdenticalIsADriftNamingItsEpisodes) {
+  const nlohmann::json recorded = RunWithDigests("00000000000000bb");
+  const SuiteVerdict same = JudgeAgainstRecord(recorded, recorded, "skill", true);
+  EXPECT_EQ(same.verdict, Verdict::kPass) << same.Message();
+  const SuiteVerdict drift =
+      JudgeAgainstRecord(recorded, RunWithDigests("00000000000000cc"), "skill", true);
+  EXPECT_EQ(drift.verdict, Verdict::kDrifted);
+  EXPECT_EQ(drift.Message(),
+            "record drifted: re-record in this change: rsim_s: 1 of 3 replayed episodes differ "
+            "from the record (t #1); re-record with rsim eval --skill skill --suite rsim_s "
+            "--record");
+  // A candidate policy is compared statistically, never for bits.
+  EXPECT_EQ(
+      JudgeAgainstRecord(recorded, RunWithDigests("00000000000000cc"), "skill", false).verdict,
+      Verdict::kPass);
+}
+
 TEST(GateTest, JunitXmlListsCasesAndFailures) {
   const std::string xml = JunitXml({{"a", "static: manifest valid", true, false, ""},
                                     {"a", "dynamic: s", false, false, "drop <50%>"}});
