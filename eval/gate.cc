@@ -136,10 +136,16 @@ SuiteVerdict JudgeAgainstRecord(const nlohmann::json& recorded, const nlohmann::
   std::vector<double> recorded_reward, fresh_reward;
   std::vector<std::string> drifted;
   int replayed = 0;
+  // Pixels from another GL renderer (llvmpipe against a GPU) legitimately differ: such a run is
+  // compared statistically only, and the reason says so.
+  const std::string recorded_renderer = recorded["provenance"].value("gl_renderer", "");
+  const std::string fresh_renderer = fresh["provenance"].value("gl_renderer", "");
+  const bool same_renderer = recorded_renderer == fresh_renderer;
+  const bool replay = same_policy && same_renderer;
   for (const auto& e : fresh["episodes"]) {
     const auto it = recorded_episodes.find({e["task"].get<std::string>(), e["index"].get<int>()});
     if (it == recorded_episodes.end()) continue;
-    if (same_policy && it->second->contains("digest")) {
+    if (replay && it->second->contains("digest")) {
       ++replayed;
       if ((*it->second)["digest"] != e.value("digest", "")) {
         drifted.push_back(e["task"].get<std::string>() + " #" +
@@ -194,6 +200,9 @@ SuiteVerdict JudgeAgainstRecord(const nlohmann::json& recorded, const nlohmann::
   if (replayed > 0) {
     v.reason += "; " + std::to_string(replayed) + " of " + std::to_string(replayed) +
                 " episodes replayed bit-identically";
+  } else if (same_policy && !same_renderer) {
+    v.reason += "; not replayed for bits: recorded with renderer '" + recorded_renderer +
+                "', this run used '" + fresh_renderer + "'";
   }
   return v;
 }

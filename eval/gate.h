@@ -73,6 +73,8 @@ PairedScoreVerdict ComparePairedScores(const std::vector<double>& recorded,
 // statistics, with the skill's own policy, every paired episode whose record holds a digest must
 // replay bit-identically (EpisodeResult::digest): otherwise the verdict is kDrifted, naming the
 // episodes, whatever the statistics say. Code that changes results re-records in the same change.
+// A run rendered by another GL renderer than the record's (provenance.gl_renderer) sees other
+// pixels: it is compared statistically only, and the reason says so.
 enum class Verdict { kPass, kDrop, kNotComparable, kDrifted };
 
 struct SuiteVerdict {

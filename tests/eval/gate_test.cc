@@ -210,6 +210,13 @@ TEST(GateTest, AReplayThatIsNotBitIdenticalIsADriftNamingItsEpisodes) {
             "record drifted: re-record in this change: rsim_s: 1 of 3 replayed episodes differ "
             "from the record (t #1); re-record with rsim eval --skill skill --suite rsim_s "
             "--record");
+  // Another renderer's pixels differ: compared statistically, and the reason says why not for bits.
+  nlohmann::json on_gpu = RunWithDigests("00000000000000cc");
+  on_gpu["provenance"]["gl_renderer"] = "NVIDIA H100/PCIe/SSE2";
+  const SuiteVerdict gpu = JudgeAgainstRecord(recorded, on_gpu, "skill", true);
+  EXPECT_EQ(gpu.verdict, Verdict::kPass);
+  EXPECT_THAT(gpu.reason, HasSubstr("not replayed for bits: recorded with renderer '', this run "
+                                    "used 'NVIDIA H100/PCIe/SSE2'"));
   // A candidate policy is compared statistically, never for bits.
   EXPECT_EQ(
       JudgeAgainstRecord(recorded, RunWithDigests("00000000000000cc"), "skill", false).verdict,
