@@ -3,9 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
-#include <fstream>
-#include <iomanip>
-#include <map>
 #include <sstream>
 
 #include "eval/build_info.h"
