@@ -44,6 +44,21 @@ std::string Staleness(const nlohmann::json& recorded, const nlohmann::json& fres
   return "";
 }
 
+// A SuiteVerdict from either paired test (PairedVerdict or PairedScoreVerdict).
+template <typename PairedTest>
+SuiteVerdict FromPairedTest(const PairedTest& test, std::string statistic, double recorded_score,
+                            double fresh_score) {
+  return {.verdict = test.regression ? Verdict::kDrop : Verdict::kPass,
+          .statistic = std::move(statistic),
+          .pairs = test.pairs,
+          .worse = test.worse,
+          .better = test.better,
+          .p_value = test.p_value,
+          .recorded_score = recorded_score,
+          .fresh_score = fresh_score,
+          .reason = test.reason};
+}
+
 }  // namespace
 
 double McNemarOneSidedP(int b, int c) {
@@ -176,26 +191,11 @@ SuiteVerdict JudgeAgainstRecord(const nlohmann::json& recorded, const nlohmann::
   if (recorded["summary"].value("score_metric", "success_rate") == "avg_max_reward") {
     const PairedScoreVerdict s =
         ComparePairedScores(recorded_reward, fresh_reward, kScoreTolerance, alpha);
-    v = {.verdict = s.regression ? Verdict::kDrop : Verdict::kPass,
-         .statistic = "exact sign test on per-episode max reward",
-         .pairs = s.pairs,
-         .worse = s.worse,
-         .better = s.better,
-         .p_value = s.p_value,
-         .recorded_score = s.recorded_mean,
-         .fresh_score = s.fresh_mean,
-         .reason = s.reason};
+    v = FromPairedTest(s, "exact sign test on per-episode max reward", s.recorded_mean,
+                       s.fresh_mean);
   } else {
     const PairedVerdict p = ComparePaired(recorded_success, fresh_success, alpha);
-    v = {.verdict = p.regression ? Verdict::kDrop : Verdict::kPass,
-         .statistic = "exact McNemar + Wilson 95%",
-         .pairs = p.pairs,
-         .worse = p.worse,
-         .better = p.better,
-         .p_value = p.p_value,
-         .recorded_score = p.recorded_rate,
-         .fresh_score = p.fresh_rate,
-         .reason = p.reason};
+    v = FromPairedTest(p, "exact McNemar + Wilson 95%", p.recorded_rate, p.fresh_rate);
   }
   if (replayed > 0) {
     v.reason += "; " + std::to_string(replayed) + " of " + std::to_string(replayed) +

@@ -8,6 +8,9 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace rsim::testing {
@@ -35,6 +38,24 @@ inline std::filesystem::path MakeTempWorkspace(const std::string& stem, bool cop
     }
   }
   return root;
+}
+
+// Copies the in-tree skill `skill` into `root`/rskills/skill without its records and scores (its
+// eval/ folder, its manifest's benchmarks), for a workspace whose suites are the test's own.
+// Throws std::runtime_error when the manifest has no benchmarks block to drop.
+inline void CopySkillWithoutRecords(const std::string& skill, const std::filesystem::path& root) {
+  namespace fs = std::filesystem;
+  const fs::path copy = root / "rskills" / "skill";
+  fs::copy(fs::path(RSIM_SOURCE_DIR) / "rskills" / skill, copy, fs::copy_options::recursive);
+  fs::remove_all(copy / "eval");
+  const fs::path manifest = copy / "rskill.yaml";
+  std::stringstream text;
+  text << std::ifstream(manifest).rdbuf();
+  const std::string yaml = text.str();
+  if (yaml.find("benchmarks:") == std::string::npos) {
+    throw std::runtime_error(manifest.string() + " has no benchmarks block");
+  }
+  std::ofstream(manifest) << yaml.substr(0, yaml.find("benchmarks:")) << "benchmarks: {}\n";
 }
 
 }  // namespace rsim::testing

@@ -27,16 +27,8 @@ TEST(NightlyTest, ShowsProgressPerSuiteAndPerEpisodeAndWritesItsPages) {
   std::ofstream(root / "eval" / "suites" / "rsim_test_transfer.yaml")
       << "id: rsim_test_transfer\ndescription: Short transfer-cube suite for tests.\n"
          "embodiment: aloha\ntasks: [transfer_cube]\nepisodes: 3\nbase_seed: 2000\n";
-  fs::copy(fs::path(RSIM_SOURCE_DIR) / "rskills" / "scripted-aloha-transfer-cube",
-           root / "rskills" / "skill", fs::copy_options::recursive);
   // Only the short suite exists here: drop the records and scores of the in-tree suites.
-  fs::remove_all(root / "rskills" / "skill" / "eval");
-  const fs::path manifest = root / "rskills" / "skill" / "rskill.yaml";
-  std::stringstream text;
-  text << std::ifstream(manifest).rdbuf();
-  const std::string yaml = text.str();
-  ASSERT_NE(yaml.find("benchmarks:"), std::string::npos);
-  std::ofstream(manifest) << yaml.substr(0, yaml.find("benchmarks:")) << "benchmarks: {}\n";
+  rsim::testing::CopySkillWithoutRecords("scripted-aloha-transfer-cube", root);
   Workspace ws;
   ws.root = root;
   NightlyOptions options;
@@ -90,15 +82,7 @@ TEST_P(SharedVerdictTest, NightlyAndGatePrintTheSameVerdictOnARecordedSuite) {
         << "id: rsim_short_transfer\ndescription: Short transfer-cube suite.\nembodiment: aloha\n"
            "tasks: [transfer_cube]\nepisodes: 3\nbase_seed: 2000\n";
   }
-  fs::copy(fs::path(RSIM_SOURCE_DIR) / "rskills" / c.skill, root / "rskills" / "skill",
-           fs::copy_options::recursive);
-  fs::remove_all(root / "rskills" / "skill" / "eval");
-  const fs::path manifest = root / "rskills" / "skill" / "rskill.yaml";
-  std::stringstream text;
-  text << std::ifstream(manifest).rdbuf();
-  const std::string yaml = text.str();
-  ASSERT_NE(yaml.find("benchmarks:"), std::string::npos);
-  std::ofstream(manifest) << yaml.substr(0, yaml.find("benchmarks:")) << "benchmarks: {}\n";
+  rsim::testing::CopySkillWithoutRecords(c.skill, root);
   Workspace ws;
   ws.root = root;
   std::ostringstream record_out, record_err;
