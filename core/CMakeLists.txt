@@ -2,6 +2,7 @@
 # message, did-you-mean and choice lists, and confinement of untrusted folders. Depends on nothing.
 add_library(rsim_core
   confined_folder.cc
+  digest.cc
   error.cc
   strings.cc
 )

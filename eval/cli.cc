@@ -20,6 +20,7 @@
 #include "eval/run_command.h"
 #include "eval/session.h"
 #include "eval/workspace.h"
+#include "nn/kernel_path.h"
 #include "sim/scene.h"
 
 namespace rsim::eval {
@@ -109,6 +110,12 @@ int RunCli(const std::vector<std::string>& args, const embodiments::Registry& re
   while (chosen < commands.size() && !subcommands[chosen]->parsed()) ++chosen;
   if (chosen == commands.size()) return kExitBadInput;
   const std::string prefix = "rsim " + subcommands[chosen]->get_name() + ": ";
+  try {
+    nn::ApplyKernelPathFromEnvironment();  // before any model is built
+  } catch (const Error& e) {
+    err << prefix << e.what() << '\n';
+    return kExitBadInput;
+  }
   try {
     const Workspace ws = commands[chosen]->needs_workspace() ? Workspace::Discover(registry)
                                                              : Workspace{{}, &registry};

@@ -26,12 +26,8 @@ int WorkersFor(int jobs, std::size_t count) {
 class SuiteWorker : public EpisodeWorker {
  public:
   SuiteWorker(const EvalPlan& plan, const std::vector<std::size_t>& pending,
-              const std::atomic<bool>* interrupt, CallWatch* watch, std::string* gl_renderer)
-      : plan_(plan),
-        pending_(pending),
-        interrupt_(interrupt),
-        watch_(watch),
-        gl_renderer_(gl_renderer) {}
+              const std::atomic<bool>* interrupt, CallWatch* watch, Execution* gl_out)
+      : plan_(plan), pending_(pending), interrupt_(interrupt), watch_(watch), gl_out_(gl_out) {}
 
   EpisodeRecord Run(std::size_t p) override {
     const std::size_t k = pending_[p];
@@ -41,8 +37,10 @@ class SuiteWorker : public EpisodeWorker {
       w = std::make_unique<Worker>(*plan_.sessions[item.task]);
       w->runner().set_stop(interrupt_);
       w->runner().set_watch(watch_);
-      if (w->frames() && gl_renderer_ != nullptr)
-        *gl_renderer_ = w->frames()->context().gl_renderer();
+      if (w->frames() && gl_out_ != nullptr) {
+        gl_out_->gl_renderer = w->frames()->context().gl_renderer();
+        gl_out_->gl_version = w->frames()->context().gl_version();
+      }
     }
     if (watch_ != nullptr) watch_->tag.store(static_cast<long>(k));
     const auto seed = static_cast<std::uint64_t>(plan_.suite.base_seed + item.index);
@@ -54,7 +52,7 @@ class SuiteWorker : public EpisodeWorker {
   const std::vector<std::size_t>& pending_;
   const std::atomic<bool>* interrupt_;
   CallWatch* watch_;
-  std::string* gl_renderer_;  // worker 0 only: the renderer the provenance names
+  Execution* gl_out_;  // worker 0 only: where the renderer the provenance names goes
   std::map<std::size_t, std::unique_ptr<Worker>> workers_;
 };
 
@@ -162,7 +160,7 @@ Execution ExecutePlan(const EvalPlan& plan, const EvalOptions& options, std::ost
   const auto make_worker = [&](int j) -> std::unique_ptr<EpisodeWorker> {
     return std::make_unique<SuiteWorker>(plan, match.pending, options.interrupt,
                                          watchdog ? watchdog->slot(j) : nullptr,
-                                         j == 0 ? &run.gl_renderer : nullptr);
+                                         j == 0 ? &run : nullptr);
   };
   const auto on_done = [&](std::size_t p, EpisodeRecord record) {
     journal->Append(record);

@@ -48,7 +48,9 @@ struct Execution {
   std::size_t resumed = 0;                            // items taken from the journal
   int jobs = 1;                                       // workers used
   double wall_s = 0;
+  // GL_RENDERER and GL_VERSION (which names Mesa's version) of the first worker's context.
   std::string gl_renderer = "none (no camera rendered)";
+  std::string gl_version = "none (no camera rendered)";
 
   // The finished episodes in plan order.
   std::vector<EpisodeRecord> Finished() const;

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "core/strings.h"
 #include "eval/rollout.h"
+#include "nn/kernel_path.h"
 
 namespace rsim::eval {
 namespace {
@@ -22,6 +24,41 @@ nlohmann::json SceneHashes(const nlohmann::json& provenance) {
     out[key.starts_with("scenes/") ? key.substr(7) : key] = sha;
   }
   return out;
+}
+
+// Why the record's kernel path cannot replay here, or "" when this run used it. Records made
+// before kernel paths were named carry none and are not refused.
+std::string KernelPathStaleness(const nlohmann::json& recorded, const nlohmann::json& fresh) {
+  const std::string path = recorded.value("kernel_path", "");
+  const std::string here = fresh.value("kernel_path", "");
+  if (path.empty() || path == here) return "";
+  const std::optional<nn::KernelPath> known = nn::ParseKernelPath(path);
+  if (!known || !nn::KernelPathSupported(*known)) {
+    return "recorded on kernel path " + path + ", which this CPU lacks (it offers " +
+           nn::OfferedKernelPaths() + "), so it cannot be replayed here: replay it on a CPU with " +
+           path;
+  }
+  return "recorded on kernel path " + path + ", this run used " + here +
+         " (RSIM_ISA): unset RSIM_ISA or set RSIM_ISA=" + path + " to replay it";
+}
+
+// What a drift's reason adds about the code that computed it: which behavioural fingerprint
+// (nn/executor_fingerprint.h, sim/physics_fingerprint.h) moved, or that none did.
+std::string DriftCause(const nlohmann::json& recorded, const nlohmann::json& fresh) {
+  const nlohmann::json a = recorded.value("fingerprint", nlohmann::json::object());
+  const nlohmann::json b = fresh.value("fingerprint", nlohmann::json::object());
+  if (a.empty()) return "the record names no behavioural fingerprint";
+  std::string moved;
+  for (const char* part : {"executor", "physics"}) {
+    const std::string was = a.value(part, ""), now = b.value(part, "");
+    if (was == now) continue;
+    moved += std::string(moved.empty() ? "" : "; ") + "the " + part +
+             " computes other bits than the record's build (fingerprint " + was + " recorded, " +
+             now + " now)";
+  }
+  return moved.empty() ? "the executor and physics fingerprints match the record's, so the "
+                         "change is in code they do not probe (a policy, task or rollout)"
+                       : moved;
 }
 
 // Why a recorded baseline cannot be compared with a fresh run here, or "" when it can.
@@ -41,7 +78,25 @@ std::string Staleness(const nlohmann::json& recorded, const nlohmann::json& fres
   if (same_policy && a.value("policy_weights_sha256", "") != b.value("policy_weights_sha256", "")) {
     return "the policy weights changed since the recording";
   }
+  // The skill's own policy is replayed for bits, which needs the record's kernel path.
+  if (same_policy) return KernelPathStaleness(a, b);
   return "";
+}
+
+// The renderer a run's pixels come from: GL_RENDERER, then GL_VERSION (which names Mesa's
+// version) where the result has it.
+std::string RendererOf(const nlohmann::json& provenance) {
+  std::string renderer = provenance.value("gl_renderer", "");
+  if (provenance.contains("gl_version")) renderer += ", " + provenance.value("gl_version", "");
+  return renderer;
+}
+
+// Whether two runs rendered the same pixels: the same renderer and, where both name it, the
+// same GL version (records made before it was named give the renderer only).
+bool SameRenderer(const nlohmann::json& a, const nlohmann::json& b) {
+  if (a.value("gl_renderer", "") != b.value("gl_renderer", "")) return false;
+  return !a.contains("gl_version") || !b.contains("gl_version") ||
+         a["gl_version"] == b["gl_version"];
 }
 
 // A SuiteVerdict from either paired test (PairedVerdict or PairedScoreVerdict).
@@ -153,9 +208,9 @@ SuiteVerdict JudgeAgainstRecord(const nlohmann::json& recorded, const nlohmann::
   int replayed = 0;
   // Pixels from another GL renderer (llvmpipe against a GPU) legitimately differ: such a run is
   // compared statistically only, and the reason says so.
-  const std::string recorded_renderer = recorded["provenance"].value("gl_renderer", "");
-  const std::string fresh_renderer = fresh["provenance"].value("gl_renderer", "");
-  const bool same_renderer = recorded_renderer == fresh_renderer;
+  const std::string recorded_renderer = RendererOf(recorded["provenance"]);
+  const std::string fresh_renderer = RendererOf(fresh["provenance"]);
+  const bool same_renderer = SameRenderer(recorded["provenance"], fresh["provenance"]);
   const bool replay = same_policy && same_renderer;
   for (const auto& e : fresh["episodes"]) {
     const auto it = recorded_episodes.find({e["task"].get<std::string>(), e["index"].get<int>()});
@@ -184,7 +239,8 @@ SuiteVerdict JudgeAgainstRecord(const nlohmann::json& recorded, const nlohmann::
     if (drifted.size() > 8) episodes += ", ...";
     v.reason = recorded.value("suite", "?") + ": " + std::to_string(drifted.size()) + " of " +
                std::to_string(replayed) + " replayed episodes differ from the record (" + episodes +
-               "); re-record with rsim eval --skill " + skill + " --suite " +
+               "); " + DriftCause(recorded["provenance"], fresh["provenance"]) +
+               "; re-record with rsim eval --skill " + skill + " --suite " +
                recorded.value("suite", "?") + " --record";
     return v;
   }

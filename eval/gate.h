@@ -64,17 +64,19 @@ PairedScoreVerdict ComparePairedScores(const std::vector<double>& recorded,
 
 // The dynamic verdict on a fresh run of a recorded suite: the one function `rsim gate
 // --dynamic`, `rsim nightly` and CI's gate_dynamic_* tests call. It first refuses a record made
-// on other inputs (MuJoCo version, scene, suite or, when `same_policy`, weight hashes differ:
-// kNotComparable, with what changed). Then it pairs episodes by (task, episode index), the
-// fresh run possibly covering only the first N of each task, and tests by the suite's score:
-// success rate, ComparePaired (exact McNemar + Wilson, alpha/2 each); a bounded per-episode
-// score (avg_max_reward, e.g. coverage), ComparePairedScores (exact sign test at alpha).
-// Either way the false-alarm rate on an unchanged policy is at most kGateAlpha. Before the
-// statistics, with the skill's own policy, every paired episode whose record holds a digest must
-// replay bit-identically (EpisodeResult::digest): otherwise the verdict is kDrifted, naming the
-// episodes, whatever the statistics say. Code that changes results re-records in the same change.
-// A run rendered by another GL renderer than the record's (provenance.gl_renderer) sees other
-// pixels: it is compared statistically only, and the reason says so.
+// on other inputs (MuJoCo version, scene, suite or, when `same_policy`, weight hashes differ, or
+// the record's kernel path, nn/kernel_path.h, is not the one this run used, because this CPU
+// lacks it or RSIM_ISA chose another: kNotComparable, with what changed). Then it pairs episodes by
+// (task, episode index), the fresh run possibly covering only the first N of each task, and tests
+// by the suite's score: success rate, ComparePaired (exact McNemar + Wilson, alpha/2 each); a
+// bounded per-episode score (avg_max_reward, e.g. coverage), ComparePairedScores (exact sign test
+// at alpha). Either way the false-alarm rate on an unchanged policy is at most kGateAlpha. Before
+// the statistics, with the skill's own policy, every paired episode whose record holds a digest
+// must replay bit-identically (EpisodeResult::digest): otherwise the verdict is kDrifted, naming
+// the episodes and whether the executor's or the physics' behavioural fingerprint moved since the
+// record, whatever the statistics say. Code that changes results re-records in the same change.
+// A run rendered by another GL renderer or GL version than the record's (provenance.gl_renderer,
+// gl_version) sees other pixels: it is compared statistically only, and the reason says so.
 enum class Verdict { kPass, kDrop, kNotComparable, kDrifted };
 
 struct SuiteVerdict {

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "eval/results.h"
 #include "manifest/yaml_document.h"
+#include "sim/egl_context.h"
 
 namespace rsim::eval {
 namespace {
@@ -22,6 +23,8 @@ namespace fs = std::filesystem;
 nlohmann::json Provenance(const EvalPlan& plan, const Execution& run, const EvalOptions& options) {
   nlohmann::json prov = BaseProvenance(options.command_line);
   prov["gl_renderer"] = run.gl_renderer;
+  prov["gl_version"] = run.gl_version;
+  prov["mesa_version"] = sim::MesaVersion(run.gl_version);
   prov["scene_sha256"] = plan.scene_sha256;
   prov["suite_sha256"] = plan.suite_sha256;
   if (!plan.policy_weights_sha256.empty())

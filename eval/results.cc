@@ -16,10 +16,14 @@
 
 #include <openssl/evp.h>
 
+#include "core/digest.h"
 #include "core/error.h"
 #include "eval/build_info.h"
 #include "eval/writeback.h"
+#include "nn/executor_fingerprint.h"
+#include "nn/kernel_path.h"
 #include "sim/mujoco_errors.h"
+#include "sim/physics_fingerprint.h"
 
 namespace rsim::eval {
 namespace {
@@ -55,12 +59,6 @@ double Percentile(std::vector<double> v, double q) {
   return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
-std::string DigestHex(std::uint64_t digest) {
-  char hex[17];
-  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(digest));
-  return hex;
-}
-
 nlohmann::json EpisodeToJson(const EpisodeRecord& rec) {
   const EpisodeResult& r = rec.result;
   std::vector<double> calls = r.policy_call_ms;
@@ -78,7 +76,7 @@ nlohmann::json EpisodeToJson(const EpisodeRecord& rec) {
       {"clamped_values", r.clamped_values},
       {"budget_violations", r.budget_violations},
       {"detail", r.detail},
-      {"digest", DigestHex(r.digest)},
+      {"digest", Hex64(r.digest)},
       {"timings_ms",
        {{"physics", r.total.physics_ms},
         {"render", r.total.render_ms},
@@ -253,6 +251,9 @@ nlohmann::json BaseProvenance(const std::string& command) {
   return {{"rsim_version", RsimVersion()},
           {"git_revision", BuildRevision()},
           {"mujoco_version", sim::MujocoVersion()},
+          {"kernel_path", nn::KernelPathName(nn::ActiveKernelPath())},
+          {"fingerprint",
+           {{"executor", nn::ExecutorFingerprint()}, {"physics", sim::PhysicsFingerprint()}}},
           {"command", command},
           {"created_utc", stamp},
           {"machine",

@@ -27,9 +27,6 @@ struct EpisodeRecord {
 // none.
 double Percentile(std::vector<double> values, double q);
 
-// An episode digest (EpisodeResult::digest) as the 16 hex digits records hold.
-std::string DigestHex(std::uint64_t digest);
-
 nlohmann::json EpisodeToJson(const EpisodeRecord& record);
 // Throws rsim::InputError naming `file` and the field when a record is malformed.
 EpisodeRecord EpisodeFromJson(const nlohmann::json& j, const std::string& file);
@@ -54,7 +51,8 @@ std::string Sha256File(const std::filesystem::path& file);
 std::string Sha256Hex(std::string_view bytes);
 
 // Provenance shared by every results file: rsim version and git revision, MuJoCo version, the
-// machine, the command, the time.
+// kernel path (nn/kernel_path.h), the behavioural fingerprints of the executor and the physics
+// (nn/executor_fingerprint.h, sim/physics_fingerprint.h), the machine, the command, the time.
 nlohmann::json BaseProvenance(const std::string& command);
 
 // Writes `j` to `path` by temp file + fsync + atomic rename. Throws rsim::Error.

@@ -109,34 +109,16 @@ bool EpisodeRunner::NextAction(int step, std::vector<double>& action) {
   return true;
 }
 
-// FNV-1a, 64 bits, over raw bytes. A trajectory checksum, not a cryptographic hash: it runs every
-// control step, must not allocate (tests/eval/zero_alloc_test.cc), and only has to tell two
-// trajectories apart, which a 64-bit mix does at any realistic count of records.
-class TraceDigest {
- public:
-  void Add(const double* values, int count) {
-    const auto* bytes = reinterpret_cast<const unsigned char*>(values);
-    for (std::size_t i = 0; i < sizeof(double) * static_cast<std::size_t>(count); ++i) {
-      hash_ = (hash_ ^ bytes[i]) * 0x100000001b3ULL;
-    }
-  }
-  std::uint64_t value() const { return hash_; }
-
- private:
-  std::uint64_t hash_ = 0xcbf29ce484222325ULL;
-};
-
 EpisodeResult EpisodeRunner::Run(std::uint64_t seed, StepObserver* observer) {
-  TraceDigest digest;
+  Fnv1a64 digest;
   EpisodeResult result = RunSteps(seed, observer, digest);
-  digest.Add(data_->qpos, model_.nq);
-  digest.Add(data_->qvel, model_.nv);
+  digest.Add(data_->qpos, static_cast<std::size_t>(model_.nq));
+  digest.Add(data_->qvel, static_cast<std::size_t>(model_.nv));
   result.digest = digest.value();
   return result;
 }
 
-EpisodeResult EpisodeRunner::RunSteps(std::uint64_t seed, StepObserver* observer,
-                                      TraceDigest& digest) {
+EpisodeResult EpisodeRunner::RunSteps(std::uint64_t seed, StepObserver* observer, Fnv1a64& digest) {
   EpisodeResult result;
   result.seed = seed;
   result.policy_call_ms.reserve(static_cast<std::size_t>(config_.max_steps));
@@ -192,7 +174,7 @@ EpisodeResult EpisodeRunner::RunSteps(std::uint64_t seed, StepObserver* observer
     // Score.
     const double reward = task_.Reward(model_, d);
     digest.Add(&reward, 1);
-    digest.Add(d.ctrl, model_.nu);
+    digest.Add(d.ctrl, static_cast<std::size_t>(model_.nu));
     result.sum_reward += reward;
     result.max_reward = std::max(result.max_reward, reward);
     const bool success = task_.IsSuccess(reward);

@@ -15,6 +15,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "core/digest.h"
 #include "policies/policy.h"
 #include "sim/action_map.h"
 #include "sim/mujoco_ptr.h"
@@ -136,8 +137,6 @@ struct RolloutConfig {
   CallWatch* watch = nullptr;  // announced policy calls (may be null)
 };
 
-class TraceDigest;  // eval/rollout.cc
-
 class EpisodeRunner {
  public:
   // `model`, `task`, `actions`, `policy` and `frames` must outlive the runner. `frames` may be
@@ -160,7 +159,7 @@ class EpisodeRunner {
   bool NextAction(int step, std::vector<double>& action);
   void Reset();
   // Run's step loop; every step's reward and ctrl go into `digest`.
-  EpisodeResult RunSteps(std::uint64_t seed, StepObserver* observer, TraceDigest& digest);
+  EpisodeResult RunSteps(std::uint64_t seed, StepObserver* observer, Fnv1a64& digest);
   // The loop's steps. Each returns false after writing the outcome and detail into `result`.
   bool ResetTask(std::uint64_t seed, EpisodeResult& result);
   bool CallPolicy(int step, std::span<const policies::ImageView> images, EpisodeResult& result);

@@ -4,7 +4,10 @@
 add_library(rsim_nn
   conformance.cc
   executor.cc
+  executor_fingerprint.cc
+  graph_builder.cc
   kernel.cc
+  kernel_path.cc
   model.cc
   npy.cc
   proto_tensor.cc
@@ -27,5 +30,5 @@ add_library(rsim_nn
 )
 add_library(rsim::nn ALIAS rsim_nn)
 rsim_target_defaults(rsim_nn)
-target_link_libraries(rsim_nn PUBLIC rsim::core PRIVATE Eigen3::Eigen onnx onnx_proto
+target_link_libraries(rsim_nn PUBLIC rsim::core onnx_proto PRIVATE Eigen3::Eigen onnx
                                      protobuf::libprotobuf)

@@ -6,6 +6,7 @@ add_library(rsim_sim
   action_map.cc
   egl_context.cc
   mujoco_errors.cc
+  physics_fingerprint.cc
   renderer.cc
   scene.cc
   scene_task.cc

@@ -387,6 +387,16 @@ bool IsSoftwareRenderer(const std::string& gl_renderer) {
   return false;
 }
 
+std::string MesaVersion(const std::string& gl_version) {
+  const std::size_t at = gl_version.find("Mesa ");
+  if (at == std::string::npos) {
+    return gl_version.starts_with("none") ? gl_version : "none (" + gl_version + ")";
+  }
+  const std::size_t begin = at + 5;
+  const std::size_t end = gl_version.find_first_of(" (", begin);
+  return gl_version.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+}
+
 std::unique_ptr<EglContext> EglContext::Create(RendererChoice choice) {
   switch (choice) {
     case RendererChoice::kGpu: {

@@ -88,4 +88,9 @@ class EglContext {
 // SwiftShader).
 bool IsSoftwareRenderer(const std::string& gl_renderer);
 
+// Mesa's version from a GL_VERSION string ("4.5 (Core Profile) Mesa 22.3.6" gives "22.3.6"), or
+// "none (<gl_version>)" when the string names no Mesa (a vendor driver); a gl_version that
+// already says "none (...)" (no context was made) comes back as it is.
+std::string MesaVersion(const std::string& gl_version);
+
 }  // namespace rsim::sim

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "nn/kernel_path.h"
 #include "nn/ops/vector_math.h"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -21,8 +22,7 @@ constexpr std::int64_t kCols512 = 32;
 
 bool HasAvx512() {
 #ifdef RSIM_SGEMM_AVX2
-  static const bool available = __builtin_cpu_supports("avx512f");
-  return available;
+  return ActiveKernelPath() == KernelPath::kAvx512;
 #else
   return false;
 #endif

@@ -1,9 +1,10 @@
 #pragma once
 
-// Float32 matrix products on AVX-512, or else AVX2 and FMA, chosen at run time: rsim is built for
+// Float32 matrix products on AVX2 and FMA, or AVX-512 (the kernel path, nn/kernel_path.h, chooses
+// at run time; AVX-512 only when RSIM_ISA asks for it): rsim is built for
 // baseline x86-64, where Eigen's products use SSE only, which left Conv 3.6x behind ONNX Runtime
-// and the transformers' linear layers 2.5x. On a CPU without AVX2 and FMA (or a non-x86 build)
-// PackedSgemm::Available() is false and callers use Eigen.
+// and the transformers' linear layers 2.5x. Under the scalar kernel path PackedSgemm::Available()
+// is false and callers use Eigen.
 //
 // Both products run a register tile over B in column strips of the tile's width, and store each
 // C element as one dot product summed in k order plus the Epilogue, so results do not depend on
@@ -48,7 +49,7 @@ class RowMajorStrips final : public StripSource {
 // C = A * B with A packed once ahead of time (a conv's weight) and B produced strip by strip.
 class PackedSgemm {
  public:
-  // True when this CPU runs the AVX2/FMA (or AVX-512) kernels.
+  // True when the active kernel path runs the AVX2/FMA (or AVX-512) kernels.
   static bool Available();
 
   // Packs row-major A [m, k] (leading dimension lda) into this object's panel layout. Allocates

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "nn/kernel_path.h"
+
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
 #define RSIM_VECTOR_MATH_AVX2 1
@@ -13,8 +15,7 @@ namespace rsim::nn::ops {
 
 bool VectorMathAvailable() {
 #ifdef RSIM_VECTOR_MATH_AVX2
-  static const bool available = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return available;
+  return ActiveKernelPath() != KernelPath::kScalar;
 #else
   return false;
 #endif

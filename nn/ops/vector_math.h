@@ -2,14 +2,16 @@
 
 // Float loops that baseline x86-64 leaves to SSE, written with AVX2/FMA intrinsics and chosen at
 // run time, as the sgemm is (rsim is built for baseline x86-64, where Eigen's exp is 4 lanes
-// wide). On a CPU without AVX2 and FMA, or a non-x86 build, Available() is false and callers use
-// Eigen. Each result depends only on the input and its length: the same on every call.
+// wide). Under the scalar kernel path (nn/kernel_path.h: a CPU without AVX2 and FMA, a non-x86
+// build, or RSIM_ISA=scalar) Available() is false and callers use Eigen. Each result depends only
+// on the input and its length: the same on every call.
 
 #include <cstdint>
 
 namespace rsim::nn::ops {
 
-// True when this CPU runs the AVX2/FMA loops below (and the sgemm's, which asks here).
+// True when the active kernel path runs the AVX2/FMA loops below (and the sgemm's, which asks
+// here).
 bool VectorMathAvailable();
 
 // y = softmax(x) over n contiguous floats: exp(x - max) by a Cephes-style polynomial (relative

@@ -208,8 +208,8 @@ TEST(GateTest, AReplayThatIsNotBitIdenticalIsADriftNamingItsEpisodes) {
   EXPECT_EQ(drift.verdict, Verdict::kDrifted);
   EXPECT_EQ(drift.Message(),
             "record drifted: re-record in this change: rsim_s: 1 of 3 replayed episodes differ "
-            "from the record (t #1); re-record with rsim eval --skill skill --suite rsim_s "
-            "--record");
+            "from the record (t #1); the record names no behavioural fingerprint; re-record with "
+            "rsim eval --skill skill --suite rsim_s --record");
   // Another renderer's pixels differ: compared statistically, and the reason says why not for bits.
   nlohmann::json on_gpu = RunWithDigests("00000000000000cc");
   on_gpu["provenance"]["gl_renderer"] = "NVIDIA H100/PCIe/SSE2";
@@ -221,6 +221,51 @@ TEST(GateTest, AReplayThatIsNotBitIdenticalIsADriftNamingItsEpisodes) {
   EXPECT_EQ(
       JudgeAgainstRecord(recorded, RunWithDigests("00000000000000cc"), "skill", false).verdict,
       Verdict::kPass);
+}
+
+// A record names the kernel path and fingerprints that computed it: a replay on another path is
+// refused with the reason, never reported as a drift, and a drift says which fingerprint moved.
+TEST(GateTest, KernelPathAndFingerprintsExplainWhyAReplayCannotMatch) {
+  nlohmann::json recorded = RunWithDigests("00000000000000bb");
+  recorded["provenance"]["kernel_path"] = "neon";  // no x86 CPU has it, and no build of rsim
+  recorded["provenance"]["fingerprint"] = {{"executor", "1111"}, {"physics", "2222"}};
+  nlohmann::json fresh = RunWithDigests("00000000000000cc");
+  fresh["provenance"]["kernel_path"] = "avx2";
+  fresh["provenance"]["fingerprint"] = {{"executor", "3333"}, {"physics", "2222"}};
+  const SuiteVerdict lacking = JudgeAgainstRecord(recorded, fresh, "skill", true);
+  EXPECT_EQ(lacking.verdict, Verdict::kNotComparable);
+  EXPECT_THAT(lacking.Message(),
+              HasSubstr("baseline not comparable: recorded on kernel path neon, which this CPU "
+                        "lacks (it offers scalar"));
+  EXPECT_THAT(lacking.reason, HasSubstr("replay it on a CPU with neon; re-record with rsim eval "
+                                        "--skill skill --suite rsim_s --record"));
+  // A candidate policy is not replayed for bits: the kernel path does not matter to it.
+  EXPECT_EQ(JudgeAgainstRecord(recorded, fresh, "skill", false).verdict, Verdict::kPass);
+
+  recorded["provenance"]["kernel_path"] = "scalar";
+  const SuiteVerdict chosen = JudgeAgainstRecord(recorded, fresh, "skill", true);
+  EXPECT_EQ(chosen.verdict, Verdict::kNotComparable);
+  EXPECT_THAT(chosen.reason, HasSubstr("recorded on kernel path scalar, this run used avx2 "
+                                       "(RSIM_ISA): unset RSIM_ISA or set RSIM_ISA=scalar"));
+
+  recorded["provenance"]["kernel_path"] = "avx2";
+  const SuiteVerdict drift = JudgeAgainstRecord(recorded, fresh, "skill", true);
+  EXPECT_EQ(drift.verdict, Verdict::kDrifted);
+  EXPECT_THAT(drift.reason, HasSubstr("(t #1); the executor computes other bits than the record's "
+                                      "build (fingerprint 1111 recorded, 3333 now); re-record"));
+  fresh["provenance"]["fingerprint"]["executor"] = "1111";
+  EXPECT_THAT(JudgeAgainstRecord(recorded, fresh, "skill", true).reason,
+              HasSubstr("the executor and physics fingerprints match the record's, so the change "
+                        "is in code they do not probe"));
+
+  // Mesa's version is part of the renderer: another one is compared statistically only.
+  recorded["provenance"]["gl_renderer"] = fresh["provenance"]["gl_renderer"] = "llvmpipe";
+  recorded["provenance"]["gl_version"] = "4.5 (Core Profile) Mesa 22.3.6";
+  fresh["provenance"]["gl_version"] = "4.5 (Core Profile) Mesa 24.2.8";
+  const SuiteVerdict mesa = JudgeAgainstRecord(recorded, fresh, "skill", true);
+  EXPECT_EQ(mesa.verdict, Verdict::kPass);
+  EXPECT_THAT(mesa.reason, HasSubstr("not replayed for bits: recorded with renderer 'llvmpipe, "
+                                     "4.5 (Core Profile) Mesa 22.3.6'"));
 }
 
 TEST(GateTest, JunitXmlListsCasesAndFailures) {

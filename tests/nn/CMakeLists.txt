@@ -8,6 +8,7 @@ target_compile_definitions(nn_conformance_test PRIVATE RSIM_ONNX_NODE_DATA="${RS
 rsim_add_test(nn_torch_models_test SRCS torch_models_test.cc ../counting_allocator.cc LIBS rsim::nn)
 rsim_add_test(nn_vector_math_test SRCS vector_math_test.cc LIBS rsim::nn)
 rsim_add_test(nn_sgemm_test SRCS sgemm_test.cc LIBS rsim::nn)
+rsim_add_test(nn_kernel_path_test SRCS kernel_path_test.cc LIBS rsim::nn)
 rsim_add_test(nn_npy_test SRCS npy_test.cc LIBS rsim::nn)
 rsim_add_test(nn_executor_test SRCS executor_test.cc LIBS rsim::nn onnx_proto protobuf::libprotobuf)
 

@@ -17,6 +17,7 @@
 
 #include "core/error.h"
 #include "nn/executor.h"
+#include "nn/graph_builder.h"
 #include "nn/kernel.h"
 #include "nn/model.h"
 #include "nn/ops/sgemm.h"
@@ -27,78 +28,6 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-// Builds a ModelProto graph by hand.
-class GraphBuilder {
- public:
-  explicit GraphBuilder(int opset = 17) {
-    model_.set_ir_version(8);
-    model_.set_producer_name("rsim-test");
-    onnx::OperatorSetIdProto* id = model_.add_opset_import();
-    id->set_domain("");
-    id->set_version(opset);
-    model_.mutable_graph()->set_name("g");
-  }
-  // A tensor value info; dims < 0 are unknown, symbols go in `symbols` at the same index.
-  static void SetType(onnx::ValueInfoProto* v, const std::string& name, int type,
-                      const std::vector<std::int64_t>& dims,
-                      const std::vector<std::string>& symbols = {}) {
-    v->set_name(name);
-    onnx::TypeProto::Tensor* t = v->mutable_type()->mutable_tensor_type();
-    t->set_elem_type(type);
-    onnx::TensorShapeProto* shape = t->mutable_shape();
-    for (std::size_t i = 0; i < dims.size(); ++i) {
-      onnx::TensorShapeProto::Dimension* d = shape->add_dim();
-      if (i < symbols.size() && !symbols[i].empty()) {
-        d->set_dim_param(symbols[i]);
-      } else if (dims[i] >= 0) {
-        d->set_dim_value(dims[i]);
-      }
-    }
-  }
-  GraphBuilder& Input(const std::string& name, int type, const std::vector<std::int64_t>& dims,
-                      const std::vector<std::string>& symbols = {}) {
-    SetType(model_.mutable_graph()->add_input(), name, type, dims, symbols);
-    return *this;
-  }
-  GraphBuilder& Output(const std::string& name, int type = onnx::TensorProto::FLOAT) {
-    onnx::ValueInfoProto* v = model_.mutable_graph()->add_output();
-    v->set_name(name);
-    v->mutable_type()->mutable_tensor_type()->set_elem_type(type);
-    return *this;
-  }
-  onnx::NodeProto& Node(const std::string& op, const std::vector<std::string>& inputs,
-                        const std::vector<std::string>& outputs, const std::string& name = {}) {
-    onnx::NodeProto* n = model_.mutable_graph()->add_node();
-    n->set_op_type(op);
-    n->set_name(name);
-    for (const auto& i : inputs) n->add_input(i);
-    for (const auto& o : outputs) n->add_output(o);
-    return *n;
-  }
-  GraphBuilder& Int64Initializer(const std::string& name, const std::vector<std::int64_t>& v) {
-    onnx::TensorProto* t = model_.mutable_graph()->add_initializer();
-    t->set_name(name);
-    t->set_data_type(onnx::TensorProto::INT64);
-    t->add_dims(static_cast<std::int64_t>(v.size()));
-    for (std::int64_t x : v) t->add_int64_data(x);
-    return *this;
-  }
-  GraphBuilder& FloatInitializer(const std::string& name, const std::vector<std::int64_t>& dims,
-                                 const std::vector<float>& v) {
-    onnx::TensorProto* t = model_.mutable_graph()->add_initializer();
-    t->set_name(name);
-    t->set_data_type(onnx::TensorProto::FLOAT);
-    for (std::int64_t d : dims) t->add_dims(d);
-    for (float x : v) t->add_float_data(x);
-    return *this;
-  }
-  onnx::ModelProto& proto() { return model_; }
-  Model Build() const { return Model::FromBytes(model_.SerializeAsString(), "test.onnx"); }
-
- private:
-  onnx::ModelProto model_;
-};
 
 template <typename Fn>
 std::string InputErrorOf(Fn&& fn) {
@@ -129,19 +58,20 @@ TEST(ModelTest, LoadErrorsNameTheFileAndTheProblem) {
               HasSubstr("bad.onnx: error: not an ONNX model"));
   GraphBuilder old(12);
   old.Input("x", onnx::TensorProto::FLOAT, {2}).Output("y").Node("Relu", {"x"}, {"y"});
-  EXPECT_THAT(InputErrorOf([&] { old.Build(); }),
+  EXPECT_THAT(InputErrorOf([&] { old.Build("test.onnx"); }),
               AllOf(HasSubstr("test.onnx: error: unsupported opset of the default ONNX domain"),
                     HasSubstr("got 12; expected 13 to 17")));
   GraphBuilder newer(18);
   newer.Input("x", onnx::TensorProto::FLOAT, {2}).Output("y").Node("Relu", {"x"}, {"y"});
-  EXPECT_THAT(InputErrorOf([&] { newer.Build(); }), HasSubstr("got 18; expected 13 to 17"));
+  EXPECT_THAT(InputErrorOf([&] { newer.Build("test.onnx"); }),
+              HasSubstr("got 18; expected 13 to 17"));
   GraphBuilder ir(17);
   ir.proto().set_ir_version(2);
-  EXPECT_THAT(InputErrorOf([&] { ir.Build(); }),
+  EXPECT_THAT(InputErrorOf([&] { ir.Build("test.onnx"); }),
               HasSubstr("unsupported IR version; got 2; expected ir_version 3 to 10"));
   GraphBuilder no_opset(17);
   no_opset.proto().mutable_opset_import(0)->set_domain("ai.onnx.ml");
-  EXPECT_THAT(InputErrorOf([&] { no_opset.Build(); }),
+  EXPECT_THAT(InputErrorOf([&] { no_opset.Build("test.onnx"); }),
               HasSubstr("imports no opset of the default ONNX domain"));
   GraphBuilder meta(17);
   for (int i = 0; i < 2; ++i) {
@@ -149,7 +79,7 @@ TEST(ModelTest, LoadErrorsNameTheFileAndTheProblem) {
     e->set_key("schedule");
     e->set_value("x");
   }
-  EXPECT_THAT(InputErrorOf([&] { meta.Build(); }),
+  EXPECT_THAT(InputErrorOf([&] { meta.Build("test.onnx"); }),
               HasSubstr("duplicate metadata_props key; got 'schedule'"));
 }
 
@@ -166,7 +96,7 @@ TEST(ModelTest, WhatShapeInferenceDividesByIsCheckedFirst) {
   strides->set_type(onnx::AttributeProto::INTS);
   strides->add_ints(0);
   strides->add_ints(2);
-  EXPECT_THAT(InputErrorOf([&] { conv.Build(); }),
+  EXPECT_THAT(InputErrorOf([&] { conv.Build("test.onnx"); }),
               AllOf(HasSubstr("test.onnx: error: node 'stem' (Conv): attribute strides has an "
                               "entry below 1"),
                     HasSubstr("got [0, 2]; expected every entry positive")));
@@ -174,7 +104,7 @@ TEST(ModelTest, WhatShapeInferenceDividesByIsCheckedFirst) {
   GraphBuilder split;
   split.Input("x", onnx::TensorProto::FLOAT, {4}).Output("x");
   split.Node("Split", {"x"}, {}, "nowhere");
-  EXPECT_THAT(InputErrorOf([&] { split.Build(); }),
+  EXPECT_THAT(InputErrorOf([&] { split.Build("test.onnx"); }),
               HasSubstr("node 'nowhere' (Split) has no outputs; expected at least one output"));
 
   GraphBuilder reshape;
@@ -184,11 +114,11 @@ TEST(ModelTest, WhatShapeInferenceDividesByIsCheckedFirst) {
   allow->set_name("allowzero");
   allow->set_type(onnx::AttributeProto::INT);
   allow->set_i(1);
-  EXPECT_THAT(InputErrorOf([&] { reshape.Build(); }),
+  EXPECT_THAT(InputErrorOf([&] { reshape.Build("test.onnx"); }),
               HasSubstr("node 'flat' (Reshape): with allowzero=1 the shape 's' holds both 0 and "
                         "-1"));
   r.mutable_attribute(0)->set_i(0);  // a 0 that copies the input's dimension is fine
-  EXPECT_NO_THROW(reshape.Build());
+  EXPECT_NO_THROW(reshape.Build("test.onnx"));
 }
 
 TEST(ModelTest, ExposesInputsOutputsMetadataAndHistogram) {
@@ -203,7 +133,7 @@ TEST(ModelTest, ExposesInputsOutputsMetadataAndHistogram) {
   onnx::StringStringEntryProto* e = b.proto().add_metadata_props();
   e->set_key("rsim.schedule");
   e->set_value("ddim");
-  const Model model = b.Build();
+  const Model model = b.Build("test.onnx");
   ASSERT_EQ(model.inputs().size(), 1u);  // the initializer listed as an input is not one
   EXPECT_EQ(model.inputs()[0].TypeString(), "float32[batch, 3]");
   // shape inference fills the output's shape
@@ -211,7 +141,7 @@ TEST(ModelTest, ExposesInputsOutputsMetadataAndHistogram) {
   EXPECT_EQ(model.metadata().at("rsim.schedule"), "ddim");
   EXPECT_EQ(model.op_histogram().at("MatMul"), 1);
   EXPECT_EQ(model.parameter_count(), 6);
-  EXPECT_EQ(model.producer_name(), "rsim-test");
+  EXPECT_EQ(model.producer_name(), "rsim");
 }
 
 TEST(ExecutorTest, ListsEveryUnsupportedNodeAtOnce) {
@@ -239,7 +169,7 @@ TEST(ExecutorTest, UnsupportedAttributeIsListedWithTheNode) {
   to->set_name("to");
   to->set_type(onnx::AttributeProto::INT);
   to->set_i(onnx::TensorProto::FLOAT16);
-  const Model model = b.Build();
+  const Model model = b.Build("test.onnx");
   EXPECT_THAT(InputErrorOf([&] { Executor executor(model); }),
               AllOf(HasSubstr("node 'to_half': unsupported Cast-13: cast to FLOAT16")));
 }
@@ -253,7 +183,7 @@ TEST(ExecutorTest, BroadcastsLikeNumpy) {
       .Output("picked");
   b.Node("Add", {"a", "b"}, {"sum"});
   b.Node("Where", {"c", "a", "b"}, {"picked"});
-  const Model model = b.Build();
+  const Model model = b.Build("test.onnx");
   Executor executor(model);
   std::vector<float> av(24);
   for (int i = 0; i < 24; ++i) av[static_cast<std::size_t>(i)] = static_cast<float>(i);
@@ -277,7 +207,7 @@ TEST(ExecutorTest, BroadcastsLikeNumpy) {
   GraphBuilder d;
   d.Input("a", onnx::TensorProto::FLOAT, {-1, -1}).Input("b", onnx::TensorProto::FLOAT, {-1, -1});
   d.Output("s").Node("Add", {"a", "b"}, {"s"}, "adder");
-  const Model dm = d.Build();
+  const Model dm = d.Build("test.onnx");
   Executor de(dm);
   const Tensor a2 = Tensor::From<float>({2, 3}, {1, 2, 3, 4, 5, 6});
   EXPECT_THAT(ErrorOf([&] {
@@ -293,7 +223,7 @@ TEST(ExecutorTest, BatchedMatMulBroadcastsBatchDimensions) {
       .Input("b", onnx::TensorProto::FLOAT, {5, 4, 2})
       .Output("y");
   b.Node("MatMul", {"a", "b"}, {"y"});
-  const Model model = b.Build();
+  const Model model = b.Build("test.onnx");
   Executor executor(model);
   std::vector<float> av(24), bv(40);
   for (std::size_t i = 0; i < av.size(); ++i) av[i] = 0.5f * static_cast<float>(i) - 3.0f;
@@ -332,7 +262,7 @@ GraphBuilder DynamicBatchGraph() {
 }
 
 TEST(ExecutorTest, DynamicBatchBindsAtRunTimeAndChecksInputs) {
-  const Model model = DynamicBatchGraph().Build();
+  const Model model = DynamicBatchGraph().Build("test.onnx");
   Executor executor(model);
   for (std::int64_t batch : {1, 5, 2}) {
     std::vector<float> xv(static_cast<std::size_t>(batch * 4));
@@ -382,7 +312,7 @@ TEST(ExecutorTest, DynamicBatchBindsAtRunTimeAndChecksInputs) {
 }
 
 TEST(ExecutorTest, ReusesBuffersForRepeatedShapes) {
-  const Model model = DynamicBatchGraph().Build();
+  const Model model = DynamicBatchGraph().Build("test.onnx");
   Executor executor(model);
   const Tensor x8 = Tensor(DType::kFloat32, {8, 4});
   const Tensor m8 = Tensor(DType::kFloat32, {8, 1});
@@ -412,7 +342,7 @@ TEST(ExecutorTest, SharesBuffersOnlyBetweenValuesThatAreNotAliveTogether) {
   chain.Node("Neg", {"b"}, {"c"});
   chain.Node("Neg", {"c"}, {"d"});
   chain.Node("Neg", {"d"}, {"y"});
-  const Model chain_model = chain.Build();
+  const Model chain_model = chain.Build("test.onnx");
   Executor chained(chain_model);
   std::vector<float> xv(kN);
   for (int i = 0; i < kN; ++i) xv[i] = static_cast<float>(i);
@@ -431,7 +361,7 @@ TEST(ExecutorTest, SharesBuffersOnlyBetweenValuesThatAreNotAliveTogether) {
   b.Node("Neg", {"t1"}, {"t2"});
   b.Node("Neg", {"t2"}, {"t3"});
   b.Node("Add", {"t3", "long"}, {"y"});  // x + (-x) = 0 only if `long` survived
-  const Model model = b.Build();
+  const Model model = b.Build("test.onnx");
   Executor executor(model);
   executor.Run(inputs);
   for (int i = 0; i < kN; ++i) {
@@ -459,7 +389,7 @@ TEST(ExecutorTest, ReshapeTakesOverTheBufferOfAnInputNothingReadsLater) {
   chain.Node("Squeeze", {"c", "axes"}, {"d"});
   chain.Node("Flatten", {"d"}, {"e"});
   chain.Node("Identity", {"e"}, {"y"});
-  const Model chain_model = chain.Build();
+  const Model chain_model = chain.Build("test.onnx");
   Executor chained(chain_model);
   chained.Run(inputs);
   ASSERT_EQ(chained.output(0).shape(), (std::vector<std::int64_t>{10, kN / 10}));
@@ -480,7 +410,7 @@ TEST(ExecutorTest, ReshapeTakesOverTheBufferOfAnInputNothingReadsLater) {
   b.Node("Reshape", {"t", "s1"}, {"t2"});  // t is not read later: in place
   b.Node("Add", {"t2", "long"}, {"y"});    // -long + long = 0 only if `long` survived
   b.Node("Reshape", {"x", "s1"}, {"z"});   // the caller's tensor: copied
-  const Model model = b.Build();
+  const Model model = b.Build("test.onnx");
   Executor executor(model);
   executor.Run(inputs);
   for (int i = 0; i < kN; ++i) {
@@ -497,7 +427,7 @@ TEST(ExecutorTest, ReshapeTakesOverTheBufferOfAnInputNothingReadsLater) {
   bad.Int64Initializer("s", {7, 3});
   bad.Node("Neg", {"x"}, {"a"});
   bad.Node("Reshape", {"a", "s"}, {"y"}, "to_7x3");
-  const Model bad_model = bad.Build();
+  const Model bad_model = bad.Build("test.onnx");
   Executor refusing(bad_model);
   try {
     refusing.Run(inputs);
@@ -522,7 +452,7 @@ TEST(ExecutorTest, ElementwiseOpsAndSoftmaxRunInPlaceOnAValueNothingReadsLater) 
   chain.Node("Mul", {"a", "half"}, {"b"});  // a row scale, as a spatial softmax's sharpness
   chain.Node("Softmax", {"b"}, {"c"});
   chain.Node("Relu", {"c"}, {"y"});
-  const Model chain_model = chain.Build();
+  const Model chain_model = chain.Build("test.onnx");
   Executor chained(chain_model);
   const Tensor* inputs[] = {&x};
   chained.Run(inputs);
@@ -542,7 +472,7 @@ TEST(ExecutorTest, ElementwiseOpsAndSoftmaxRunInPlaceOnAValueNothingReadsLater) 
   b.Output("y");
   b.Node("Neg", {"u"}, {"a"});
   b.Node("Sub", {"a", "v"}, {"y"});  // a [3] broadcasts to [2, 3]
-  const Model model = b.Build();
+  const Model model = b.Build("test.onnx");
   Executor executor(model);
   const Tensor u = Tensor::From<float>({3}, {1.0f, 2.0f, 3.0f});
   const Tensor v = Tensor::From<float>({2, 3}, {10.0f, 20.0f, 30.0f, 40.0f, 50.0f, 60.0f});
@@ -570,7 +500,7 @@ TEST(ExecutorTest, MatMulByAConstantWeightIsNumpysMatmul) {
       GraphBuilder b;
       b.Input("x", onnx::TensorProto::FLOAT, shape).FloatInitializer("w", {kK, kN}, w).Output("y");
       b.Node("MatMul", {"x", "w"}, {"y"});
-      const Model model = b.Build();
+      const Model model = b.Build("test.onnx");
       Executor executor(model);
       std::int64_t rows = 1;
       for (std::size_t d = 0; d + 1 < shape.size(); ++d) rows *= shape[d];
@@ -598,7 +528,7 @@ TEST(ExecutorTest, ReluKeepsNanAndInfinities) {
   GraphBuilder b;
   b.Input("x", onnx::TensorProto::FLOAT, {7}).Output("y");
   b.Node("Relu", {"x"}, {"y"});
-  const Model model = b.Build();
+  const Model model = b.Build("test.onnx");
   Executor executor(model);
   const float inf = std::numeric_limits<float>::infinity();
   const std::vector<float> xv = {-inf, -1.5f, -0.0f, 0.0f, 2.5f, std::nanf(""), inf};
@@ -615,7 +545,7 @@ TEST(ExecutorTest, ReluKeepsNanAndInfinities) {
 }
 
 TEST(ExecutorTest, ProfilingCountsEveryNodeOnlyWhileOn) {
-  const Model model = DynamicBatchGraph().Build();
+  const Model model = DynamicBatchGraph().Build("test.onnx");
   Executor executor(model);
   const Tensor x = Tensor(DType::kFloat32, {2, 4});
   const Tensor m = Tensor(DType::kFloat32, {2, 1});
@@ -651,7 +581,7 @@ TEST(ExecutorTest, FoldsConstantSubgraphsAtLoad) {
   axis->set_i(0);
   b.Node("Shape", {"x"}, {"xs"});  // depends on the input: runs
   b.Node("Identity", {"x"}, {"y"});
-  const Model model = b.Build();
+  const Model model = b.Build("test.onnx");
   const Executor executor(model);
   EXPECT_EQ(executor.folded_count(), 3u);
   EXPECT_EQ(executor.node_count(), 2u);
@@ -696,7 +626,7 @@ TEST(ExecutorTest, FusesALinearLayersBiasAndReluIntoTheProduct) {
   b.Node("MatMul", {"x", "w"}, {"xw"});
   b.Node("Add", {"bias", "xw"}, {"z"});  // bias first, as torch exports it
   b.Node("Relu", {"z"}, {"y"});
-  const Model model = b.Build();
+  const Model model = b.Build("test.onnx");
   const Tensor x = Tensor::From<float>({5, kK}, Wave(5 * kK, 2.0f));
   std::vector<std::string> ops;
   EXPECT_EQ(FusedAndUnfused(model, x, &ops), std::make_pair(std::size_t{1}, std::size_t{3}));
@@ -739,7 +669,8 @@ TEST(ExecutorTest, FusesAReluIntoTheConvolutionBeforeIt) {
   for (int p : {1, 1, 1, 1}) pads->add_ints(p);
   b.Node("Relu", {"c"}, {"y"});
   std::vector<std::string> ops;
-  EXPECT_EQ(FusedAndUnfused(b.Build(), Tensor::From<float>({1, 2, 9, 11}, Wave(198, 1.5f)), &ops),
+  EXPECT_EQ(FusedAndUnfused(b.Build("test.onnx"),
+                            Tensor::From<float>({1, 2, 9, 11}, Wave(198, 1.5f)), &ops),
             std::make_pair(std::size_t{1}, std::size_t{2}));
   EXPECT_EQ(ops, std::vector<std::string>{"Conv+Relu"});
 }
@@ -765,31 +696,31 @@ TEST(ExecutorTest, DoesNotFuseWhereTheGraphNeedsTheNodesApart) {
     GraphBuilder b = graph({kN});
     b.Node("Add", {"xw", "bias"}, {"y"});
     b.Output("xw");
-    EXPECT_EQ(FusedAndUnfused(b.Build(), x), Steps(2, 2));
+    EXPECT_EQ(FusedAndUnfused(b.Build("test.onnx"), x), Steps(2, 2));
   }
   {  // read by two nodes
     GraphBuilder b = graph({kN});
     b.Node("Add", {"xw", "bias"}, {"z"});
     b.Node("Mul", {"xw", "z"}, {"y"});
-    EXPECT_EQ(FusedAndUnfused(b.Build(), x), Steps(3, 3));
+    EXPECT_EQ(FusedAndUnfused(b.Build("test.onnx"), x), Steps(3, 3));
   }
   {  // a bias of rank 2 (would broadcast the output's rank up)
     GraphBuilder b = graph({1, kN});
     b.Node("Add", {"xw", "bias"}, {"y"});
-    EXPECT_EQ(FusedAndUnfused(b.Build(), x), Steps(2, 2));
+    EXPECT_EQ(FusedAndUnfused(b.Build("test.onnx"), x), Steps(2, 2));
   }
   {  // Relu first: it fuses, the Add after it does not
     GraphBuilder b = graph({kN});
     b.Node("Relu", {"xw"}, {"r"});
     b.Node("Add", {"r", "bias"}, {"y"});
     std::vector<std::string> ops;
-    EXPECT_EQ(FusedAndUnfused(b.Build(), x, &ops), Steps(2, 3));
+    EXPECT_EQ(FusedAndUnfused(b.Build("test.onnx"), x, &ops), Steps(2, 3));
     EXPECT_EQ(ops, (std::vector<std::string>{"MatMul+Relu", "Add"}));
   }
   {  // the addend is defined nowhere: the graph is refused, not fused (a fuzzer found this)
     GraphBuilder b = graph({kN});
     b.Node("Add", {"xw", "nowhere"}, {"y"}, "add");
-    EXPECT_THAT(InputErrorOf([&] { Executor executor(b.Build()); }),
+    EXPECT_THAT(InputErrorOf([&] { Executor executor(b.Build("test.onnx")); }),
                 AllOf(HasSubstr("node 'add'"), HasSubstr("input 'nowhere' is not a graph input")));
   }
   {  // the addend is a graph input, not a constant
@@ -800,7 +731,7 @@ TEST(ExecutorTest, DoesNotFuseWhereTheGraphNeedsTheNodesApart) {
         .Output("y");
     b.Node("MatMul", {"x", "w"}, {"xw"});
     b.Node("Add", {"xw", "t"}, {"y"});
-    const Model model = b.Build();
+    const Model model = b.Build("test.onnx");
     EXPECT_EQ(Executor(model).node_count(), 2u);
   }
 }
@@ -809,7 +740,7 @@ TEST(ExecutorTest, KernelErrorsNameTheNode) {
   GraphBuilder b;
   b.Input("data", onnx::TensorProto::FLOAT, {3}).Input("idx", onnx::TensorProto::INT64, {1});
   b.Output("y").Node("Gather", {"data", "idx"}, {"y"}, "pick");
-  const Model model = b.Build();
+  const Model model = b.Build("test.onnx");
   Executor executor(model);
   const Tensor data = Tensor::From<float>({3}, {1, 2, 3});
   const Tensor idx = Tensor::From<std::int64_t>({1}, {7});
@@ -826,14 +757,14 @@ TEST(ExecutorTest, MalformedGraphs) {
   GraphBuilder b;
   b.Input("x", onnx::TensorProto::FLOAT, {2}).Output("y");
   b.Node("Relu", {"nowhere"}, {"y"}, "orphan");
-  const Model model = b.Build();
+  const Model model = b.Build("test.onnx");
   EXPECT_THAT(InputErrorOf([&] { Executor executor(model); }),
               HasSubstr("node 'orphan': input 'nowhere' is not a graph input, an initializer or "
                         "any node's output"));
   GraphBuilder c;
   c.Input("x", onnx::TensorProto::FLOAT, {2}).Output("missing");
   c.Node("Relu", {"x"}, {"y"});
-  const Model cm = c.Build();
+  const Model cm = c.Build("test.onnx");
   EXPECT_THAT(InputErrorOf([&] { Executor executor(cm); }),
               HasSubstr("graph.output 'missing': no node, input or initializer produces it"));
 }

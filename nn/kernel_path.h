@@ -1,0 +1,45 @@
+#pragma once
+
+// Which of the executor's hand-written kernel families computes: one process-wide choice, so
+// that a recorded score and its replay run the same arithmetic on every CPU that offers it.
+//
+//   scalar  Eigen and plain loops only (every CPU, every architecture).
+//   avx2    the AVX2/FMA sgemm and vector loops (nn/ops/sgemm.h, nn/ops/vector_math.h).
+//   avx512  as avx2, with the sgemm's 8 x 32 AVX-512 register tile.
+//
+// The default is avx2 where the CPU has AVX2 and FMA, else scalar: rsim's records are made on
+// avx2, and a faster path that changed bits from one machine to the next would make "replays
+// bit-identically" mean "on the recording machine". RSIM_ISA selects another path for a whole
+// process (rsim's main reads it once, before any model is built).
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rsim::nn {
+
+enum class KernelPath { kScalar, kAvx2, kAvx512 };
+
+std::string_view KernelPathName(KernelPath path);  // "scalar", "avx2", "avx512"
+std::optional<KernelPath> ParseKernelPath(std::string_view name);
+
+// The paths this CPU (and this build) can run, scalar first.
+std::vector<KernelPath> SupportedKernelPaths();
+bool KernelPathSupported(KernelPath path);
+// "scalar, avx2": the supported paths, for messages.
+std::string OfferedKernelPaths();
+
+// The path kernels use now.
+KernelPath ActiveKernelPath();
+
+// Makes `path` the active one. Kernels read it as executors are built and as they run, so set it
+// before building executors: one built earlier may keep weights packed for the old path. Throws
+// rsim::Error when the CPU lacks it, naming the paths it has.
+void SetKernelPath(KernelPath path);
+
+// Applies RSIM_ISA when it is set. Throws rsim::Error for a name that is no kernel path (with the
+// valid names) or a path this CPU lacks (with the ones it has). Returns the active path.
+KernelPath ApplyKernelPathFromEnvironment();
+
+}  // namespace rsim::nn
