@@ -97,7 +97,14 @@ add_test(NAME gate_replay_reports_drift
 set_tests_properties(gate_replay_reports_drift PROPERTIES
                      LABELS "gate" TIMEOUT 120 ENVIRONMENT "RSIM_FAULT_PERTURB_ACTIONS=1"
                      PASS_REGULAR_EXPRESSION
-                     "record drifted: re-record in this change: rsim_aloha_transfer_cube: 2 of 2 replayed episodes differ from the record \\(transfer_cube #0, transfer_cube #1\\)")
+                     "record drifted: re-record in this change: rsim_aloha_transfer_cube: 2 of 2 replayed episodes differ from the record \\(transfer_cube #0, transfer_cube #1\\); the executor and physics fingerprints match the record's")
+# A replay on another kernel path than the record's is refused with the reason, not called a drift.
+add_test(NAME gate_replay_refuses_another_kernel_path
+         COMMAND rsim gate --skill diffusion-pusht --dynamic --episodes 2 --jobs 2)
+set_tests_properties(gate_replay_refuses_another_kernel_path PROPERTIES
+                     LABELS "gate" TIMEOUT 120 ENVIRONMENT "RSIM_ISA=scalar"
+                     PASS_REGULAR_EXPRESSION
+                     "baseline not comparable: recorded on kernel path avx2, (this run used scalar \\(RSIM_ISA\\)|which this CPU lacks)")
 
 # The compatibility matrix as users run it: exit 1 if any verdict differs from the expectation.
 add_test(NAME check_all_matrix COMMAND rsim check --all)
