@@ -45,6 +45,11 @@ find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 # `rsim collect` writes demonstrations as HDF5 episodes (the layout the ACT codebase reads).
 find_package(HDF5 1.10 REQUIRED COMPONENTS C)
+# Served policies (net/): WebSocket on Boost.Beast (header-only in Boost 1.74), MessagePack on
+# msgpack-cxx (its config is installed as msgpack, in cmake/msgpackc-cxx/).
+find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(msgpack 4 REQUIRED CONFIG)
 # rsim's own ONNX executor (nn/): models parsed with the ONNX project's library and protobuf.
 find_package(Protobuf 3 REQUIRED)
 find_package(ONNX 1.12 REQUIRED CONFIG)

@@ -216,8 +216,12 @@ bool EpisodeRunner::CallPolicy(int step, std::span<const policies::ImageView> im
                                      std::memory_order_release);
   }
   bool thrown = false;
+  bool invalid = false;
   try {
     policy_.Act(obs, chunk_);
+  } catch (const policies::InvalidActionError& e) {
+    thrown = invalid = true;
+    result.detail = std::string("policy: ") + e.what();
   } catch (const std::exception& e) {
     thrown = true;
     result.detail = std::string("policy: ") + e.what();
@@ -227,7 +231,7 @@ bool EpisodeRunner::CallPolicy(int step, std::span<const policies::ImageView> im
   }
   if (config_.watch != nullptr) config_.watch->deadline_ns.store(0, std::memory_order_release);
   if (thrown) {
-    result.outcome = Outcome::kPolicyError;
+    result.outcome = invalid ? Outcome::kActionInvalid : Outcome::kPolicyError;
     return false;
   }
   const double ms = MillisecondsSince(start);

@@ -138,6 +138,8 @@ int RunCommand(const Workspace& ws, const RunOptions& options, std::ostream& out
   so.embodiment = options.embodiment;
   so.task = options.task;
   so.policy = options.policy;
+  so.policy_mapping = options.policy_mapping;
+  so.max_steps = options.max_steps;
   so.width = options.width;
   so.height = options.height;
   so.renderer = options.renderer;
@@ -230,8 +232,14 @@ void AddRunFlags(CLI::App& c, RunOptions& o) {
   c.add_option("--embodiment", o.embodiment, "Embodiment (default: the skill's)");
   c.add_option("--task", o.task, "Task (default: the skill's evaluated task)");
   c.add_option("--policy", o.policy,
-               "Registered policy instead of the skill's own: scripted, hold, random, zero");
+               "Registered policy instead of the skill's own (scripted, hold, random, zero), or "
+               "ws://HOST:PORT for a policy served over openpi's WebSocket protocol");
+  c.add_option("--policy-mapping", o.policy_mapping,
+               "A served policy's observation mapping (aloha_sim, libero; default: the "
+               "embodiment's)");
   c.add_option("--episodes", o.episodes, "Number of episodes")->capture_default_str();
+  c.add_option("--max-steps", o.max_steps, "Control steps per episode (default: the task's)")
+      ->check(CLI::PositiveNumber);
   c.add_option("--seed", o.seed, "Seed of the first episode (episode i: seed + i)");
   c.add_option("--video", o.video, "Write an H.264 mp4 of the observed camera");
   c.add_option("--json", o.json, "Write per-episode results and the summary as JSON");

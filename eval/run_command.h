@@ -13,10 +13,12 @@
 namespace rsim::eval {
 
 struct RunOptions {
-  std::string skill;       // a skill; or empty with `embodiment` for a run without one
-  std::string embodiment;  // default: the skill's embodiment
-  std::string task;        // default: the skill's evaluated task, else the embodiment's first
-  std::string policy;      // registered policy; default: the skill's own
+  std::string skill;             // a skill; or empty with `embodiment` for a run without one
+  std::string embodiment;        // default: the skill's embodiment
+  std::string task;              // default: the skill's evaluated task, else the embodiment's first
+  std::string policy;            // registered policy or ws://HOST:PORT; default: the skill's own
+  std::string policy_mapping;    // a served policy's observation mapping
+  std::optional<int> max_steps;  // default: the task's episode length
   int episodes = 1;
   std::optional<std::uint64_t> seed;  // first episode's seed; default: the suite's base seed
   std::string video;                  // write an H.264 mp4 of the observed camera

@@ -177,6 +177,25 @@ void Session::CheckAgainstScene(const RenderSize& size) {
 // learned policies need the in-process ONNX runtime.
 void Session::ChoosePolicy(const Workspace& ws, const SessionOptions& options, bool onnx_policy) {
   std::string policy_name = options.policy;
+  const nlohmann::json* server = skill_ && skill_->manifest.policy_extras.contains("server")
+                                     ? &skill_->manifest.policy_extras["server"]
+                                     : nullptr;
+  if (policy_name.empty() && server != nullptr) {
+    // The skill's own policy is served: policy_extras.server {url, mapping}.
+    own_policy_ = true;
+    ChooseRemote(server->value("url", ""), options);
+    policy_ = &ws.embodiments().FindPolicy("remote", embodiment_, task_->name);
+    return;
+  }
+  if (policy_name.starts_with("ws://") || policy_name.starts_with("wss://")) {
+    ChooseRemote(policy_name, options);
+    policy_ = &ws.embodiments().FindPolicy("remote", embodiment_, task_->name);
+    return;
+  }
+  if (policy_name == "remote") {
+    ThrowInputError("--policy", "the remote policy needs its server's address",
+                    "--policy ws://HOST:PORT (openpi's WebSocket protocol)", {}, policy_name);
+  }
   if (policy_name.empty()) {
     if (!skill_)
       ThrowInputError("--policy", "a run without a skill needs a policy", "--policy NAME");
@@ -219,6 +238,35 @@ void Session::ChoosePolicy(const Workspace& ws, const SessionOptions& options, b
   }
 }
 
+// A served policy: the URL, the mapping (--policy-mapping, the manifest's policy_extras.server
+// .mapping, else the embodiment's), the task's description as the prompt; then one probe
+// connection, so an unreachable server is one clear error before any episode.
+void Session::ChooseRemote(const std::string& url, const SessionOptions& options) {
+  policies::RemoteEndpoint endpoint;
+  endpoint.url = net::ParseWebSocketUrl(url);
+  std::string mapping = options.policy_mapping;
+  std::string where = "--policy-mapping";
+  if (mapping.empty() && skill_ && skill_->manifest.policy_extras.contains("server")) {
+    mapping = skill_->manifest.policy_extras["server"].value("mapping", "");
+    where = skill_->file.string() + ": policy_extras.server.mapping";
+  }
+  if (mapping.empty()) {
+    for (const policies::RemoteMapping& m : policies::RemoteMappings()) {
+      if (m.embodiment == embodiment_) mapping = m.name;
+    }
+    where = "--policy-mapping (no default mapping for " + embodiment_ + ")";
+  }
+  endpoint.mapping = policies::FindRemoteMapping(mapping);
+  if (endpoint.mapping == nullptr) {
+    std::vector<std::string> names;
+    for (const policies::RemoteMapping& m : policies::RemoteMappings()) names.push_back(m.name);
+    ThrowUnknownChoice(where, "no such observation mapping", mapping, names);
+  }
+  endpoint.prompt = spec_.description;
+  remote_ = endpoint;
+  remote_metadata_ = policies::ProbeServer(*remote_);
+}
+
 // Cameras: the skill's required ones, rendered at the run's size (at least the manifest's).
 void Session::ChooseCameras(const RenderSize& size, const SessionOptions& options) {
   int width = size.width.value_or(0), height = size.height.value_or(0);
@@ -229,6 +277,29 @@ void Session::ChooseCameras(const RenderSize& size, const SessionOptions& option
                           binding.vla_feature_key});
       width = std::max<int>(width, static_cast<int>(binding.width));
       height = std::max<int>(height, static_cast<int>(binding.height));
+    }
+  }
+  if (remote_) {  // the cameras the served policy's mapping reads
+    for (const policies::RemoteImage& image : remote_->mapping->images) {
+      const auto cam = std::find_if(
+          robot_.robot.cameras.begin(), robot_.robot.cameras.end(),
+          [&](const manifest::CameraDescription& c) { return c.vla_feature_key == image.feature; });
+      if (cam == robot_.robot.cameras.end()) {
+        std::vector<std::string> keys;
+        for (const auto& c : robot_.robot.cameras) keys.push_back(c.vla_feature_key);
+        ThrowUnknownChoice("mapping " + remote_->mapping->name,
+                           "robot " + robot_.robot.name + " has no camera for '" + image.key + "'",
+                           image.feature, keys);
+      }
+      const bool have = std::any_of(cameras_.begin(), cameras_.end(), [&](const Camera& c) {
+        return c.feature_key == image.feature;
+      });
+      if (!have) {
+        cameras_.push_back(
+            {mj_name2id(model_.get(), mjOBJ_CAMERA, cam->mjcf_name().c_str()), image.feature});
+      }
+      width = std::max<int>(width, static_cast<int>(cam->width));
+      height = std::max<int>(height, static_cast<int>(cam->height));
     }
   }
   if (width == 0 && !robot_.robot.cameras.empty()) {
@@ -316,7 +387,8 @@ Worker::Worker(const Session& session, bool need_renderer) {
   task_ = session.task().create(session.spec(), session.model());
   policy_ = session.policy().create({session.model(), session.spec(), session.actions(),
                                      session.onnx_model(), &session.onnx_contract(),
-                                     session.onnx_encoder(), session.task().expert.create});
+                                     session.onnx_encoder(), session.task().expert.create,
+                                     session.remote()});
   runner_ = std::make_unique<EpisodeRunner>(session.model(), *task_, session.actions(), *policy_,
                                             session.cameras().empty() ? nullptr : frames_.get(),
                                             session.rollout());

@@ -18,6 +18,7 @@
 #include "nn/model.h"
 #include "policies/onnx_policy.h"
 #include "policies/policy.h"
+#include "policies/remote_policy.h"
 #include "sim/egl_context.h"
 #include "sim/renderer.h"
 #include "sim/scene.h"
@@ -26,10 +27,12 @@
 namespace rsim::eval {
 
 struct SessionOptions {
-  std::string skill;       // empty: a run without a skill (needs embodiment and policy)
-  std::string embodiment;  // default: the skill's first embodiment with a scene
-  std::string task;        // default: the skill's evaluated task, else the embodiment's first
-  std::string policy;      // default: the skill's own
+  std::string skill;           // empty: a run without a skill (needs embodiment and policy)
+  std::string embodiment;      // default: the skill's first embodiment with a scene
+  std::string task;            // default: the skill's evaluated task, else the embodiment's first
+  std::string policy;          // default: the skill's own; ws://HOST:PORT: a served policy
+  std::string policy_mapping;  // a served policy's mapping (policies/remote_policy.h); default:
+                               // the manifest's, else the embodiment's
   std::optional<int> width, height;  // render size (default: the cameras' own)
   // A suite's render size: used like width/height, except where the skill's own ONNX model fixes
   // its image size, which then wins (the model can take no other; the result records the size
@@ -90,6 +93,10 @@ class Session {
   const policies::OnnxContract& onnx_contract() const { return onnx_contract_; }
   // A diffusion skill's observation encoder (onnx_model() is then its denoiser), else null.
   const nn::Model* onnx_encoder() const { return onnx_encoder_.get(); }
+  // The served policy's endpoint when the policy is remote, else null; `remote_metadata()` the
+  // keys of the metadata frame its server sent when the session probed it.
+  const policies::RemoteEndpoint* remote() const { return remote_ ? &*remote_ : nullptr; }
+  const std::string& remote_metadata() const { return remote_metadata_; }
   const sim::RenderOptions& render() const { return render_; }
   const std::string& embodiment() const { return embodiment_; }
   const std::string& renderer_choice() const { return renderer_; }
@@ -113,6 +120,7 @@ class Session {
   void LoadOnnxModels(RenderSize* size);
   void CheckAgainstScene(const RenderSize& size);
   void ChoosePolicy(const Workspace& ws, const SessionOptions& options, bool onnx_policy);
+  void ChooseRemote(const std::string& url, const SessionOptions& options);
   void ChooseCameras(const RenderSize& size, const SessionOptions& options);
   void ConfigureRollout(const SessionOptions& options);
 
@@ -130,6 +138,8 @@ class Session {
   std::vector<Camera> cameras_;
   std::shared_ptr<const nn::Model> onnx_model_, onnx_encoder_;
   policies::OnnxContract onnx_contract_;
+  std::optional<policies::RemoteEndpoint> remote_;
+  std::string remote_metadata_;
   sim::RenderOptions render_;
   std::string embodiment_;
   std::filesystem::path embodiment_dir_;

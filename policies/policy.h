@@ -13,6 +13,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "core/error.h"
 #include "sim/action_map.h"
 #include "sim/task.h"
 
@@ -23,6 +24,7 @@ class Model;
 namespace rsim::policies {
 
 struct OnnxContract;
+struct RemoteEndpoint;
 
 // An image in row-major HWC uint8 RGB, row 0 at the top.
 struct ImageView {
@@ -55,13 +57,20 @@ struct ActionChunk {
   }
 };
 
+// Thrown by Act() when what the policy produced cannot be an action (a served policy's reply of
+// the wrong shape or type): the runner records the episode as action_invalid with this message.
+class InvalidActionError : public Error {
+ public:
+  using Error::Error;
+};
+
 class Policy {
  public:
   virtual ~Policy() = default;
   // Starts an episode; all randomness of the episode derives from `seed`.
   virtual void Reset(std::uint64_t seed) = 0;
-  // Fills `chunk` with at least one row of `dim` actions. May throw rsim::Error: the runner
-  // turns it into the episode outcome policy_error.
+  // Fills `chunk` with at least one row of `dim` actions. May throw InvalidActionError (the
+  // episode outcome action_invalid) or any other rsim::Error (policy_error).
   virtual void Act(const Observation& observation, ActionChunk& chunk) = 0;
 };
 
@@ -78,6 +87,8 @@ struct PolicyContext {
   // The task's scripted expert (embodiments/registry.h), for policies that wrap it; null when
   // the task has none.
   std::unique_ptr<Policy> (*expert)(const PolicyContext& context) = nullptr;
+  // A served policy's endpoint (policies/remote_policy.h); null for every other policy.
+  const RemoteEndpoint* remote = nullptr;
 };
 
 struct PolicyEntry {

@@ -5,6 +5,7 @@
 #include "policies/fault_policies.h"
 #include "policies/onnx_policy.h"
 #include "policies/policy.h"
+#include "policies/remote_policy.h"
 
 namespace rsim::policies {
 
@@ -20,6 +21,8 @@ const std::vector<PolicyEntry>& BuiltinPolicies() {
       {"onnx_diffusion", "the skill's own ONNX denoiser + encoder, sampled by rsim (DDPM/DDIM)",
        &CreateDiffusionPolicy},
       {"random", "uniform in each DoF's ctrlrange, seeded per episode", &CreateRandomPolicy},
+      {"remote", "a policy served over openpi's WebSocket protocol: --policy ws://HOST:PORT",
+       &CreateRemotePolicy},
       {"scripted_weakened", "fault injection: the task's expert, frozen in ~25% of episodes",
        &CreateWeakenedExpert},
       {"slow", "fault injection: holds, but sleeps RSIM_FAULT_SLOW_MS (25) ms per call",

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Reliability checks CI runs after the normal tests (docs/reliability.md):
 #   1. libFuzzer over the manifest layer (manifest_fuzzer, robot_fuzzer, suite_fuzzer) and the
-#      ONNX layer (npy_fuzzer, onnx_model_fuzzer), each for RSIM_FUZZ_SECONDS (default 45) from
+#      ONNX layer (npy_fuzzer, onnx_model_fuzzer) and the msgpack-numpy decoder (msgpack_fuzzer), each for RSIM_FUZZ_SECONDS (default 45) from
 #      the committed seeds (tests/fuzz/corpus/<target>), with libFuzzer seed RSIM_FUZZ_SEED
 #      (default 1, so that a commit's CI run repeats; 0 draws a new one, as nightly does);
 #   2. the manifest unit tests under ASan+UBSan (same clang tree as the fuzzers), and with
@@ -36,7 +36,7 @@ common=(-G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRSIM_WERROR=ON -DRSIM_BUILD
 manifest_tests=(manifest/yaml_document_test manifest/manifest_test manifest/robot_description_test
                 manifest/suite_test manifest/compatibility_test core/confined_folder_test
                 core/error_test)
-fuzzers=(manifest robot suite npy onnx_model)
+fuzzers=(manifest robot suite npy onnx_model msgpack)
 full=${RSIM_HARDENING_FULL:-0}
 
 cmake -S . -B "$asan" "${common[@]}" -DRSIM_FUZZ=ON >/dev/null

@@ -1,6 +1,7 @@
 add_subdirectory(core)
 add_subdirectory(manifest)
 add_subdirectory(nn)
+add_subdirectory(net)
 add_subdirectory(sim)
 add_subdirectory(policies)
 add_subdirectory(embodiments)

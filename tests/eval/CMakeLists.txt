@@ -109,3 +109,8 @@ set_tests_properties(gate_replay_refuses_another_kernel_path PROPERTIES
 # The compatibility matrix as users run it: exit 1 if any verdict differs from the expectation.
 add_test(NAME check_all_matrix COMMAND rsim check --all)
 set_tests_properties(check_all_matrix PROPERTIES LABELS "gate" TIMEOUT 300)
+
+rsim_add_test(remote_policy_test SRCS remote_policy_test.cc LIBS rsim::eval)
+target_compile_definitions(remote_policy_test
+                           PRIVATE RSIM_TEST_POLICY_SERVER="$<TARGET_FILE:test_policy_server>")
+add_dependencies(remote_policy_test test_policy_server)

@@ -3,3 +3,8 @@ rsim_add_test(diffusion_sampler_test SRCS diffusion_sampler_test.cc LIBS rsim::p
 rsim_add_test(ik_test SRCS scripted/ik_test.cc LIBS rsim::eval)
 rsim_add_test(trajectory_test SRCS scripted/trajectory_test.cc LIBS rsim::policies)
 rsim_add_test(expert_test SRCS scripted/expert_test.cc LIBS rsim::eval)
+
+# The policy server the remote-policy tests start (tests/eval/remote_policy_test.cc).
+add_executable(test_policy_server test_policy_server.cc)
+rsim_target_defaults(test_policy_server)
+target_link_libraries(test_policy_server PRIVATE rsim::net Boost::headers Threads::Threads)
