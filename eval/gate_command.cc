@@ -22,7 +22,41 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void StaticCases(const Workspace& ws, const fs::path& file, std::vector<GateCase>& cases) {
+// One call to the served policy on each embodiment: an episode of one control step, whose
+// outcome says whether the reply fits the bound action groups (action_invalid names the shape).
+void RemoteProbeCases(const Workspace& ws, const GateOptions& options, const fs::path& file,
+                      const std::string& skill, const std::vector<std::string>& embodiments,
+                      std::vector<GateCase>& cases) {
+  for (const auto& e : embodiments) {
+    GateCase c{skill, "static: remote probe on " + e, true, false, ""};
+    try {
+      SessionOptions so;
+      so.skill = file.string();
+      so.embodiment = e;
+      so.policy = options.policy;
+      so.max_steps = 1;
+      const std::unique_ptr<Session> session = Session::Open(ws, so);
+      if (session->remote() == nullptr) {
+        ThrowInputError("--probe-remote", "the policy is not served",
+                        "--policy ws://HOST:PORT, or policy_extras.server in the manifest");
+      }
+      Worker worker(*session);
+      const EpisodeResult r = worker.Run(0);
+      c.passed = r.outcome == Outcome::kCompleted;
+      c.message = session->remote()->url.text + " (metadata " + session->remote_metadata() + "): " +
+                  (c.passed ? "one call, its chunk fits " +
+                                  std::to_string(session->actions().dim()) + " bound actions"
+                            : std::string(OutcomeName(r.outcome)) + ": " + r.detail);
+    } catch (const Error& err) {
+      c.passed = false;
+      c.message = err.what();
+    }
+    cases.push_back(c);
+  }
+}
+
+void StaticCases(const Workspace& ws, const GateOptions& options, const fs::path& file,
+                 std::vector<GateCase>& cases) {
   const std::string skill = file.parent_path().filename().string();
   manifest::LoadedManifest loaded;
   try {
@@ -66,6 +100,7 @@ void StaticCases(const Workspace& ws, const fs::path& file, std::vector<GateCase
     }
     cases.push_back(c);
   }
+  if (options.probe_remote) RemoteProbeCases(ws, options, file, skill, embodiments, cases);
   if (loaded.manifest.runtime != "onnx") return;
   // The model against the manifest and the scene bindings (feature-keyed inputs, the action
   // chunk's shape), then compiled: any op rsim's executor lacks is named here, not mid-run.
@@ -75,6 +110,8 @@ void StaticCases(const Workspace& ws, const fs::path& file, std::vector<GateCase
       SessionOptions so;
       so.skill = file.string();
       so.embodiment = e;
+      // The in-process export by name, so a skill that also declares a server is not served.
+      so.policy = loaded.manifest.model_family == "diffusion" ? "onnx_diffusion" : "onnx";
       const std::unique_ptr<Session> session = Session::Open(ws, so);
       session->policy().create({session->model(), session->spec(), session->actions(),
                                 session->onnx_model(), &session->onnx_contract(),
@@ -131,7 +168,7 @@ std::vector<GateCase> RunGate(const Workspace& ws, const GateOptions& options) {
   }
   std::vector<GateCase> cases;
   for (const auto& file : files) {
-    StaticCases(ws, file, cases);
+    StaticCases(ws, options, file, cases);
     if (options.dynamic) DynamicCases(ws, options, file, cases);
   }
   return cases;
@@ -171,6 +208,9 @@ void AddGateFlags(CLI::App& c, GateOptions& o) {
              "Re-run each recorded suite on the same seeds and test for a real drop");
   c.add_option("--episodes", o.episodes, "Dynamic: the first N episodes of each suite");
   c.add_option("--policy", o.policy, "Dynamic: a candidate policy in place of the skill's own");
+  c.add_flag("--probe-remote", o.probe_remote,
+             "Static: one call to the served policy (--policy ws://HOST:PORT or the manifest's "
+             "server), its reply checked against the bound action groups");
   c.add_option("--jobs", o.jobs, "Worker threads")->capture_default_str();
   c.add_option("--junit", o.junit, "Write JUnit XML");
 }

@@ -32,6 +32,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const fs::path kRoot = RSIM_SOURCE_DIR;
 
@@ -195,34 +196,58 @@ TEST(RemotePolicyTest, AServerDownAtTheStartIsOneClearErrorBeforeAnyEpisode) {
 
 // A skill that declares its server (policy_extras.server) runs it as its own policy, and a suite
 // over a deterministic server gives the same episodes for any --jobs (one connection per worker).
+// A workspace holding `skill`, a copy of scripted-aloha-transfer-cube whose manifest declares
+// the server at `url` (policy_extras.server), and a 3-episode, 30-step suite rsim_test_remote;
+// RSIM_ROOT points at it while the object lives.
+class ServedSkillWorkspace {
+ public:
+  explicit ServedSkillWorkspace(const std::string& url)
+      : root_(rsim::testing::MakeTempWorkspace("rsim_remote_skill", true)) {
+    rsim::testing::CopySkillWithoutRecords("scripted-aloha-transfer-cube", root_);
+    const fs::path manifest = root_ / "rskills" / "skill" / "rskill.yaml";
+    std::stringstream text;
+    text << std::ifstream(manifest).rdbuf();
+    std::string yaml = text.str();
+    const std::string own = "  rsim_policy: scripted_transfer_cube";
+    yaml.replace(yaml.find(own), own.size(),
+                 "  server: {url: \"" + url + "\", mapping: aloha_sim}");
+    std::ofstream(manifest) << yaml;
+    std::ofstream(root_ / "eval" / "suites" / "rsim_test_remote.yaml")
+        << "id: rsim_test_remote\ndescription: A short transfer-cube suite for tests.\n"
+           "embodiment: aloha\ntasks: [transfer_cube]\nepisodes: 3\nbase_seed: 1000\n"
+           "max_steps: 30\n";
+    const char* previous = std::getenv("RSIM_ROOT");
+    saved_root_ = previous ? previous : "";
+    setenv("RSIM_ROOT", root_.c_str(), 1);
+  }
+  ~ServedSkillWorkspace() {
+    setenv("RSIM_ROOT", saved_root_.c_str(), 1);
+    fs::remove_all(root_);
+  }
+  const fs::path& root() const { return root_; }
+
+ private:
+  fs::path root_;
+  std::string saved_root_;
+};
+
+CliRun Cli(std::vector<std::string> args) {
+  args.insert(args.begin(), "rsim");
+  std::ostringstream out, err;
+  return {RunCli(args, out, err), out.str(), err.str(), {}};
+}
+
+// A skill that declares its server runs it as its own policy, and a suite over a deterministic
+// server gives the same episodes for any --jobs (one connection per worker).
 TEST(RemotePolicyTest, ASkillsDeclaredServerRunsAsItsOwnPolicyAndJobsDoNotMatter) {
   ServerProcess server = TestServer("hold");
-  const fs::path root = rsim::testing::MakeTempWorkspace("rsim_remote_skill", true);
-  rsim::testing::CopySkillWithoutRecords("scripted-aloha-transfer-cube", root);
-  const fs::path manifest = root / "rskills" / "skill" / "rskill.yaml";
-  std::stringstream text;
-  text << std::ifstream(manifest).rdbuf();
-  std::string yaml = text.str();
-  const std::string own = "  rsim_policy: scripted_transfer_cube";
-  ASSERT_NE(yaml.find(own), std::string::npos);
-  yaml.replace(yaml.find(own), own.size(),
-               "  server: {url: \"" + server.url() + "\", mapping: aloha_sim}");
-  std::ofstream(manifest) << yaml;
-  std::ofstream(root / "eval" / "suites" / "rsim_test_remote.yaml")
-      << "id: rsim_test_remote\ndescription: A short transfer-cube suite for tests.\n"
-         "embodiment: aloha\ntasks: [transfer_cube]\nepisodes: 3\nbase_seed: 1000\n"
-         "max_steps: 30\n";
-  const char* previous_root = std::getenv("RSIM_ROOT");
-  const std::string saved = previous_root ? previous_root : "";
-  setenv("RSIM_ROOT", root.c_str(), 1);
+  const ServedSkillWorkspace ws(server.url());
   std::vector<std::vector<std::string>> digests;
   for (const char* jobs : {"1", "2"}) {
-    const fs::path out = root / (std::string("jobs") + jobs);
-    std::ostringstream o, e;
-    const int code = RunCli({"rsim", "eval", "--skill", "skill", "--suite", "rsim_test_remote",
-                             "--jobs", jobs, "--out", out.string()},
-                            o, e);
-    ASSERT_EQ(code, kExitOk) << e.str();
+    const fs::path out = ws.root() / (std::string("jobs") + jobs);
+    const CliRun run = Cli({"eval", "--skill", "skill", "--suite", "rsim_test_remote", "--jobs",
+                            jobs, "--out", out.string()});
+    ASSERT_EQ(run.code, kExitOk) << run.err;
     const nlohmann::json result = ReadJsonFile(out / "result.json");
     EXPECT_EQ(result["policy"], "remote");
     EXPECT_TRUE(result["policy_is_skills_own"].get<bool>());
@@ -230,9 +255,33 @@ TEST(RemotePolicyTest, ASkillsDeclaredServerRunsAsItsOwnPolicyAndJobsDoNotMatter
               (std::vector<std::string>{"completed", "completed", "completed"}));
     digests.push_back(Column(result, "digest"));
   }
-  setenv("RSIM_ROOT", saved.c_str(), 1);
   EXPECT_EQ(digests[0], digests[1]);
-  fs::remove_all(root);
+}
+
+// `rsim gate --probe-remote` fails statically on what the server emits; a plain gate never
+// contacts the server (here: none is running).
+TEST(RemotePolicyTest, ProbeRemoteGatesOnTheReplyAndPlainGatesNeedNoServer) {
+  {
+    ServerProcess wrong = TestServer("wrong_dim");
+    const ServedSkillWorkspace ws(wrong.url());
+    const CliRun probe = Cli({"gate", "--skill", "skill", "--probe-remote"});
+    EXPECT_EQ(probe.code, kExitGateFailed);
+    EXPECT_THAT(probe.out, HasSubstr("FAIL skill  static: remote probe on aloha  (" + wrong.url() +
+                                     " (metadata {}): action_invalid: policy: "
+                                     "reply 'actions' is float32[10, 7]"));
+  }
+  ServerProcess hold = TestServer("hold");
+  {
+    const ServedSkillWorkspace ws(hold.url());
+    const CliRun probe = Cli({"gate", "--skill", "skill", "--probe-remote"});
+    EXPECT_EQ(probe.code, kExitOk) << probe.out;
+    EXPECT_THAT(probe.out, HasSubstr("PASS skill  static: remote probe on aloha  (" + hold.url() +
+                                     " (metadata {}): one call, its chunk fits 14"));
+  }
+  const ServedSkillWorkspace ws("ws://127.0.0.1:9");  // the discard port: nothing serves there
+  const CliRun plain = Cli({"gate", "--skill", "skill"});
+  EXPECT_EQ(plain.code, kExitOk) << plain.out;
+  EXPECT_THAT(plain.out, Not(HasSubstr("remote probe")));
 }
 
 // openpi-client's own codec and the websockets library on the other end.
