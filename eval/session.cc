@@ -182,6 +182,11 @@ void Session::ChoosePolicy(const Workspace& ws, const SessionOptions& options, b
                                      : nullptr;
   if (policy_name.empty() && server != nullptr) {
     // The skill's own policy is served: policy_extras.server {url, mapping}.
+    if (!server->is_object() || !server->value("url", nlohmann::json()).is_string()) {
+      ThrowInputError(skill_->file.string() + ": policy_extras.server",
+                      "must be a map with the server's url", "{url: ws://HOST:PORT, mapping: M}",
+                      {}, server->dump());
+    }
     own_policy_ = true;
     ChooseRemote(server->value("url", ""), options);
     policy_ = &ws.embodiments().FindPolicy("remote", embodiment_, task_->name);
@@ -247,7 +252,10 @@ void Session::ChooseRemote(const std::string& url, const SessionOptions& options
   std::string mapping = options.policy_mapping;
   std::string where = "--policy-mapping";
   if (mapping.empty() && skill_ && skill_->manifest.policy_extras.contains("server")) {
-    mapping = skill_->manifest.policy_extras["server"].value("mapping", "");
+    const nlohmann::json& declared = skill_->manifest.policy_extras["server"];
+    if (declared.contains("mapping") && declared["mapping"].is_string()) {
+      mapping = declared["mapping"].get<std::string>();
+    }
     where = skill_->file.string() + ": policy_extras.server.mapping";
   }
   if (mapping.empty()) {
