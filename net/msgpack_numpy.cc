@@ -151,7 +151,7 @@ class Decoder {
         if (seen == key) Fail(path, "the key '" + key + "' twice");
       }
       const std::string child = path.empty() ? key : path + "." + key;
-      v.entries.emplace_back(key, Convert(map.ptr[i].val, child, depth + 1));
+      v.entries.push_back({key, Convert(map.ptr[i].val, child, depth + 1)});
     }
     return v;
   }

@@ -16,7 +16,6 @@
 #include <span>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -62,13 +61,19 @@ struct Value {
   double number = 0;         // kFloat
   std::string text;          // kString, kBinary
   std::vector<Value> items;  // kArray
-  std::vector<std::pair<std::string, Value>> entries;  // kMap, in message order
-  NdArray array;                                       // kNdArray
+  struct Entry;               // a key and its value (below: Value is complete there)
+  std::vector<Entry> entries;  // kMap, in message order
+  NdArray array;               // kNdArray
 
   // The entry `key` of a map, or null (also for a value that is not a map).
   const Value* Find(std::string_view key) const;
   // "map", "ndarray", "str", ...: for messages.
   std::string_view KindName() const;
+};
+
+struct Value::Entry {
+  std::string key;
+  Value value;
 };
 
 // Decodes one message that must fill `bytes` exactly. Throws DecodeError naming the problem and
