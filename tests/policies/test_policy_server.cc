@@ -92,8 +92,9 @@ std::string Reply(const Options& options, const rsim::net::Value& observation,
         Raw(std::vector<double>(first_state.size(), std::numeric_limits<double>::quiet_NaN())));
   }
   if (mode == "strings") {
-    // NumPy's <U4 is 4 UCS-4 code points per element; rsim's writer refuses it, so build the
-    // array map by hand: bin keys, as msgpack-numpy writes them.
+    // NumPy's <U4 (4 UCS-4 code points per element) as msgpack-numpy writes it. rsim's writer
+    // refuses that dtype, so this writes a uint8 array and renames its dtype in the bytes (both
+    // names are 3-character str values).
     MessageWriter w;
     w.BeginMap(1);
     w.Key("actions");
@@ -101,8 +102,7 @@ std::string Reply(const Options& options, const rsim::net::Value& observation,
     std::string message = w.Take();
     const std::string from = "|u1", to = "<U4";
     message.replace(message.find(from), from.size(), to);
-    // shape [16] of |u1 becomes [16] of <U4 (64 bytes expected): rsim must refuse the dtype
-    // before it looks at sizes.
+    // 16 bytes of data for 16 <U4 elements (64 bytes): rsim must refuse the dtype, not the size.
     return message;
   }
   if (mode == "garbage") return std::string("\xc1\xc1\xc1 not msgpack", 16);
