@@ -60,6 +60,39 @@ Spec<std::string> WeightsUri() {
 
 // ---- object parse functions (one per block; the schema is generated from these) ----
 
+void ParsePolicyServer(ObjectReader& r, PolicyServer& s) {
+  r.Required("url", s.url,
+             String({.pattern = patterns::kWebSocketUrl, .expected = patterns::kWebSocketUrlText}));
+  r.Optional(
+      "mapping", s.mapping,
+      String({.pattern = "^[a-z][a-z0-9_]*$", .expected = "a mapping name such as aloha_sim"}),
+      "the observation mapping (policies/remote_policy.cc; rsim run --help lists them); "
+      "default: the embodiment's");
+}
+
+// policy_extras: free-form, for each runtime's own keys, except `server`, which rsim reads and
+// so checks (file:line:col like every other field).
+Spec<nlohmann::json> PolicyExtras() {
+  const Spec<nlohmann::json> any = AnyMapping();
+  const Spec<PolicyServer> server = ObjectOf<PolicyServer>("PolicyServer", ParsePolicyServer);
+  Spec<nlohmann::json> spec;
+  spec.read = [any, server](Context& ctx, const YAML::Node& node,
+                            const std::string& path) -> std::optional<nlohmann::json> {
+    std::optional<nlohmann::json> extras = any.read(ctx, node, path);
+    if (!extras) return std::nullopt;
+    const YAML::Node declared = node["server"];
+    if (declared.IsDefined() && !declared.IsNull() &&
+        !server.read(ctx, declared, path + ".server")) {
+      return std::nullopt;
+    }
+    return extras;
+  };
+  spec.schema = [server](Context& ctx) {
+    return nlohmann::json{{"type", "object"}, {"properties", {{"server", server.schema(ctx)}}}};
+  };
+  return spec;
+}
+
 void ParseSensor(ObjectReader& r, SensorRequirement& s) {
   r.Required("modality", s.modality, Enum(SensorModalities()));
   r.Optional("vla_feature_key", s.vla_feature_key, Text(),
@@ -238,7 +271,16 @@ void ParseManifestFields(ObjectReader& r, Manifest& m,
             "OpenRAL benchmark names");
   r.Default("evaluated_tasks", m.evaluated_tasks, ListOf(Text()));
   r.Optional("sim_env_control_mode", m.sim_env_control_mode, Text());
-  r.Default("policy_extras", m.policy_extras, AnyMapping());
+  r.Default("policy_extras", m.policy_extras, PolicyExtras(),
+            "free-form per runtime; `server` declares a served policy");
+  if (m.policy_extras.contains("server") && m.policy_extras["server"].is_object() &&
+      m.policy_extras["server"].value("url", nlohmann::json()).is_string()) {
+    const nlohmann::json& server = m.policy_extras["server"];
+    m.policy_server = PolicyServer{server["url"].get<std::string>(), std::nullopt};
+    if (server.contains("mapping") && server["mapping"].is_string()) {
+      m.policy_server->mapping = server["mapping"].get<std::string>();
+    }
+  }
   r.Optional("paper_url", m.paper_url,
              String({.pattern = patterns::kHttpUrl, .expected = patterns::kHttpUrlText}));
   r.Optional("dataset_uri", m.dataset_uri, DatasetUri());

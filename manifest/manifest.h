@@ -48,6 +48,13 @@ struct EmbodimentExtra {
   std::vector<ActuatorRequirement> actuators;
 };
 
+// policy_extras.server: the skill's own policy is served over openpi's WebSocket protocol
+// (docs/remote_policies.md).
+struct PolicyServer {
+  std::string url;                     // ws://HOST:PORT[/PATH]
+  std::optional<std::string> mapping;  // a name in policies::RemoteMappings(), checked at open
+};
+
 struct LatencyBudget {
   double per_chunk_ms = 0;
   std::optional<double> warmup_ms;
@@ -166,6 +173,7 @@ struct Manifest {
   std::vector<std::string> evaluated_tasks;
   std::optional<std::string> sim_env_control_mode;
   nlohmann::json policy_extras = nlohmann::json::object();
+  std::optional<PolicyServer> policy_server;  // policy_extras.server, checked at load
   std::optional<std::string> paper_url;
   std::optional<std::string> dataset_uri;
   std::optional<std::string> source_repo;

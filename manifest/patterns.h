@@ -27,6 +27,10 @@ inline constexpr const char* kDatasetUriText = "hf://owner/repo[@rev]";
 inline constexpr const char* kHttpUrl = "^https?://\\S+$";
 inline constexpr const char* kHttpUrlText = "an http:// or https:// URL";
 
+// rsim's WebSocket client speaks ws:// only (net/websocket_client.h).
+inline constexpr const char* kWebSocketUrl = "^ws://\\S+$";
+inline constexpr const char* kWebSocketUrlText = "a ws://HOST:PORT URL";
+
 inline constexpr const char* kProcessorUri =
     "^hf://[A-Za-z0-9][A-Za-z0-9._-]*/[A-Za-z0-9._-]+(@[A-Za-z0-9._-]+)?/"
     "([A-Za-z0-9._-]+/)*[A-Za-z0-9._-]+\\.[A-Za-z0-9]+$";

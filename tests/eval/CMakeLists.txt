@@ -55,6 +55,10 @@ if(NODE_EXECUTABLE)
            ${_schemas}/manifest.schema.json
            ${PROJECT_SOURCE_DIR}/tests/testdata/bad/string_chunk_size.rskill.yaml)
   set_tests_properties(schema_ajv_refuses_bad_manifest PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME schema_ajv_refuses_bad_policy_server COMMAND ${NODE_EXECUTABLE} ${_check}
+           ${_schemas}/manifest.schema.json
+           ${PROJECT_SOURCE_DIR}/tests/testdata/bad/http_policy_server.rskill.yaml)
+  set_tests_properties(schema_ajv_refuses_bad_policy_server PROPERTIES WILL_FAIL TRUE)
   file(GLOB _records ${PROJECT_SOURCE_DIR}/rskills/*/eval/*.json)
   add_test(NAME schema_ajv_eval_records COMMAND ${NODE_EXECUTABLE} ${_check}
            ${PROJECT_SOURCE_DIR}/eval/schema/run_result.schema.json ${_records})

@@ -81,6 +81,18 @@ TEST(CliTest, ValidateReportsEveryErrorAndExitsTwo) {
   EXPECT_THAT(run.out, HasSubstr("FAIL " + bad + "  (2 errors)"));
 }
 
+TEST(CliTest, ValidateChecksAServedPolicysDeclaration) {
+  const std::string bad = (kRoot / "tests/testdata/bad/http_policy_server.rskill.yaml").string();
+  const CliRun run = Rsim({"validate", bad});
+  EXPECT_EQ(run.code, kExitBadInput);
+  EXPECT_THAT(run.err,
+              AllOf(HasSubstr(bad + ":13:17: error: policy_extras.server.url: malformed value; "
+                                    "got \"http://gpu-box:8000\"; expected a ws://HOST:PORT URL"),
+                    HasSubstr(bad + ":13:40: error: policy_extras.server.mappng: unknown key "
+                                    "'mappng'; expected one of mapping or url; did you mean "
+                                    "'mapping'?")));
+}
+
 TEST(CliTest, ExplainShowsDerivedFields) {
   const CliRun run =
       Rsim({"validate", "--explain", (kRoot / "rskills/act-aloha/rskill.yaml").string()});

@@ -280,6 +280,31 @@ TEST(ManifestTest, VramAndUrlsAndFallback) {
               HasSubstr("fallback_skill_id: fallback_skill_id cannot equal the skill's own name"));
 }
 
+// policy_extras is free-form except `server`, which rsim reads: checked where it is written.
+TEST(ManifestTest, APolicyServerIsCheckedWithItsPosition) {
+  const std::string base = kValid;  // 14 lines; policy_extras is line 15
+  const Manifest served = Parse(
+      base + "policy_extras: {server: {url: \"ws://10.0.0.2:8000\", mapping: aloha_sim}, k: 1}\n");
+  ASSERT_TRUE(served.policy_server.has_value());
+  EXPECT_EQ(served.policy_server->url, "ws://10.0.0.2:8000");
+  EXPECT_EQ(served.policy_server->mapping, "aloha_sim");
+  EXPECT_EQ(served.policy_extras["k"], 1);
+  EXPECT_FALSE(Parse(base + "policy_extras: {anything: [1, 2]}\n").policy_server.has_value());
+
+  EXPECT_THAT(ErrorOf(base + "policy_extras:\n  server: ws://10.0.0.2:8000\n"),
+              AllOf(HasSubstr("inline.yaml:16:11: error: policy_extras.server: wrong type"),
+                    HasSubstr("a mapping")));
+  EXPECT_THAT(ErrorOf(base + "policy_extras:\n  server: {url: http://h:1}\n"),
+              AllOf(HasSubstr("inline.yaml:16:17: error: policy_extras.server.url: malformed "
+                              "value; got http://h:1"),
+                    HasSubstr("ws://HOST:PORT")));
+  EXPECT_THAT(ErrorOf(base + "policy_extras:\n  server: {mapping: aloha_sim}\n"),
+              HasSubstr("policy_extras.server: missing required key 'url'"));
+  EXPECT_THAT(ErrorOf(base + "policy_extras:\n  server: {url: \"ws://h:1\", mappng: x}\n"),
+              AllOf(HasSubstr("policy_extras.server.mappng: unknown key 'mappng'"),
+                    HasSubstr("did you mean 'mapping'")));
+}
+
 TEST(ManifestTest, DescriptionActionsAndLatency) {
   EXPECT_THAT(
       ErrorWith("description", "description: " + std::string(501, 'x')),
