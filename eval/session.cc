@@ -91,6 +91,19 @@ nn::Model LoadEncoder(const manifest::LoadedManifest& skill) {
   return LoadSkillModel(skill, skill.skill_dir / relative, where, nullptr);
 }
 
+// Is the policy served (--policy ws://..., or the manifest's server when no --policy) on a
+// mapping that sends frames as rendered?
+bool ServesFramesAsRendered(const SessionOptions& options, const manifest::Manifest& m) {
+  const bool served = options.policy.starts_with("ws://") ||
+                      (options.policy.empty() && m.policy_server.has_value());
+  std::string mapping = options.policy_mapping;
+  if (mapping.empty() && m.policy_server && m.policy_server->mapping) {
+    mapping = *m.policy_server->mapping;
+  }
+  const policies::RemoteMapping* found = policies::FindRemoteMapping(mapping);
+  return served && found != nullptr && found->as_rendered;
+}
+
 }  // namespace
 
 std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions& options) {
@@ -105,7 +118,16 @@ std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions
   const bool onnx_policy = m != nullptr && m->runtime == "onnx" &&
                            (options.policy.empty() || options.policy.starts_with("onnx"));
   RenderSize size{options.width, options.height};
-  if (onnx_policy) s->LoadOnnxModels(&size);
+  if (onnx_policy) {
+    s->LoadOnnxModels(&size);
+  } else if (m != nullptr && m->runtime == "onnx" && ServesFramesAsRendered(options, *m)) {
+    // The skill's export, served on a mapping that sends frames as rendered: render them at the
+    // export's size, so its server sees what the in-process policy would. Only the size is kept.
+    s->LoadOnnxModels(&size);
+    s->onnx_model_.reset();
+    s->onnx_encoder_.reset();
+    s->weights_sha256_.clear();
+  }
   if (!size.width) size.width = options.default_width;
   if (!size.height) size.height = options.default_height;
   s->CheckAgainstScene(size);
@@ -177,18 +199,10 @@ void Session::CheckAgainstScene(const RenderSize& size) {
 // learned policies need the in-process ONNX runtime.
 void Session::ChoosePolicy(const Workspace& ws, const SessionOptions& options, bool onnx_policy) {
   std::string policy_name = options.policy;
-  const nlohmann::json* server = skill_ && skill_->manifest.policy_extras.contains("server")
-                                     ? &skill_->manifest.policy_extras["server"]
-                                     : nullptr;
-  if (policy_name.empty() && server != nullptr) {
-    // The skill's own policy is served: policy_extras.server {url, mapping}.
-    if (!server->is_object() || !server->value("url", nlohmann::json()).is_string()) {
-      ThrowInputError(skill_->file.string() + ": policy_extras.server",
-                      "must be a map with the server's url", "{url: ws://HOST:PORT, mapping: M}",
-                      {}, server->dump());
-    }
+  if (policy_name.empty() && skill_ && skill_->manifest.policy_server) {
+    // The skill's own policy is served: policy_extras.server {url, mapping}, checked at load.
     own_policy_ = true;
-    ChooseRemote(server->value("url", ""), options);
+    ChooseRemote(skill_->manifest.policy_server->url, options);
     policy_ = &ws.embodiments().FindPolicy("remote", embodiment_, task_->name);
     return;
   }
@@ -251,11 +265,9 @@ void Session::ChooseRemote(const std::string& url, const SessionOptions& options
   endpoint.url = net::ParseWebSocketUrl(url);
   std::string mapping = options.policy_mapping;
   std::string where = "--policy-mapping";
-  if (mapping.empty() && skill_ && skill_->manifest.policy_extras.contains("server")) {
-    const nlohmann::json& declared = skill_->manifest.policy_extras["server"];
-    if (declared.contains("mapping") && declared["mapping"].is_string()) {
-      mapping = declared["mapping"].get<std::string>();
-    }
+  if (mapping.empty() && skill_ && skill_->manifest.policy_server &&
+      skill_->manifest.policy_server->mapping) {
+    mapping = *skill_->manifest.policy_server->mapping;
     where = skill_->file.string() + ": policy_extras.server.mapping";
   }
   if (mapping.empty()) {

@@ -14,7 +14,7 @@ namespace rsim::policies {
 // To ship a mapping: add ONE line below. openpi's examples: aloha_sim sends state (14,) and
 // images.cam_high as uint8 CHW 224 x 224 (examples/aloha_sim); libero sends observation/image
 // and observation/wrist_image as uint8 HWC 224 x 224 rotated 180 degrees, observation/state and
-// the prompt (examples/libero).
+// the prompt (examples/libero). `rsim` sends what rsim's in-process policies see, unresized.
 const std::vector<RemoteMapping>& RemoteMappings() {
   static const std::vector<RemoteMapping> kMappings = {
       {"aloha_sim",
@@ -32,6 +32,14 @@ const std::vector<RemoteMapping>& RemoteMappings() {
        "observation/state",
        "prompt",
        "actions"},
+      {"rsim",
+       "",
+       "rsim's own: observation/images/<camera> (uint8 HWC as rendered), observation/state, prompt",
+       {},
+       "observation/state",
+       "prompt",
+       "actions",
+       true},
   };
   return kMappings;
 }
@@ -188,6 +196,7 @@ class RemotePolicy final : public Policy {
 
   std::string Encode(const Observation& observation) {
     const RemoteMapping& m = *endpoint_.mapping;
+    if (m.as_rendered) return EncodeAsRendered(observation);
     for (std::size_t i = 0; i < m.images.size(); ++i) {
       const auto view =
           std::find_if(observation.images.begin(), observation.images.end(),
@@ -199,6 +208,31 @@ class RemotePolicy final : public Policy {
     }
     writer_.Take();
     Write(keys_.root, observation);
+    return writer_.Take();
+  }
+
+  // One flat map: the frames as rendered, the state, the prompt (RemoteMapping::as_rendered).
+  std::string EncodeAsRendered(const Observation& observation) {
+    const RemoteMapping& m = *endpoint_.mapping;
+    writer_.Take();
+    writer_.BeginMap(observation.images.size() + (m.state_key.empty() ? 0 : 1) +
+                     (m.prompt_key.empty() ? 0 : 1));
+    for (const ImageView& view : observation.images) {
+      std::string key = view.feature_key;
+      std::replace(key.begin(), key.end(), '.', '/');
+      writer_.Key(key);
+      const std::int64_t hwc[] = {view.height, view.width, 3};
+      writer_.Array("|u1", hwc, std::as_bytes(view.rgb));
+    }
+    if (!m.state_key.empty()) {
+      writer_.Key(m.state_key);
+      const std::int64_t shape[] = {static_cast<std::int64_t>(observation.state.size())};
+      writer_.Array("<f8", shape, std::as_bytes(observation.state));
+    }
+    if (!m.prompt_key.empty()) {
+      writer_.Key(m.prompt_key);
+      writer_.String(endpoint_.prompt);
+    }
     return writer_.Take();
   }
 

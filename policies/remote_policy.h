@@ -40,6 +40,10 @@ struct RemoteMapping {
   std::string state_key;                // observation.state, as float64 [n]; empty: not sent
   std::string prompt_key;               // the task's description; empty: not sent
   std::string actions_key = "actions";  // the reply's chunk, [chunk, dim]
+  // Instead of `images`: every camera the skill requires, as rendered (uint8 HWC, no resize),
+  // under its feature key with '/' for '.' ("observation/images/top"). For a server that runs
+  // the skill's own model on exactly what the in-process policy sees.
+  bool as_rendered = false;
 };
 
 // The shipped mappings (policies/remote_policy.cc), one line each.

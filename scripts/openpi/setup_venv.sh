@@ -6,4 +6,4 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 exec bash scripts/make_venv.sh "${RSIM_OPENPI_VENV:-.venv-openpi}" scripts/openpi/requirements.txt \
   "from importlib import metadata as m; \
-print(*(f'{d} {m.version(d)}' for d in ('openpi-client', 'numpy', 'msgpack', 'websockets')), sep=', ')"
+print(*(f'{d} {m.version(d)}' for d in ('openpi-client', 'numpy', 'msgpack', 'websockets', 'onnxruntime')), sep=', ')"

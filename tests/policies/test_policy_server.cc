@@ -13,6 +13,8 @@
 //   garbage         bytes that are not MessagePack
 //   huge            a binary frame of --huge-mb MB
 //   die_after N     hold, but after N replies of each connection the socket is dropped
+//   describe        a text frame naming each observation key and its type, e.g.
+//                   "observation/state float64[14]", then close: what the client sent
 //
 // Usage: test_policy_server --mode MODE [--count N] [--huge-mb M]
 
@@ -123,6 +125,19 @@ void Serve(tcp::socket socket, Options options) {
       beast::flat_buffer buffer;
       ws.read(buffer);
       const std::string request = beast::buffers_to_string(buffer.data());
+      if (options.mode == "describe") {
+        std::string keys;
+        for (const auto& entry : rsim::net::Decode(Bytes(request)).entries) {
+          keys += (keys.empty() ? "" : "; ") + entry.key + " " +
+                  (entry.value.kind == rsim::net::Value::Kind::kNdArray
+                       ? entry.value.array.Describe()
+                       : std::string(entry.value.KindName()));
+        }
+        ws.text(true);
+        ws.write(asio::buffer("KeyError: the test server got " + keys));
+        ws.close(websocket::close_reason(websocket::close_code::internal_error));
+        return;
+      }
       if (options.mode == "text_error") {
         ws.text(true);
         ws.write(
