@@ -21,6 +21,7 @@
 #include "eval/session.h"
 #include "eval/workspace.h"
 #include "nn/kernel_path.h"
+#include "policies/remote_policy.h"
 #include "sim/scene.h"
 
 namespace rsim::eval {
@@ -82,6 +83,17 @@ void AddRendererOption(CLI::App& command, std::string& renderer) {
   command.add_option("--renderer", renderer, "auto | gpu (fails without one) | cpu")
       ->check(CLI::IsMember({"auto", "gpu", "cpu"}))
       ->capture_default_str();
+}
+
+void AddPolicyMappingOption(CLI::App& command, std::string& mapping) {
+  std::string names;
+  for (const policies::RemoteMapping& m : policies::RemoteMappings()) {
+    names += (names.empty() ? "" : ", ") + m.name;
+  }
+  command.add_option("--policy-mapping", mapping,
+                     "A served policy's observation mapping (" + names +
+                         "; default: the skill's policy_extras.server.mapping, else the "
+                         "embodiment's)");
 }
 
 int RunCli(const std::vector<std::string>& args, const embodiments::Registry& registry,

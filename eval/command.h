@@ -77,5 +77,7 @@ std::unique_ptr<Command> MakeCommand(const char* name, const char* help,
 
 // "--renderer": auto | gpu | cpu, shared by the commands that render.
 void AddRendererOption(CLI::App& command, std::string& renderer);
+// "--policy-mapping": a served policy's observation mapping, one of policies::RemoteMappings().
+void AddPolicyMappingOption(CLI::App& command, std::string& mapping);
 
 }  // namespace rsim::eval

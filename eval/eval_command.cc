@@ -49,7 +49,10 @@ void AddEvalFlags(CLI::App& c, EvalCliOptions& o) {
   c.add_option("--jobs", e.jobs, "Worker threads")->capture_default_str();
   c.add_option("--episodes", e.episodes,
                "Episodes per task (fewer than the suite's is a smoke run: never recorded)");
-  c.add_option("--policy", e.policy, "A registered policy instead of the skill's own");
+  c.add_option("--policy", e.policy,
+               "A registered policy instead of the skill's own, or ws://HOST:PORT for a policy "
+               "served over openpi's WebSocket protocol");
+  AddPolicyMappingOption(c, e.policy_mapping);
   c.add_option("--out", e.out, "Output folder (default: results/runs/...)");
   c.add_flag("--record", e.record,
              "Write rskills/<skill>/eval/<suite>.json and the manifest's benchmarks entry "

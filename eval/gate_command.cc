@@ -34,6 +34,7 @@ void RemoteProbeCases(const Workspace& ws, const GateOptions& options, const fs:
       so.skill = file.string();
       so.embodiment = e;
       so.policy = options.policy;
+      so.policy_mapping = options.policy_mapping;
       so.max_steps = 1;
       const std::unique_ptr<Session> session = Session::Open(ws, so);
       if (session->remote() == nullptr) {
@@ -138,6 +139,7 @@ void DynamicCases(const Workspace& ws, const GateOptions& options, const fs::pat
       eval.skill = file.string();
       eval.suite = recorded.at("suite").get<std::string>();
       eval.policy = options.policy;
+      eval.policy_mapping = options.policy_mapping;
       eval.jobs = options.jobs;
       eval.episodes = options.episodes;
       eval.renderer = options.renderer;
@@ -207,7 +209,10 @@ void AddGateFlags(CLI::App& c, GateOptions& o) {
   c.add_flag("--dynamic", o.dynamic,
              "Re-run each recorded suite on the same seeds and test for a real drop");
   c.add_option("--episodes", o.episodes, "Dynamic: the first N episodes of each suite");
-  c.add_option("--policy", o.policy, "Dynamic: a candidate policy in place of the skill's own");
+  c.add_option("--policy", o.policy,
+               "Dynamic: a candidate policy in place of the skill's own (a registered one, or "
+               "ws://HOST:PORT); with --probe-remote, the server to probe");
+  AddPolicyMappingOption(c, o.policy_mapping);
   c.add_flag("--probe-remote", o.probe_remote,
              "Static: one call to the served policy (--policy ws://HOST:PORT or the manifest's "
              "server), its reply checked against the bound action groups");

@@ -16,6 +16,7 @@ struct GateOptions {
   bool dynamic = false;         // also re-run every recorded suite and compare
   std::optional<int> episodes;  // dynamic: only the first N episodes of each recorded suite
   std::string policy;           // dynamic: a candidate policy in place of the skill's own
+  std::string policy_mapping;   // a served policy's observation mapping (--policy-mapping)
   // Static: one policy call to the served policy (--policy ws://..., or the manifest's
   // policy_extras.server), its reply checked against the bound action groups. Plain gates never
   // contact a server.

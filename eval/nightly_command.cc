@@ -5,6 +5,7 @@
 #include <ctime>
 #include <sstream>
 
+#include "core/error.h"
 #include "eval/build_info.h"
 #include "eval/cli.h"
 #include "eval/command.h"
@@ -46,10 +47,10 @@ std::vector<manifest::Suite> SuitesOf(const manifest::Manifest& m,
 
 // One finished suite run, judged against the skill's record as rsim gate --dynamic judges it.
 NightlyRun RunOf(const std::string& skill, const std::string& suite, nlohmann::json result,
-                 const fs::path& manifest) {
+                 const fs::path& manifest, bool same_policy) {
   NightlyRun run{.skill = skill, .suite = suite, .result = std::move(result)};
   if (const std::optional<nlohmann::json> record = ReadRecord(manifest, suite)) {
-    run.verdict = JudgeAgainstRecord(*record, run.result, skill, /*same_policy=*/true);
+    run.verdict = JudgeAgainstRecord(*record, run.result, skill, same_policy);
   }
   return run;
 }
@@ -77,6 +78,8 @@ void FilmEpisodes(const Workspace& ws, const NightlyOptions& options, const fs::
     film.seed = static_cast<std::uint64_t>(suite.base_seed + index);
     film.video = (fs::path(options.out) / run.skill / name).string();
     film.renderer = options.renderer;
+    film.policy = options.policy;
+    film.policy_mapping = options.policy_mapping;
     std::ostringstream video_out, video_err;
     if (RunCommand(ws, film, video_out, video_err) != kExitOk) continue;
     run.videos.push_back(
@@ -120,7 +123,15 @@ int NightlyCommand(const Workspace& ws, const NightlyOptions& options, std::ostr
   // Every (skill, suite) pair first, so that progress can say "3/12".
   std::vector<std::pair<fs::path, std::vector<manifest::Suite>>> plan;
   std::size_t total = 0;
-  for (const auto& file : ws.SkillManifests()) {
+  if (!options.policy.empty() && options.skills.empty()) {
+    ThrowInputError("--policy", "one policy in place of every skill's own",
+                    "--policy with the skills it stands in for: --skill NAME (repeatable)", {},
+                    options.policy);
+  }
+  std::vector<fs::path> files;
+  for (const std::string& skill : options.skills) files.push_back(ws.ResolveSkill(skill));
+  if (options.skills.empty()) files = ws.SkillManifests();
+  for (const auto& file : files) {
     plan.emplace_back(file, SuitesOf(manifest::LoadManifest(file, context).manifest, suites));
     total += plan.back().second.size();
   }
@@ -136,6 +147,8 @@ int NightlyCommand(const Workspace& ws, const NightlyOptions& options, std::ostr
       eval.jobs = options.jobs;
       eval.out = (dir / skill / suite.id).string();
       eval.renderer = options.renderer;
+      eval.policy = options.policy;
+      eval.policy_mapping = options.policy_mapping;
       eval.progress_label = "  " + skill + " / " + suite.id;
       eval.command_line = options.command_line;
       nlohmann::json result;
@@ -151,8 +164,16 @@ int NightlyCommand(const Workspace& ws, const NightlyOptions& options, std::ostr
                         .suite = suite.id,
                         .problem = std::string("does not fit: ") + e.what()});
         continue;
+      } catch (const Error& e) {
+        // A server that is down, a bad file: tonight's entry for this suite, not the end of the
+        // night.
+        err << "  could not run: " << e.what() << '\n';
+        runs.push_back({.skill = skill,
+                        .suite = suite.id,
+                        .problem = std::string("could not run: ") + e.what()});
+        continue;
       }
-      NightlyRun run = RunOf(skill, suite.id, std::move(result), file);
+      NightlyRun run = RunOf(skill, suite.id, std::move(result), file, options.policy.empty());
       if (options.videos) FilmEpisodes(ws, options, file, suite, run);
       out << (run.failed() ? "FAIL " : "ok   ") << skill << " / " << suite.id << ": score "
           << FormatScore(run.result["summary"]["score"].get<double>()) << " over "
@@ -179,6 +200,11 @@ void AddNightlyFlags(CLI::App& c, NightlyOptions& o) {
   c.add_flag(
       "--no-videos", [&o](std::int64_t) { o.videos = false; },
       "Skip filming episodes (failed ones first, else the first) of each suite");
+  c.add_option("--skill", o.skills, "Only this skill (repeatable; default: every skill)");
+  c.add_option("--policy", o.policy,
+               "A candidate in place of each --skill's own policy: a registered one, or "
+               "ws://HOST:PORT for a policy served over openpi's WebSocket protocol");
+  AddPolicyMappingOption(c, o.policy_mapping);
 }
 
 }  // namespace rsim::eval

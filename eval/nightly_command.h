@@ -2,6 +2,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "eval/cli_forward.h"
 #include "eval/workspace.h"
@@ -14,6 +15,11 @@ struct NightlyOptions {
   bool videos = true;  // film up to two failed episodes of each suite (else its first)
   std::string renderer = "auto";
   std::string command_line;
+  std::vector<std::string> skills;  // --skill: only these (default: every skill under rskills/)
+  // --policy: a candidate in place of each skill's own (a registered one, or ws://HOST:PORT);
+  // one server serves one policy, so it needs --skill.
+  std::string policy;
+  std::string policy_mapping;  // a served policy's observation mapping (--policy-mapping)
 };
 
 // Runs every runnable skill's suites (a skill whose own policy rsim can run), judges each against

@@ -51,6 +51,7 @@ std::vector<std::unique_ptr<Session>> OpenSessions(const Workspace& ws,
     so.embodiment = suite.embodiment;
     so.task = task;
     so.policy = options.policy;
+    so.policy_mapping = options.policy_mapping;
     so.default_width = static_cast<int>(suite.render.width);
     so.default_height = static_cast<int>(suite.render.height);
     so.shadows = suite.render.shadows;

@@ -38,6 +38,7 @@ struct EvalOptions {
   int jobs = 1;
   std::optional<int> episodes;  // fewer than the suite's: a smoke run (never recorded)
   std::string policy;           // override: never recorded
+  std::string policy_mapping;   // a served policy's observation mapping (--policy-mapping)
   std::string out;              // default: results/runs/<suite>__<skill>__<utc>
   bool record = false;
   std::string shard;  // "K/N"

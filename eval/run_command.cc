@@ -234,9 +234,7 @@ void AddRunFlags(CLI::App& c, RunOptions& o) {
   c.add_option("--policy", o.policy,
                "Registered policy instead of the skill's own (scripted, hold, random, zero), or "
                "ws://HOST:PORT for a policy served over openpi's WebSocket protocol");
-  c.add_option("--policy-mapping", o.policy_mapping,
-               "A served policy's observation mapping (aloha_sim, libero; default: the "
-               "embodiment's)");
+  AddPolicyMappingOption(c, o.policy_mapping);
   c.add_option("--episodes", o.episodes, "Number of episodes")->capture_default_str();
   c.add_option("--max-steps", o.max_steps, "Control steps per episode (default: the task's)")
       ->check(CLI::PositiveNumber);

@@ -31,6 +31,7 @@ namespace rsim::eval {
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
@@ -284,6 +285,56 @@ TEST(RemotePolicyTest, ProbeRemoteGatesOnTheReplyAndPlainGatesNeedNoServer) {
   EXPECT_THAT(plain.out, Not(HasSubstr("remote probe")));
 }
 
+// The `rsim` mapping sends what the in-process policy sees: each required camera as rendered (the
+// skill's 128x96, not resized), the state and the prompt.
+TEST(RemotePolicyTest, TheRsimMappingSendsTheFramesAsRendered) {
+  ServerProcess describe = TestServer("describe");
+  const fs::path json = rsim::testing::UniqueTempPath("rsim_remote_rsim") += ".json";
+  const CliRun run = Cli({"run", "--skill", "act-aloha", "--policy", describe.url(),
+                          "--policy-mapping", "rsim", "--max-steps", "2", "--json", json.string()});
+  ASSERT_EQ(run.code, kExitOk) << run.err;
+  const nlohmann::json result = ReadJsonFile(json);
+  fs::remove(json);
+  EXPECT_EQ(result["episodes"][0]["outcome"], "policy_error");
+  EXPECT_THAT(result["episodes"][0]["detail"].get<std::string>(),
+              HasSubstr("KeyError: the test server got observation/images/top uint8[96, 128, 3]; "
+                        "observation/state float64[14]; prompt str"));
+  const CliRun unknown = Cli({"run", "--skill", "act-aloha", "--policy", describe.url(),
+                              "--policy-mapping", "rsim_raw", "--max-steps", "2"});
+  EXPECT_EQ(unknown.code, kExitBadInput);
+  EXPECT_THAT(unknown.err, AllOf(HasSubstr("--policy-mapping"), HasSubstr("rsim_raw"),
+                                 HasSubstr("aloha_sim, libero or rsim")));
+}
+
+// A nightly can stand a served candidate in for named skills; a skill whose declared server is
+// down is tonight's entry for it, not the end of the night.
+TEST(RemotePolicyTest, NightlyServesNamedSkillsAndOutlivesAServerThatIsDown) {
+  ServerProcess hold = TestServer("hold");
+  const ServedSkillWorkspace ws("ws://127.0.0.1:9");  // declared server: nothing serves there
+  for (const auto& e : fs::directory_iterator(ws.root() / "eval" / "suites")) {
+    if (e.path().stem() != "rsim_test_remote") fs::remove(e.path());
+  }
+  const CliRun served = Cli({"nightly", "--out", (ws.root() / "served").string(), "--skill",
+                             "skill", "--policy", hold.url(), "--no-videos"});
+  EXPECT_EQ(served.code, kExitOk) << served.err;
+  EXPECT_THAT(served.out, HasSubstr("ok   skill / rsim_test_remote: score"));
+  const nlohmann::json result =
+      ReadJsonFile(ws.root() / "served" / "skill" / "rsim_test_remote" / "result.json");
+  EXPECT_EQ(result["policy"], "remote");
+  EXPECT_EQ(Column(result, "outcome"),
+            (std::vector<std::string>{"completed", "completed", "completed"}));
+
+  const CliRun down = Cli({"nightly", "--out", (ws.root() / "down").string(), "--no-videos"});
+  EXPECT_EQ(down.code, kExitGateFailed) << down.err;
+  EXPECT_THAT(down.err, AllOf(HasSubstr("could not run: "), HasSubstr("ws://127.0.0.1:9")));
+  EXPECT_TRUE(fs::exists(ws.root() / "down" / "index.html"));
+
+  const CliRun unnamed =
+      Cli({"nightly", "--out", (ws.root() / "x").string(), "--policy", hold.url(), "--no-videos"});
+  EXPECT_EQ(unnamed.code, kExitBadInput);
+  EXPECT_THAT(unnamed.err, AllOf(HasSubstr("--policy"), HasSubstr("--skill NAME")));
+}
+
 // openpi-client's own codec and the websockets library on the other end.
 TEST(RemotePolicyTest, AgainstAServerOnOpenpiClientsCodec) {
   const fs::path python = kRoot / ".venv-openpi" / "bin" / "python";
@@ -305,6 +356,26 @@ TEST(RemotePolicyTest, AgainstAServerOnOpenpiClientsCodec) {
   EXPECT_EQ(invalid.result["episodes"][0]["outcome"], "action_invalid");
   EXPECT_THAT(invalid.result["episodes"][0]["detail"].get<std::string>(),
               HasSubstr("float32[10, 7]"));
+}
+
+// The skill's own export served by onnxruntime (serve.py --policy onnx) on the `rsim` mapping:
+// the whole equivalence path runs (scripts/openpi/equivalence.sh times it over a full suite).
+TEST(RemotePolicyTest, TheSkillsExportServedByOnnxruntimeRunsItsEpisodes) {
+  const fs::path python = kRoot / ".venv-openpi" / "bin" / "python";
+  if (!fs::exists(python)) {
+    GTEST_SKIP() << "no .venv-openpi: run bash scripts/openpi/setup_venv.sh for this test";
+  }
+  ServerProcess onnx({python.string(), (kRoot / "scripts/openpi/serve.py").string(), "--policy",
+                      "onnx", "--model", (kRoot / "rskills/act-aloha/act.onnx").string()});
+  ASSERT_GT(onnx.port(), 0);
+  const fs::path json = rsim::testing::UniqueTempPath("rsim_remote_onnx") += ".json";
+  const CliRun run = Cli({"run", "--skill", "act-aloha", "--policy", onnx.url(), "--policy-mapping",
+                          "rsim", "--max-steps", "20", "--json", json.string()});
+  ASSERT_EQ(run.code, kExitOk) << run.err;
+  const nlohmann::json result = ReadJsonFile(json);
+  fs::remove(json);
+  EXPECT_EQ(result["episodes"][0]["outcome"], "completed")
+      << result["episodes"][0].value("detail", "");
 }
 
 }  // namespace
