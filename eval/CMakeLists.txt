@@ -13,6 +13,7 @@ add_library(rsim_eval
   bench_loops.cc
   bench_peers.cc
   bench_probe.cc
+  bench_remote.cc
   build_info.cc
   check_command.cc
   collect_command.cc

@@ -13,15 +13,17 @@
 #include "eval/bench_loops.h"
 #include "eval/bench_peers.h"
 #include "eval/bench_probe.h"
+#include "eval/bench_remote.h"
 #include "eval/build_info.h"
 #include "eval/command.h"
 #include "eval/results.h"
 #include "eval/session.h"
 #include "sim/mujoco_errors.h"
 
-// `rsim bench`, step 4: the report. Probing (eval/bench_probe.h), the bare loops
-// (eval/bench_loops.h) and the peers (eval/bench_peers.h) measure; this file runs them in order
-// and writes one JSON report of ratios, notes, targets, raw numbers and host noise.
+// `rsim bench`, step 5: the report. Probing (eval/bench_probe.h), the bare loops
+// (eval/bench_loops.h), the peers (eval/bench_peers.h) and the served path (eval/bench_remote.h)
+// measure; this file runs them in order and writes one JSON report of ratios, notes, targets, raw
+// numbers and host noise.
 
 namespace rsim::eval {
 
@@ -179,8 +181,14 @@ int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream&
   report["gl"] = render.gl;
   const bench::OnnxComparison onnx = bench::CompareOnnx(ws, options.peer_python, sizes, out);
   const bench::GymAlohaComparison gym = bench::CompareGymAloha(ws, options.peer_python, sizes, out);
+  const bench::RemoteComparison remote = bench::CompareRemote(ws, sizes, out);
   AddRatios(report, physics, render, onnx, gym);
   report["raw"] = Raw(physics, render, onnx, gym);
+  report["ratios"]["remote_vs_in_process"] = remote.ratio;
+  report["ratio_notes"]["remote_vs_in_process"] = remote.note;
+  report["remote_overhead_ms"] = remote.overhead_ms;
+  report["targets"]["remote_overhead_ms"] = "<= 1.0";
+  report["raw"]["remote_policy_call"] = remote.raw;
   const HostNoise noise =
       MeasureHostNoise(physics.bare_1_thread, physics.bare_2_threads, render.bare_ms);
   report["host_noise"] = HostNoiseJson(noise);
