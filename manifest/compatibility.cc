@@ -35,13 +35,6 @@ class Checker {
   std::vector<Check>& checks_;
 };
 
-const SceneActuator* FindActuator(const SceneSurface& scene, std::string_view name) {
-  for (const auto& a : scene.actuators) {
-    if (a.name == name) return &a;
-  }
-  return nullptr;
-}
-
 std::string GroupSummary(const ActionGroup& g) {
   return g.control_mode + " (group " + std::to_string(g.group) + ", " + std::to_string(g.n_dof) +
          " dof, key " + g.vla_action_key + ")";
@@ -116,6 +109,40 @@ nlohmann::json CompatibilityReport::ToJson() const {
   return j;
 }
 
+ResolvedActuator ResolveActuator(const ActuatorRef& ref, const SceneSurface& scene) {
+  const int count = static_cast<int>(scene.actuators.size());
+  if (ref.index) {
+    if (*ref.index < count) return {static_cast<int>(*ref.index), ""};
+    return {-1, "index " + std::to_string(*ref.index) + " is past the scene's " +
+                    std::to_string(count) + " actuators (0 ... " + std::to_string(count - 1) + ")"};
+  }
+  std::vector<int> found;
+  for (int i = 0; i < count; ++i) {
+    const SceneActuator& a = scene.actuators[static_cast<std::size_t>(i)];
+    const bool match = ref.joint ? a.transmission == "joint" && a.target == *ref.joint
+                                 : !ref.name.empty() && a.name == ref.name;
+    if (match) found.push_back(i);
+  }
+  if (found.size() == 1) return {found.front(), ""};
+  if (found.empty()) {
+    return {-1, ref.joint ? "no actuator drives joint '" + *ref.joint + "' in " + scene.source
+                          : "no actuator named '" + ref.name + "' in " + scene.source};
+  }
+  std::string which;
+  for (const int i : found) which += (which.empty() ? "" : ", ") + DescribeSceneActuator(scene, i);
+  return {-1,
+          "ambiguous: " + std::to_string(found.size()) + " actuators " +
+              (ref.joint ? "drive joint '" + *ref.joint + "'" : "are named '" + ref.name + "'") +
+              " (" + which + "); bind one by index, e.g. {index: " + std::to_string(found.front()) +
+              "}"};
+}
+
+std::string DescribeSceneActuator(const SceneSurface& scene, int index) {
+  const SceneActuator& a = scene.actuators[static_cast<std::size_t>(index)];
+  if (!a.name.empty()) return a.name;
+  return "#" + std::to_string(index) + " (unnamed, drives " + a.target + ")";
+}
+
 std::vector<Check> VerifyRobotAgainstScene(const RobotDescription& robot,
                                            const SceneSurface& scene) {
   std::vector<Check> checks;
@@ -137,40 +164,53 @@ std::vector<Check> VerifyRobotAgainstScene(const RobotDescription& robot,
     c.Add(subject, "camera " + camera.name + " exists in the scene", found,
           "MJCF camera '" + camera.mjcf_name() + "'", found ? "" : "scene cameras: " + Join(names));
   }
-  std::set<std::string> declared;
+  const bool groups_from_mjcf = robot.actuator_groups == "mjcf";
+  std::set<int> declared;
+  // One actuator of a dof: the dof's own, or its mirror, which must drive the mirrored joint.
+  auto check_actuator = [&](const ActionGroup& group, const ActionDof& dof, const ActuatorRef& ref,
+                            bool mirror) {
+    const std::string what = ref.Describe() +
+                             (mirror ? " mirrors " + dof.joint + " in" : " serves") + " group " +
+                             std::to_string(group.group) + " (" + group.control_mode + ")";
+    const ResolvedActuator resolved = ResolveActuator(ref, scene);
+    if (resolved.index < 0) {
+      c.Add(subject, what, false, "an MJCF actuator: " + ref.Describe(), resolved.problem);
+      return;
+    }
+    declared.insert(resolved.index);
+    const SceneActuator& a = scene.actuators[static_cast<std::size_t>(resolved.index)];
+    const auto modes = ModesServedBy(a);
+    const bool type_ok = std::find(modes.begin(), modes.end(), group.control_mode) != modes.end();
+    const bool group_ok = !groups_from_mjcf || a.group == group.group;
+    const JointDescription* joint = robot.FindJoint(dof.joint);
+    // A mirror drives its own joint (the other finger); the dof's joint is the leader's.
+    const bool target_ok =
+        mirror || joint == nullptr || a.transmission != "joint" || a.target == joint->mjcf_name();
+    // Which actuator a joint or an index chose, so the report shows it.
+    std::string found = ref.name.empty() ? DescribeSceneActuator(scene, resolved.index) + "; " : "";
+    if (!group_ok) found += "MJCF group " + std::to_string(a.group) + "; ";
+    if (!type_ok)
+      found += a.servo + " actuator on a " + a.transmission + " (serves " + Join(modes) + "); ";
+    if (!target_ok) found += "drives joint " + a.target + "; ";
+    c.Add(subject, what, group_ok && type_ok && target_ok,
+          (groups_from_mjcf ? "MJCF group " + std::to_string(group.group) + ", " : "") +
+              "an actuator serving " + group.control_mode +
+              (joint && !mirror ? ", driving " + joint->mjcf_name() : ""),
+          found);
+  };
   for (const auto& group : robot.action_groups) {
     for (const auto& dof : group.dofs) {
-      declared.insert(dof.actuator);
-      const std::string what = "actuator " + dof.actuator + " serves group " +
-                               std::to_string(group.group) + " (" + group.control_mode + ")";
-      const SceneActuator* a = FindActuator(scene, dof.actuator);
-      if (a == nullptr) {
-        c.Add(subject, what, false, "an MJCF actuator named '" + dof.actuator + "'",
-              "no such actuator in " + scene.source);
-        continue;
-      }
-      const auto modes = ModesServedBy(*a);
-      const bool type_ok = std::find(modes.begin(), modes.end(), group.control_mode) != modes.end();
-      const bool group_ok = a->group == group.group;
-      const JointDescription* joint = robot.FindJoint(dof.joint);
-      const bool target_ok =
-          joint == nullptr || a->transmission != "joint" || a->target == joint->mjcf_name();
-      std::string found;
-      if (!group_ok) found += "MJCF group " + std::to_string(a->group) + "; ";
-      if (!type_ok)
-        found += a->servo + " actuator on a " + a->transmission + " (serves " + Join(modes) + "); ";
-      if (!target_ok) found += "drives joint " + a->target + "; ";
-      c.Add(subject, what, group_ok && type_ok && target_ok,
-            "MJCF group " + std::to_string(group.group) + ", an actuator serving " +
-                group.control_mode + (joint ? ", driving " + joint->mjcf_name() : ""),
-            found);
+      check_actuator(group, dof, dof.actuator, false);
+      if (dof.mirrored_by) check_actuator(group, dof, *dof.mirrored_by, true);
     }
   }
-  for (const auto& a : scene.actuators) {
-    if (declared.count(a.name) == 0) {
-      c.Add(subject, "scene actuator " + a.name + " belongs to a declared group", false,
-            "every MJCF actuator listed in an action group",
-            "undeclared (MJCF group " + std::to_string(a.group) + ")");
+  for (int i = 0; i < static_cast<int>(scene.actuators.size()); ++i) {
+    if (declared.count(i) == 0) {
+      c.Add(subject,
+            "scene actuator " + DescribeSceneActuator(scene, i) + " belongs to a declared group",
+            false, "every MJCF actuator listed in an action group",
+            "undeclared (MJCF group " +
+                std::to_string(scene.actuators[static_cast<std::size_t>(i)].group) + ")");
     }
   }
   return checks;

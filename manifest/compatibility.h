@@ -98,9 +98,21 @@ struct RenderRequest {
   std::optional<std::int64_t> height;
 };
 
+// Where an ActuatorRef lands in a scene: the index into scene.actuators (the compiled model's
+// order), or -1 and the reason: no actuator of that name, none or several driving the joint
+// (several: bind one by index, as the message says), an index past the last actuator.
+struct ResolvedActuator {
+  int index = -1;
+  std::string problem;
+};
+ResolvedActuator ResolveActuator(const ActuatorRef& ref, const SceneSurface& scene);
+// A scene actuator for messages: "left/waist", or "#6 (unnamed, drives vx300s_left/...)".
+std::string DescribeSceneActuator(const SceneSurface& scene, int index);
+
 // Verifies that `robot` describes `scene`: its joints, cameras and actuators exist, every actuator
-// of each group sits in that MJCF group with a type that serves the group's control mode and
-// drives the dof's joint, and every scene actuator belongs to a declared group.
+// of each group (and each mirror) has a type that serves the group's control mode and drives the
+// dof's joint, sits in that MJCF group unless the robot file assigns the groups, and every scene
+// actuator belongs to a declared group.
 std::vector<Check> VerifyRobotAgainstScene(const RobotDescription& robot,
                                            const SceneSurface& scene);
 

@@ -1,6 +1,7 @@
 #include "manifest/robot_description.h"
 
 #include <algorithm>
+#include <regex>
 #include <set>
 
 #include "manifest/field_reader.h"
@@ -32,12 +33,62 @@ void ParseCamera(ObjectReader& r, CameraDescription& c) {
   r.Required("vla_feature_key", c.vla_feature_key, String({.min_length = 1}));
 }
 
+struct ActuatorSelector {
+  std::optional<std::string> joint;
+  std::optional<std::int64_t> index;
+};
+
+void ParseActuatorSelector(ObjectReader& r, ActuatorSelector& s) {
+  r.Optional("joint", s.joint, Name(), "the MJCF joint the actuator drives");
+  r.Optional("index", s.index, Integer({.minimum = 0}),
+             "the actuator's index in the compiled model");
+  if (!r.schema_mode() && s.joint.has_value() == s.index.has_value()) {
+    r.context().ErrorAtPath(r.path(), "an actuator is chosen by one of joint or index",
+                            s.joint ? "both" : "neither", "{joint: J} or {index: N}");
+  }
+}
+
+// An actuator: its name, or {joint: J}, or {index: N}.
+Spec<ActuatorRef> Actuator() {
+  const Spec<std::string> name = Name();
+  const Spec<ActuatorSelector> selector =
+      ObjectOf<ActuatorSelector>("ActuatorSelector", ParseActuatorSelector);
+  Spec<ActuatorRef> spec;
+  spec.read = [name, selector](Context& ctx, const YAML::Node& node,
+                               const std::string& path) -> std::optional<ActuatorRef> {
+    if (node.IsMap()) {
+      const std::optional<ActuatorSelector> s = selector.read(ctx, node, path);
+      if (!s) return std::nullopt;
+      return ActuatorRef{{}, s->joint, s->index};
+    }
+    if (node.IsScalar() && !std::regex_match(node.Scalar(), std::regex(patterns::kIdentifier))) {
+      const bool digits = !node.Scalar().empty() &&
+                          node.Scalar().find_first_not_of("0123456789") == std::string::npos;
+      ctx.Error(
+          node, path, "malformed actuator", "\"" + node.Scalar() + "\"",
+          "an actuator name (letters, digits, _./-), {joint: J} or {index: N}",
+          digits ? "an actuator chosen by index is written {index: " + node.Scalar() + "}" : "");
+      return std::nullopt;
+    }
+    std::optional<std::string> n = name.read(ctx, node, path);
+    if (!n) return std::nullopt;
+    return ActuatorRef{*n, std::nullopt, std::nullopt};
+  };
+  spec.schema = [name, selector](Context& ctx) {
+    return nlohmann::json{{"oneOf", {name.schema(ctx), selector.schema(ctx)}}};
+  };
+  return spec;
+}
+
 void ParseDof(ObjectReader& r, ActionDof& d) {
   r.Required("joint", d.joint, Name());
-  r.Required("actuator", d.actuator, Name());
+  r.Required("actuator", d.actuator, Actuator(),
+             "the MJCF actuator: its name, {joint: J} (the one driving J) or {index: N}");
   r.Default("scale", d.scale, Number(), "ctrl = scale * action + offset");
   r.Default("offset", d.offset, Number());
   r.Optional("gripper_convention", d.gripper_convention, Enum(GripperConventions()));
+  r.Optional("mirrored_by", d.mirrored_by, Actuator(),
+             "a second actuator driven with the negated ctrl (a finger pair driven +g and -g)");
 }
 
 void ParseGroup(ObjectReader& r, ActionGroup& g) {
@@ -47,6 +98,9 @@ void ParseGroup(ObjectReader& r, ActionGroup& g) {
   r.Required("n_dof", g.n_dof, Integer({.minimum = 1}));
   r.Required("dofs", g.dofs, ListOf(ObjectOf<ActionDof>("ActionDof", ParseDof), {.min_items = 1}),
              "one entry per action dimension, in action order");
+  r.Default("arithmetic", g.arithmetic, Enum(EnumSet{"arithmetic", {"float64", "float32"}}),
+            "float32: the action rounded to float32 and mapped in float32, as NumPy 2 maps a "
+            "float32 action");
 }
 
 void ParseState(ObjectReader& r, StateDescription& s) {
@@ -64,6 +118,10 @@ void ParseRobotFields(ObjectReader& r, RobotDescription& robot) {
              "open tags; a canonical robot carries its embodiment's tag");
   r.Required("mjcf", robot.mjcf, String({.min_length = 1}),
              "the robot's MJCF, relative to this file's folder");
+  r.Default("actuator_groups", robot.actuator_groups,
+            Enum(EnumSet{"actuator group source", {"mjcf", "robot_file"}}),
+            "mjcf: a group is the MJCF actuators of its number; robot_file: the actuators listed "
+            "here (a reference scene whose actuators carry no groups)");
   r.Required("joints", robot.joints,
              ListOf(ObjectOf<JointDescription>("Joint", ParseJoint), {.min_items = 1}));
   r.Default("cameras", robot.cameras, ListOf(ObjectOf<CameraDescription>("Camera", ParseCamera)));
@@ -87,6 +145,12 @@ void CheckUnique(Context& ctx, const std::vector<T>& items, Key key, const std::
 }
 
 }  // namespace
+
+std::string ActuatorRef::Describe() const {
+  if (joint) return "the actuator driving joint '" + *joint + "'";
+  if (index) return "actuator #" + std::to_string(*index);
+  return "actuator " + name;
+}
 
 std::vector<std::string> ActionGroup::joint_order() const {
   std::vector<std::string> order;
@@ -129,7 +193,7 @@ LoadedRobot ParseRobot(const YamlDocument& document) {
   CheckUnique(
       ctx, robot.action_groups, [](const auto& g) { return std::to_string(g.group); },
       "action_groups", "group");
-  std::set<std::string> actuators;
+  std::set<std::string> actuators;  // by description: a name, a joint or an index once each
   for (std::size_t gi = 0; gi < robot.action_groups.size(); ++gi) {
     const ActionGroup& g = robot.action_groups[gi];
     const std::string gp = "action_groups[" + std::to_string(gi) + "]";
@@ -148,8 +212,12 @@ LoadedRobot ParseRobot(const YamlDocument& document) {
                         "a joint declared under joints",
                         near.empty() ? "" : "did you mean '" + near + "'?");
       }
-      if (!actuators.insert(d.actuator).second) {
-        ctx.ErrorAtPath(dp + ".actuator", "actuator bound twice", "'" + d.actuator + "'",
+      if (!actuators.insert(d.actuator.Describe()).second) {
+        ctx.ErrorAtPath(dp + ".actuator", "actuator bound twice", d.actuator.Describe(),
+                        "each actuator in one dof of one group");
+      }
+      if (d.mirrored_by && !actuators.insert(d.mirrored_by->Describe()).second) {
+        ctx.ErrorAtPath(dp + ".mirrored_by", "actuator bound twice", d.mirrored_by->Describe(),
                         "each actuator in one dof of one group");
       }
       if (d.scale == 0.0) {

@@ -39,13 +39,29 @@ struct CameraDescription {
   const std::string& mjcf_name() const { return mjcf_camera ? *mjcf_camera : name; }
 };
 
+// Which MJCF actuator a DoF drives: by name (rsim's own scenes), or, for MJCF as others write it
+// (gym-aloha's actuators have no names), by the joint it drives or by its index in the compiled
+// model. Exactly one is set. ResolveActuator (manifest/compatibility.h) finds it in a scene.
+struct ActuatorRef {
+  std::string name;                   // the MJCF actuator's name
+  std::optional<std::string> joint;   // the MJCF joint it drives (joint transmission)
+  std::optional<std::int64_t> index;  // its index in the compiled model, 0-based
+
+  // "actuator left/waist", "the actuator driving joint 'vx300s_left/waist'", "actuator #6".
+  std::string Describe() const;
+  bool operator==(const ActuatorRef&) const = default;
+};
+
 // One degree of freedom of an action group: ctrl = scale * action + offset on `actuator`.
 struct ActionDof {
   std::string joint;     // a JointDescription name
-  std::string actuator;  // the MJCF actuator name
+  ActuatorRef actuator;  // written as a name, {joint: J} or {index: N}
   double scale = 1.0;
   double offset = 0.0;
   std::optional<std::string> gripper_convention;  // set on gripper DoFs
+  // A second actuator driven with the negated ctrl: a gripper whose two fingers have their own
+  // actuators, driven with +g and -g (gym-aloha's ViperX).
+  std::optional<ActuatorRef> mirrored_by;
 };
 
 struct ActionGroup {
@@ -54,6 +70,10 @@ struct ActionGroup {
   std::string vla_action_key;
   std::int64_t n_dof = 0;
   std::vector<ActionDof> dofs;  // in action order
+  // "float64": ctrl = scale * action + offset in double. "float32": the action rounded to float32
+  // and the affine map computed in float32, as NumPy 2 computes it for a float32 action
+  // (gym-aloha's gripper unnormalisation).
+  std::string arithmetic = "float64";
 
   std::vector<std::string> joint_order() const;
 };
@@ -70,6 +90,10 @@ struct RobotDescription {
   std::string embodiment_kind;
   std::vector<std::string> embodiment_tags;
   std::string mjcf;  // path relative to the robot file's folder
+  // "mjcf": each action group is the MJCF actuators of that group number (rsim's own scenes).
+  // "robot_file": the groups are the actuators this file lists, whatever their MJCF group (a
+  // reference scene whose actuators carry none).
+  std::string actuator_groups = "mjcf";
   std::vector<JointDescription> joints;
   std::vector<CameraDescription> cameras;
   std::vector<ActionGroup> action_groups;

@@ -12,6 +12,8 @@ add_library(rsim_sim
   scene_task.cc
   task.cc
 )
+# A float32 action group maps as NumPy does: product and sum rounded apart, on any -march.
+set_source_files_properties(action_map.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 add_library(rsim::sim ALIAS rsim_sim)
 rsim_target_defaults(rsim_sim)
 target_link_libraries(rsim_sim PUBLIC rsim::manifest mujoco::mujoco)

@@ -3,23 +3,41 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "sim/scene.h"
+
+// Built with -ffp-contract=off (sim/CMakeLists.txt): a float32 group's product and sum round
+// separately, as NumPy's do.
 
 namespace rsim::sim {
 namespace {
 
-void AddGroup(const mjModel& model, const manifest::RobotDescription& robot,
-              const manifest::ActionGroup& group, std::vector<DofMap>& dofs) {
+int Resolve(const manifest::SceneSurface& surface, const manifest::ActionGroup& group,
+            const manifest::ActuatorRef& ref) {
+  const manifest::ResolvedActuator resolved = manifest::ResolveActuator(ref, surface);
+  if (resolved.index < 0) {
+    throw Error("action group " + std::to_string(group.group) + ": " + ref.Describe() + ": " +
+                resolved.problem);
+  }
+  return resolved.index;
+}
+
+void AddGroup(const mjModel& model, const manifest::SceneSurface& surface,
+              const manifest::RobotDescription& robot, const manifest::ActionGroup& group,
+              std::vector<DofMap>& dofs) {
   for (const manifest::ActionDof& dof : group.dofs) {
     DofMap map;
     map.joint = dof.joint;
-    map.actuator = dof.actuator;
+    map.actuator = dof.actuator.Describe();
     map.scale = dof.scale;
     map.offset = dof.offset;
+    map.float32 = group.arithmetic == "float32";
     map.is_gripper = dof.gripper_convention.has_value();
-    map.actuator_id = mj_name2id(&model, mjOBJ_ACTUATOR, dof.actuator.c_str());
-    if (map.actuator_id < 0) {
-      throw Error("action group " + std::to_string(group.group) + ": no actuator '" + dof.actuator +
-                  "' in the compiled scene");
+    map.actuator_id = Resolve(surface, group, dof.actuator);
+    if (dof.mirrored_by) {
+      map.mirror_id = Resolve(surface, group, *dof.mirrored_by);
+      map.mirror_ctrl_limited = model.actuator_ctrllimited[map.mirror_id] != 0;
+      map.mirror_ctrl_min = model.actuator_ctrlrange[2 * map.mirror_id];
+      map.mirror_ctrl_max = model.actuator_ctrlrange[2 * map.mirror_id + 1];
     }
     const manifest::JointDescription* joint = robot.FindJoint(dof.joint);
     const std::string mjcf_joint = joint != nullptr ? joint->mjcf_name() : dof.joint;
@@ -42,17 +60,19 @@ void AddGroup(const mjModel& model, const manifest::RobotDescription& robot,
 ActionMap ActionMap::Build(const mjModel& model, const manifest::RobotDescription& robot,
                            const std::vector<manifest::ActuatorBinding>& bindings) {
   ActionMap map;
+  const manifest::SceneSurface surface = ExtractSurface(model, "the compiled scene");
   for (const auto& binding : bindings) {
     const manifest::ActionGroup* group = robot.FindGroup(binding.group);
     if (group == nullptr) throw Error("no action group " + std::to_string(binding.group));
-    AddGroup(model, robot, *group, map.dofs_);
+    AddGroup(model, surface, robot, *group, map.dofs_);
   }
   return map;
 }
 
 ActionMap ActionMap::BuildAll(const mjModel& model, const manifest::RobotDescription& robot) {
   ActionMap map;
-  for (const auto& group : robot.action_groups) AddGroup(model, robot, group, map.dofs_);
+  const manifest::SceneSurface surface = ExtractSurface(model, "the compiled scene");
+  for (const auto& group : robot.action_groups) AddGroup(model, surface, robot, group, map.dofs_);
   return map;
 }
 
@@ -60,7 +80,22 @@ int ActionMap::Apply(std::span<const double> action, mjData& data) const {
   int clamped = 0;
   for (std::size_t i = 0; i < dofs_.size(); ++i) {
     const DofMap& dof = dofs_[i];
-    double ctrl = dof.scale * action[i] + dof.offset;
+    double ctrl = 0;
+    if (dof.float32) {
+      const float product = static_cast<float>(action[i]) * static_cast<float>(dof.scale);
+      ctrl = product + static_cast<float>(dof.offset);  // a float32 sum, then widened
+    } else {
+      ctrl = dof.scale * action[i] + dof.offset;
+    }
+    if (dof.mirror_id >= 0) {
+      double mirror = -ctrl;
+      if (dof.mirror_ctrl_limited &&
+          (mirror < dof.mirror_ctrl_min || mirror > dof.mirror_ctrl_max)) {
+        mirror = std::clamp(mirror, dof.mirror_ctrl_min, dof.mirror_ctrl_max);
+        ++clamped;
+      }
+      data.ctrl[dof.mirror_id] = mirror;
+    }
     if (dof.ctrl_limited && (ctrl < dof.ctrl_min || ctrl > dof.ctrl_max)) {
       ctrl = std::clamp(ctrl, dof.ctrl_min, dof.ctrl_max);
       ++clamped;

@@ -19,8 +19,12 @@ namespace rsim::sim {
 
 struct DofMap {
   std::string joint;     // robot-file joint name
-  std::string actuator;  // MJCF actuator name
+  std::string actuator;  // the robot file's reference to it, for messages
   int actuator_id = -1;
+  int mirror_id = -1;  // an actuator driven with -ctrl (ActionDof::mirrored_by), or -1
+  double mirror_ctrl_min = 0, mirror_ctrl_max = 0;
+  bool mirror_ctrl_limited = false;
+  bool float32 = false;   // the group's arithmetic is float32 (ActionGroup::arithmetic)
   int qpos_address = -1;  // the driven joint's qpos, for the state vector
   int dof_address = -1;   // its qvel
   double scale = 1.0;     // ctrl = scale * action + offset
@@ -42,8 +46,9 @@ class ActionMap {
   std::size_t dim() const { return dofs_.size(); }
   const std::vector<DofMap>& dofs() const { return dofs_; }
 
-  // Writes ctrl = scale * action + offset for each DoF, clamped to ctrlrange. Returns how many
-  // values were clamped. `action.size()` must equal dim().
+  // Writes ctrl = scale * action + offset for each DoF (in float32 for a float32 group), and
+  // -ctrl on its mirror, each clamped to its ctrlrange. Returns how many values were clamped.
+  // `action.size()` must equal dim().
   int Apply(std::span<const double> action, mjData& data) const;
   // The state vector: each DoF's joint position in action units, (qpos - offset) / scale.
   void ReadState(const mjData& data, std::span<double> state) const;

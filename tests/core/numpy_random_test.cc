@@ -55,8 +55,7 @@ TEST(NumpyRandomStateTest, UniformReproducesGymAlohasInitialPoses) {
     NumpyRandomState insertion(seed);
     const std::vector<double> peg = {insertion.Uniform(0.1, 0.2), insertion.Uniform(0.4, 0.6),
                                      insertion.Uniform(0.05, 0.05)};
-    const std::vector<double> socket = {insertion.Uniform(-0.2, -0.1),
-                                        insertion.Uniform(0.4, 0.6),
+    const std::vector<double> socket = {insertion.Uniform(-0.2, -0.1), insertion.Uniform(0.4, 0.6),
                                         insertion.Uniform(0.05, 0.05)};
     for (int i = 0; i < 3; ++i) {
       EXPECT_EQ(peg[i], FromHex(row["peg_position"][i])) << "seed " << seed << " axis " << i;

@@ -67,6 +67,60 @@ TEST_F(CheckTest, InTreeActAlohaPasses) {
                                HasSubstr("action dim 14")));
 }
 
+// gym-aloha's own scene, as its wheel ships it (scripts/fetch_gym_aloha.sh unpacks it at set-up),
+// checked as a new user would: `rsim check --scene ... --robot ...`. Its actuators have no names
+// or groups, and each gripper is two fingers; the robot file binds them by joint.
+TEST_F(CheckTest, GymAlohasOwnSceneChecksWithActuatorsBoundByJoint) {
+  const std::filesystem::path assets =
+      std::filesystem::path(RSIM_SOURCE_DIR) / ".deps/gym_aloha-0.1.5/assets";
+  if (!std::filesystem::exists(assets / "bimanual_viperx_transfer_cube.xml")) {
+    GTEST_SKIP() << "no " << assets << ": run bash scripts/fetch_gym_aloha.sh";
+  }
+  const std::filesystem::path dir = rsim::testing::UniqueTempPath("rsim_check_gym");
+  dirs_.push_back(dir);
+  std::filesystem::copy(assets, dir);
+  std::filesystem::copy_file(std::filesystem::path(RSIM_TESTDATA_DIR) / "gym_aloha/robot.yaml",
+                             dir / "robot.yaml");
+  auto check = [&](const std::string& robot_yaml) {
+    std::ofstream(dir / "robot.yaml") << robot_yaml;
+    CheckOptions options;
+    options.skill = "act-aloha";
+    options.scene = (dir / "bimanual_viperx_transfer_cube.xml").string();
+    options.robot = (dir / "robot.yaml").string();
+    std::ostringstream out;
+    const int code = CheckCommand(Workspace::Discover(), options, out);
+    return std::pair<int, std::string>{code, out.str()};
+  };
+  std::stringstream text;
+  text << std::ifstream(std::filesystem::path(RSIM_TESTDATA_DIR) / "gym_aloha/robot.yaml").rdbuf();
+  const std::string robot = text.str();
+  const auto [code, report] = check(robot);
+  EXPECT_EQ(code, kExitOk) << report;
+  EXPECT_THAT(report,
+              AllOf(HasSubstr("compatible: OpenRAL/rskill-act-aloha on aloha_gym"),
+                    HasSubstr("the actuator driving joint 'vx300s_left/left_finger' serves group "
+                              "1 (joint_position)"),
+                    HasSubstr("#6 (unnamed, drives vx300s_left/left_finger)"),
+                    HasSubstr("the actuator driving joint 'vx300s_left/right_finger' mirrors "
+                              "left/gripper in group 1"),
+                    HasSubstr("action dim 14")));
+
+  // Without the mirror, the second finger is an undeclared actuator.
+  std::string unmirrored = robot;
+  const std::string mirror = ", mirrored_by: {joint: vx300s_right/right_finger}";
+  unmirrored.erase(unmirrored.find(mirror), mirror.size());
+  const auto [code2, report2] = check(unmirrored);
+  EXPECT_EQ(code2, kExitMismatch);
+  EXPECT_THAT(report2, HasSubstr("scene actuator #15 (unnamed, drives vx300s_right/right_finger) "
+                                 "belongs to a declared group"));
+  // The MJCF groups (all 0) are not group 1 unless the robot file assigns them.
+  std::string mjcf_groups = robot;
+  mjcf_groups.replace(mjcf_groups.find("actuator_groups: robot_file"), 27, "actuator_groups: mjcf");
+  const auto [code3, report3] = check(mjcf_groups);
+  EXPECT_EQ(code3, kExitMismatch);
+  EXPECT_THAT(report3, HasSubstr("found #0 (unnamed, drives vx300s_left/waist); MJCF group 0"));
+}
+
 TEST_F(CheckTest, EachFaultExitsThreeNamingTheMismatch) {
   const std::string cartesian =
       "actuators_required: [{kind: cartesian_delta, control_mode_semantics: {mode: delta, "

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace rsim::manifest {
 namespace {
 
@@ -74,6 +76,56 @@ TEST(CompatibilityTest, RobotFileIsVerifiedAgainstTheCompiledScene) {
                     HasSubstr("found motor actuator on a joint (serves joint_torque)"),
                     HasSubstr("scene actuator extra belongs to a declared group"),
                     HasSubstr("camera wrist exists in the scene")));
+}
+
+// gym-aloha's scenes name no actuator: a robot file binds them by joint or index, checked
+// against the scene, with the actuator each choice landed on in the report.
+TEST(CompatibilityTest, ActuatorsResolveByJointOrIndexOrSayWhyNot) {
+  SceneSurface scene = TwoDofScene();
+  for (auto& a : scene.actuators) a.name.clear();
+  scene.actuators[0].group = 0;
+  scene.actuators[1].group = 0;
+  RobotDescription robot = TwoDofRobot();
+  robot.actuator_groups = "robot_file";
+  robot.action_groups[0].dofs[0].actuator = {.joint = "j1"};
+  robot.action_groups[0].dofs[1].actuator = {.index = 1};
+  const std::vector<Check> checks = VerifyRobotAgainstScene(robot, scene);
+  EXPECT_EQ(Failures(checks), "");
+  const auto by_joint = std::find_if(checks.begin(), checks.end(), [](const Check& c) {
+    return c.what == "the actuator driving joint 'j1' serves group 2 (joint_position)";
+  });
+  ASSERT_NE(by_joint, checks.end());
+  EXPECT_EQ(by_joint->found, "#0 (unnamed, drives j1); ");
+
+  EXPECT_EQ(ResolveActuator({.index = 2}, scene).problem,
+            "index 2 is past the scene's 2 actuators (0 ... 1)");
+  EXPECT_EQ(ResolveActuator({.joint = "j9"}, scene).problem,
+            "no actuator drives joint 'j9' in twodof.xml");
+  scene.actuators.push_back({.servo = "position", .transmission = "joint", .target = "j1"});
+  EXPECT_EQ(ResolveActuator({.joint = "j1"}, scene).problem,
+            "ambiguous: 2 actuators drive joint 'j1' (#0 (unnamed, drives j1), #2 (unnamed, "
+            "drives j1)); bind one by index, e.g. {index: 0}");
+  // With the groups taken from MJCF, group 0 is not group 2.
+  robot.actuator_groups = "mjcf";
+  robot.action_groups[0].dofs[0].actuator = {.index = 0};
+  EXPECT_THAT(Failures(VerifyRobotAgainstScene(robot, scene)),
+              AllOf(HasSubstr("actuator #0 serves group 2 (joint_position); expected MJCF group "
+                              "2, an actuator serving joint_position, driving j1; found #0 "
+                              "(unnamed, drives j1); MJCF group 0"),
+                    HasSubstr("scene actuator #2 (unnamed, drives j1) belongs to a declared "
+                              "group")));
+}
+
+TEST(CompatibilityTest, AMirrorMustBeAServoToo) {
+  SceneSurface scene = TwoDofScene();
+  scene.actuators.push_back(
+      {.name = "mirror", .group = 2, .servo = "motor", .transmission = "joint", .target = "j3"});
+  RobotDescription robot = TwoDofRobot();
+  robot.action_groups[0].dofs[1].mirrored_by = ActuatorRef{.name = "mirror"};
+  EXPECT_THAT(Failures(VerifyRobotAgainstScene(robot, scene)),
+              HasSubstr("actuator mirror mirrors j2 in group 2 (joint_position); expected MJCF "
+                        "group 2, an actuator serving joint_position; found motor actuator on a "
+                        "joint (serves joint_torque)"));
 }
 
 TEST(CompatibilityTest, ActuatorDrivingTheWrongJointIsAMismatch) {

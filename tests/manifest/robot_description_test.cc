@@ -55,6 +55,59 @@ TEST_F(RobotDescriptionTest, ParsesGroupsAndResolvesTheMjcf) {
   EXPECT_EQ(loaded.mjcf_path, dir_ / "robot.xml");
 }
 
+// MJCF as others write it: an actuator by the joint it drives or by index, a mirrored finger,
+// float32 arithmetic, groups assigned by the robot file.
+TEST_F(RobotDescriptionTest, ActuatorsByJointOrIndexAndMirrors) {
+  const std::string groups =
+      "action_groups: [{group: 1, control_mode: joint_position, vla_action_key: action, n_dof: 3, "
+      "arithmetic: float32, dofs: [{joint: j1, actuator: {joint: vx/j1}}, {joint: j2, actuator: "
+      "{index: 4}}, {joint: finger, actuator: {joint: vx/left}, mirrored_by: {joint: vx/right}, "
+      "scale: 0.04, offset: 0.01, gripper_convention: normalized_open_unit}]}]";
+  const LoadedRobot loaded =
+      Parse(WithKey(kRobot, "action_groups", groups) + "actuator_groups: robot_file\n");
+  const ActionGroup& g = loaded.robot.action_groups[0];
+  EXPECT_EQ(loaded.robot.actuator_groups, "robot_file");
+  EXPECT_EQ(g.arithmetic, "float32");
+  EXPECT_EQ(g.dofs[0].actuator, (ActuatorRef{.joint = "vx/j1"}));
+  EXPECT_EQ(g.dofs[1].actuator, (ActuatorRef{.index = 4}));
+  EXPECT_EQ(g.dofs[2].mirrored_by, (ActuatorRef{.joint = "vx/right"}));
+  EXPECT_EQ(g.dofs[2].actuator.Describe(), "the actuator driving joint 'vx/left'");
+  EXPECT_EQ(Parse(kRobot).robot.action_groups[0].dofs[0].actuator, (ActuatorRef{.name = "a1"}));
+
+  const std::string both =
+      "action_groups: [{group: 1, control_mode: joint_position, "
+      "vla_action_key: action, n_dof: 1, dofs: [{joint: j1, actuator: "
+      "{joint: vx/j1, index: 0}}]}]";
+  EXPECT_THAT(ErrorOf(WithKey(kRobot, "action_groups", both)),
+              AllOf(HasSubstr("action_groups[0].dofs[0].actuator: an actuator is chosen by one "
+                              "of joint or index; got both"),
+                    HasSubstr("{joint: J} or {index: N}")));
+  const std::string index =
+      "action_groups: [{group: 1, control_mode: joint_position, "
+      "vla_action_key: action, n_dof: 1, dofs: [{joint: j1, actuator: "
+      "{index: -1}}]}]";
+  EXPECT_THAT(ErrorOf(WithKey(kRobot, "action_groups", index)),
+              HasSubstr("action_groups[0].dofs[0].actuator.index: out of range; got -1"));
+  const std::string twice =
+      "action_groups: [{group: 1, control_mode: joint_position, "
+      "vla_action_key: action, n_dof: 2, dofs: [{joint: j1, actuator: "
+      "{index: 2}}, {joint: j2, actuator: a2, mirrored_by: {index: 2}}]}]";
+  EXPECT_THAT(ErrorOf(WithKey(kRobot, "action_groups", twice)),
+              HasSubstr("action_groups[0].dofs[1].mirrored_by: actuator bound twice; got "
+                        "actuator #2"));
+  const std::string by_number =
+      "action_groups: [{group: 1, control_mode: joint_position, "
+      "vla_action_key: action, n_dof: 1, dofs: [{joint: j1, actuator: "
+      "\"0\"}]}]";
+  EXPECT_THAT(ErrorOf(WithKey(kRobot, "action_groups", by_number)),
+              AllOf(HasSubstr("action_groups[0].dofs[0].actuator: malformed actuator; got "
+                              "\"0\"; expected an actuator name (letters, digits, _./-), "
+                              "{joint: J} or {index: N}"),
+                    HasSubstr("an actuator chosen by index is written {index: 0}")));
+  EXPECT_THAT(ErrorOf(std::string(kRobot) + "actuator_groups: scene\n"),
+              HasSubstr("actuator_groups: unknown actuator group source; got scene"));
+}
+
 TEST_F(RobotDescriptionTest, UnknownKeysAreRefused) {
   // The reference silently drops unknown robot keys; rsim does not.
   EXPECT_THAT(ErrorOf(std::string(kRobot) + "sensor: []\n"),
