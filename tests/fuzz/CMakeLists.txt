@@ -1,7 +1,7 @@
 # libFuzzer targets over the manifest layer (RSIM_FUZZ=ON, clang only; see docs/reliability.md).
 # rsim::manifest itself is built with RSIM_SANITIZE=address;undefined (cmake/RsimFuzz.cmake).
 # And over the ONNX layer: the .npy reader and the model loader + graph compiler (rsim::nn), and
-# the msgpack-numpy decoder that reads policy servers' replies (rsim::net).
+# the msgpack-numpy decoder that reads policy servers' replies (rsim::net_codec).
 foreach(_target manifest_fuzzer robot_fuzzer suite_fuzzer npy_fuzzer onnx_model_fuzzer
                 msgpack_fuzzer)
   add_executable(${_target} ${_target}.cc)
@@ -11,7 +11,7 @@ foreach(_target manifest_fuzzer robot_fuzzer suite_fuzzer npy_fuzzer onnx_model_
   if(_target MATCHES "^(npy|onnx_model)_fuzzer$")
     target_link_libraries(${_target} PRIVATE rsim::nn)
   elseif(_target STREQUAL "msgpack_fuzzer")
-    target_link_libraries(${_target} PRIVATE rsim::net)
+    target_link_libraries(${_target} PRIVATE rsim::net_codec)
   else()
     target_link_libraries(${_target} PRIVATE rsim::manifest)
   endif()
