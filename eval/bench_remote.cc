@@ -1,6 +1,7 @@
 #include "eval/bench_remote.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -94,7 +95,7 @@ RemoteComparison CompareRemote(const Workspace& ws, const Sizes& sizes, std::ost
   local->Act(sample->observation, local_chunk);
 
   const std::string reply = ReplyFor(local_chunk);
-  std::size_t request_bytes = 0;
+  std::atomic<std::size_t> request_bytes{0};  // written on the server's thread
   net::LoopbackPolicyServer server([&](std::span<const std::byte> request) {
     request_bytes = request.size();
     (void)net::Decode(request);  // a real server reads the observation before it answers
@@ -146,13 +147,13 @@ RemoteComparison CompareRemote(const Workspace& ws, const Sizes& sizes, std::ost
   result.note =
       "ms per policy call that serving adds: the round trip of act-aloha's observation (the "
       "`rsim` mapping, " +
-      std::to_string(request_bytes) +
+      std::to_string(request_bytes.load()) +
       " bytes) over openpi's protocol on loopback to an in-process server that decodes it and "
       "replies with the [50, 14] float32 chunk at once; the ratio is (in-process call + that "
       "round trip) over the in-process call; per repeat the median of " +
       std::to_string(sizes.onnx_calls) + " calls each; lower is better";
   result.raw = {
-      {"request_bytes", request_bytes},           {"reply_bytes", reply.size()},
+      {"request_bytes", request_bytes.load()},    {"reply_bytes", reply.size()},
       {"calls_per_repeat", sizes.onnx_calls},     {"in_process_ms_per_call", local_ms},
       {"round_trip_ms_per_call", remote_ms},      {"in_process_median_ms", Median(local_ms)},
       {"round_trip_median_ms", Median(remote_ms)}};

@@ -166,7 +166,7 @@ std::vector<Check> VerifyRobotAgainstScene(const RobotDescription& robot,
   }
   const bool groups_from_mjcf = robot.actuator_groups == "mjcf";
   std::set<int> declared;
-  // One actuator of a dof: the dof's own, or its mirror, which must drive the mirrored joint.
+  // One actuator of a dof: its own, or its mirror (which drives the other finger's joint).
   auto check_actuator = [&](const ActionGroup& group, const ActionDof& dof, const ActuatorRef& ref,
                             bool mirror) {
     const std::string what = ref.Describe() +
