@@ -61,6 +61,59 @@ void TapRange(std::int64_t start, std::int64_t kernel, std::int64_t dilation, st
   k_hi = std::max(k_hi, k_lo);
 }
 
+// MaxPool over one 2-D plane without dilation or indices, the shape CNN stems use (ResNet's 3x3,
+// stride 2, pad 1 over 64x240x320 took 136 ms through the general loop). Per output row the
+// valid kernel rows are found once; interior columns take every tap with no bounds logic, and
+// only the first and last columns clip. The taps are visited in the general loop's order, with
+// its rule (the first valid tap, then any larger one: NaN never wins), so the bits are the same.
+template <typename T>
+void MaxPool2dPlane(const Window& w, const T* x, T* y) {
+  const std::int64_t in_h = w.in[1], in_w = w.in[2], out_h = w.out[1], out_w = w.out[2];
+  const std::int64_t kh = w.kernel[1], kw = w.kernel[2], sh = w.stride[1], sw = w.stride[2];
+  const std::int64_t pad_w = w.pad_begin[2];
+  // Output columns whose window lies inside [0, in_w): [col_lo, col_hi).
+  std::int64_t col_lo = 0;
+  while (col_lo < out_w && col_lo * sw - pad_w < 0) ++col_lo;
+  std::int64_t col_hi = col_lo;
+  while (col_hi < out_w && col_hi * sw - pad_w + kw <= in_w) ++col_hi;
+  for (std::int64_t oh = 0; oh < out_h; ++oh) {
+    const std::int64_t h0 = oh * sh - w.pad_begin[1];
+    const std::int64_t r_lo = std::max<std::int64_t>(0, -h0);
+    const std::int64_t r_hi = std::min(kh, in_h - h0);
+    T* out = y + oh * out_w;
+    auto clipped = [&](std::int64_t ow) {
+      const std::int64_t w0 = ow * sw - pad_w;
+      const std::int64_t c_lo = std::max<std::int64_t>(0, -w0), c_hi = std::min(kw, in_w - w0);
+      bool any = false;
+      T best = std::numeric_limits<T>::lowest();
+      for (std::int64_t r = r_lo; r < r_hi; ++r) {
+        const T* row = x + (h0 + r) * in_w + w0;
+        for (std::int64_t c = c_lo; c < c_hi; ++c) {
+          if (!any || row[c] > best) best = row[c];
+          any = true;
+        }
+      }
+      out[ow] = best;
+    };
+    if (r_lo >= r_hi) {  // a row of windows entirely in padding (ceil_mode)
+      for (std::int64_t ow = 0; ow < out_w; ++ow) out[ow] = std::numeric_limits<T>::lowest();
+      continue;
+    }
+    for (std::int64_t ow = 0; ow < col_lo; ++ow) clipped(ow);
+    for (std::int64_t ow = col_lo; ow < col_hi; ++ow) {
+      const T* first = x + (h0 + r_lo) * in_w + ow * sw - pad_w;
+      T best = first[0];
+      for (std::int64_t c = 1; c < kw; ++c) best = first[c] > best ? first[c] : best;
+      for (std::int64_t r = r_lo + 1; r < r_hi; ++r) {
+        const T* row = first + (r - r_lo) * in_w;
+        for (std::int64_t c = 0; c < kw; ++c) best = row[c] > best ? row[c] : best;
+      }
+      out[ow] = best;
+    }
+    for (std::int64_t ow = std::max(col_hi, col_lo); ow < out_w; ++ow) clipped(ow);
+  }
+}
+
 class MaxPoolKernel final : public Kernel {
  public:
   explicit MaxPoolKernel(const NodeInfo& node) : attrs_(ReadPoolAttributes(node)) {
@@ -85,8 +138,14 @@ class MaxPoolKernel final : public Kernel {
       const std::int64_t planes = x.dim(0) * x.dim(1);
       const std::int64_t in_plane = w_.in_size();
       const std::int64_t out_plane = w_.out_size();
+      const bool plain_2d =
+          w_.spatial == 2 && pi == nullptr && w_.dilation[1] == 1 && w_.dilation[2] == 1;
       for (std::int64_t p = 0; p < planes; ++p) {
         const T* xp = px + p * in_plane;
+        if (plain_2d) {
+          MaxPool2dPlane(w_, xp, py + p * out_plane);
+          continue;
+        }
         ForEachWindow(w_, [&](std::int64_t o, const std::array<std::int64_t, kMaxSpatial>& s) {
           std::array<std::int64_t, kMaxSpatial> lo{}, hi{};
           for (std::size_t d = 0; d < kMaxSpatial; ++d) {

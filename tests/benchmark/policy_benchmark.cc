@@ -5,7 +5,9 @@
 //   (onnx_vs_onnxruntime);
 // - one chunk of diffusion-pusht as rsim runs it: the encoder once, then the C++ DDIM sampler's
 //   ten denoiser calls (96x96 image + 2-D state -> a 16x2 chunk). No peer runs this pipeline;
-//   the number is there to catch slowdowns (a missing vzeroupper once made it 10x slower).
+//   the number is there to catch slowdowns (a missing vzeroupper once made it 10x slower);
+// - the max-pool of a ResNet-18 stem at lerobot ACT's 480x640 camera (3x3, stride 2, pad 1 over
+//   64x240x320), one node alone: issue 22 measured it at 136 ms inside that model.
 
 #include <benchmark/benchmark.h>
 
@@ -14,6 +16,7 @@
 
 #include "eval/session.h"
 #include "nn/executor.h"
+#include "nn/graph_builder.h"
 #include "nn/model.h"
 #include "nn/npy.h"
 
@@ -71,6 +74,27 @@ void BM_DiffusionPushtChunk(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DiffusionPushtChunk)->Unit(benchmark::kMillisecond);
+
+void BM_ResNetStemMaxPool(benchmark::State& state) {
+  nn::GraphBuilder graph;
+  graph.Input("x", onnx::TensorProto::FLOAT, {1, 64, 240, 320}).Output("y");
+  onnx::NodeProto& pool = graph.Node("MaxPool", {"x"}, {"y"});
+  nn::GraphBuilder::SetInts(pool, "kernel_shape", {3, 3});
+  nn::GraphBuilder::SetInts(pool, "strides", {2, 2});
+  nn::GraphBuilder::SetInts(pool, "pads", {1, 1, 1, 1});
+  const nn::Model model = graph.Build("resnet_stem_maxpool");
+  nn::Executor executor(model);
+  std::vector<float> values(64 * 240 * 320);
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = static_cast<float>((i * 7919) % 1000);
+  const nn::Tensor x = nn::Tensor::From<float>({1, 64, 240, 320}, values);
+  const std::vector<const nn::Tensor*> inputs = {&x};
+  executor.Run(inputs);
+  for (auto _ : state) {
+    executor.Run(inputs);
+    benchmark::DoNotOptimize(executor.output(0));
+  }
+}
+BENCHMARK(BM_ResNetStemMaxPool)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace rsim

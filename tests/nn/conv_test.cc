@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 #include <onnx/onnx_pb.h>
 
+#include <bit>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "core/error.h"
 #include "nn/executor.h"
@@ -311,6 +313,47 @@ TEST(PoolTest, MaxPoolCeilModeAndIndices) {
   EXPECT_THAT(Values(y[0]), ElementsAreArray({5.0f, 6.0f, 8.0f, 9.0f}));
   const std::span<const std::int64_t> idx = y[1].values<std::int64_t>();
   EXPECT_THAT(std::vector<std::int64_t>(idx.begin(), idx.end()), ElementsAreArray({4, 5, 7, 8}));
+}
+
+// A 2-D MaxPool without indices takes the plane loop (pool.cc's MaxPool2dPlane); asking for the
+// indices takes the general one. Both must give the same bits on every geometry ResNet-like stems
+// and odd shapes use, NaN and -0 included (the first valid tap, then any larger one).
+TEST(PoolTest, MaxPoolPlaneLoopEqualsTheGeneralLoopBitForBit) {
+  std::vector<float> v(2 * 3 * 9 * 11);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<float>((i * 37) % 23) - 11.0f;
+  v[5] = std::numeric_limits<float>::quiet_NaN();
+  v[40] = std::numeric_limits<float>::quiet_NaN();
+  v[41] = -0.0f;
+  v[42] = 0.0f;
+  const Tensor x = F({2, 3, 9, 11}, v);
+  struct Geometry {
+    std::vector<std::int64_t> kernel, strides, pads;
+    int ceil = 0;
+  };
+  const std::vector<Geometry> geometries = {
+      {{3, 3}, {2, 2}, {1, 1, 1, 1}},    {{3, 3}, {1, 1}, {0, 0, 0, 0}},
+      {{2, 3}, {2, 1}, {1, 0, 0, 2}},    {{3, 2}, {3, 2}, {2, 1, 2, 1}, 1},
+      {{2, 2}, {2, 2}, {0, 0, 0, 0}, 1}, {{5, 5}, {2, 3}, {2, 2, 2, 2}}};
+  for (const Geometry& g : geometries) {
+    auto model = [&](int outputs) {
+      NodeModel m = Unary("MaxPool", x, [&](onnx::NodeProto& n) {
+        SetInts(n, "kernel_shape", g.kernel);
+        SetInts(n, "strides", g.strides);
+        SetInts(n, "pads", g.pads);
+        SetInt(n, "ceil_mode", g.ceil);
+      });
+      m.n_outputs = outputs;
+      if (outputs == 2) m.output_types = {DType::kFloat32, DType::kInt64};
+      return m.Run()[0];
+    };
+    const Tensor plane = model(1), general = model(2);
+    ASSERT_EQ(plane.shape(), general.shape());
+    const std::span<const float> a = plane.values<float>(), b = general.values<float>();
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(std::bit_cast<std::uint32_t>(a[i]), std::bit_cast<std::uint32_t>(b[i]))
+          << "output " << i << " of kernel " << g.kernel[0] << "x" << g.kernel[1];
+    }
+  }
 }
 
 TEST(PoolTest, MaxPoolFloorModeDropsThePartialWindow) {
