@@ -1,0 +1,56 @@
+#pragma once
+
+// gym-aloha 0.1.5's own episodes, reproduced step for step on its unmodified scenes (unpacked under
+// .deps/ by scripts/fetch_gym_aloha.sh): its reset (the object poses of utils.sample_box_pose and
+// sample_insertion_pose, START_ARM_POSE, dm_control's reset), dm_control's legacy control step and
+// its reward stages. tests/embodiments/gym_aloha_parity_test.cc holds them against episodes that
+// gym-aloha itself wrote (scripts/peers/make_gym_aloha_parity.py).
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+namespace rsim::embodiments::aloha::gym_aloha {
+
+// gym_aloha.constants.START_ARM_POSE: per arm six joints and the two fingers.
+inline constexpr std::array<double, 16> kStartArmPose = {
+    0, -0.96, 1.16, 0, -0.3, 0, 0.02239, -0.02239, 0, -0.96, 1.16, 0, -0.3, 0, 0.02239, -0.02239};
+
+enum class Task { kTransferCube, kInsertion };
+
+// The objects' free-joint qpos gym-aloha writes after the arms for `seed`: sample_box_pose (the
+// cube's x, y, z from np.random.RandomState(seed).uniform, quaternion 1 0 0 0), or
+// sample_insertion_pose (the peg's, then the socket's, from one generator).
+std::vector<double> ObjectQpos(Task task, std::uint32_t seed);
+
+// dm_control's reset as gym-aloha's tasks run it: mj_resetData, START_ARM_POSE into qpos[:16] and
+// ctrl[:16], `object_qpos` into the last qpos, then mj_forward with actuation disabled. The flag
+// is set on `model` for that call and restored: not for a model other threads are using. Throws
+// rsim::Error when the model does not have gym-aloha's sizes for `object_qpos`.
+void Reset(mjModel& model, mjData& data, std::span<const double> object_qpos);
+
+// One control step once ctrl is set: dm_control's legacy step, mj_step2, mj_step x (substeps - 1),
+// mj_step1, so contacts and poses are current when the reward and the cameras read them.
+void LegacyStep(const mjModel& model, mjData& data, int substeps);
+
+// gym-aloha's get_reward: stages 0-4 from the contacts, each pair matched as gym-aloha lists it,
+// (geom1, geom2) in that order. Built once per model; throws rsim::Error naming a missing geom.
+class Reward {
+ public:
+  Reward(const mjModel& model, Task task);
+  int operator()(const mjData& data) const;
+  static constexpr int kMax = 4;
+
+ private:
+  bool Touching(const mjData& data, std::span<const int> first, int second) const;
+  Task task_;
+  std::vector<int> object_;   // red_box, or red_peg
+  std::vector<int> sockets_;  // socket-1 ... socket-4
+  int left_finger_ = -1, right_finger_ = -1, table_ = -1, pin_ = -1;
+};
+
+}  // namespace rsim::embodiments::aloha::gym_aloha

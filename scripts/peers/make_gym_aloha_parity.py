@@ -1,0 +1,115 @@
+"""Writes gym-aloha's own episodes for rsim's parity test (tests/embodiments/gym_aloha_parity_test.cc):
+each task and seed is reset and stepped through gym-aloha's AlohaEnv, created as lerobot-eval creates it
+(obs_type pixels_agent_pos), with a fixed float32 action sequence; the state after the reset and after
+every step is saved, with the reward.
+
+One folder per episode under --out (default tests/testdata/gym_aloha/parity/), NumPy files rsim reads
+bit for bit: actions.npy float32 [T, 14]; qpos.npy and qvel.npy float64 [T + 1, n] (row 0: after the
+reset); reward.npy float64 [T]; and meta.json (versions, seed, the stack's label).
+
+Run it in .venv-gym-aloha-exact (bash scripts/peers/setup_exact_venv.sh: mujoco 3.17.0 as rsim,
+gym-aloha installed --no-deps, off its declared mujoco < 3.9.0) for the implementation-exactness
+fixtures; in .venv-peers (the stock mujoco 3.8.1 stack) with --label as_installed to measure what
+users' installs do.
+
+    MUJOCO_GL=egl .venv-gym-aloha-exact/bin/python scripts/peers/make_gym_aloha_parity.py
+"""
+
+import argparse
+import json
+import math
+import pathlib
+from importlib import metadata
+
+import gymnasium as gym
+import numpy as np
+
+import gym_aloha  # noqa: F401  (registers the environments)
+from gym_aloha.constants import START_ARM_POSE
+
+# (task, seed, action sequence): smooth sequences exercise the dynamics; `reach` drives the right
+# gripper onto seed 1000's cube, closes it and lifts, so the reward's contact stages are exercised.
+EPISODES = [("transfer_cube", 1000, "smooth"), ("transfer_cube", 1001, "smooth"),
+            ("insertion", 1000, "smooth"), ("transfer_cube", 1000, "reach")]
+STEPS = 400  # lerobot-eval's episode length for ALOHA (gym-aloha registers 300)
+
+
+def smooth_actions(seed, steps):
+    """A smooth float32 action sequence around the start pose: each arm joint a sine of its own
+    period and phase (amplitude 0.3 rad), each gripper opening and closing between 0 and 1."""
+    rng = np.random.default_rng(seed)
+    arm = [START_ARM_POSE[i] for i in range(6)]
+    base = np.array(arm + [0.5] + arm + [0.5])
+    amplitude = np.array([0.3] * 6 + [0.5] + [0.3] * 6 + [0.5])
+    period = rng.uniform(80, 240, size=14)
+    phase = rng.uniform(0, 2 * math.pi, size=14)
+    t = np.arange(steps)[:, None]
+    return (base + amplitude * np.sin(2 * math.pi * t / period + phase)).astype(np.float32)
+
+
+def reach_actions(steps):
+    """The right arm from the start pose to a pose whose gripper meets seed 1000's cube (found by a
+    search over the right arm's joints against gym-aloha's own physics), over 80 steps; then the
+    gripper closes (steps 100-200) and the shoulder lifts (200-300), so rewards 1 (touch) and 2
+    (lifted) occur; the left arm holds."""
+    start = np.array([START_ARM_POSE[i] for i in range(6)] + [1.0]
+                     + [START_ARM_POSE[i] for i in range(6)] + [1.0])
+    target = start.copy()
+    target[7:13] = [0.32473, 0.13866, 0.74493, 0.0, 0.49104, 0.0]
+    out = np.empty((steps, 14))
+    for t in range(steps):
+        a = start + (target - start) * min(t / 80.0, 1.0)
+        a[13] = 1.0 - min(max((t - 100) / 100.0, 0.0), 1.0)
+        a[8] -= 0.4 * min(max((t - 200) / 100.0, 0.0), 1.0)
+        out[t] = a
+    return out.astype(np.float32)
+
+
+def episode(task, seed, actions):
+    env_id = {"transfer_cube": "gym_aloha/AlohaTransferCube-v0",
+              "insertion": "gym_aloha/AlohaInsertion-v0"}[task]
+    env = gym.make(env_id, obs_type="pixels_agent_pos", max_episode_steps=len(actions))
+    env.reset(seed=seed)
+    physics = env.unwrapped._env.physics
+    qpos, qvel, reward = [physics.data.qpos.copy()], [physics.data.qvel.copy()], []
+    for action in actions:
+        _, r, terminated, truncated, _ = env.step(action)
+        qpos.append(physics.data.qpos.copy())
+        qvel.append(physics.data.qvel.copy())
+        reward.append(float(r))
+        if terminated or truncated:
+            break
+    env.close()
+    return np.array(qpos), np.array(qvel), np.array(reward, dtype=np.float64)
+
+
+def main():
+    root = pathlib.Path(__file__).resolve().parents[2]
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--out", type=pathlib.Path, default=root / "tests/testdata/gym_aloha/parity")
+    parser.add_argument("--label", default="exact",
+                        help="exact (mujoco 3.17.0, gym-aloha --no-deps) or as_installed")
+    parser.add_argument("--only", help="write only this episode, e.g. transfer_cube_seed1000_reach")
+    args = parser.parse_args()
+    versions = {d: metadata.version(d) for d in ("gym-aloha", "dm-control", "mujoco", "numpy")}
+    for task, seed, sequence in EPISODES:
+        name = f"{task}_seed{seed}_{sequence}"
+        if args.only and name != args.only:
+            continue
+        actions = smooth_actions(seed, STEPS) if sequence == "smooth" else reach_actions(STEPS)
+        qpos, qvel, reward = episode(task, seed, actions)
+        folder = args.out / name
+        folder.mkdir(parents=True, exist_ok=True)
+        np.save(folder / "actions.npy", actions[: len(reward)])
+        np.save(folder / "qpos.npy", qpos)
+        np.save(folder / "qvel.npy", qvel)
+        np.save(folder / "reward.npy", reward)
+        meta = {"written_by": "scripts/peers/make_gym_aloha_parity.py", "task": task, "seed": seed,
+                "actions": sequence, "steps": len(reward), "label": args.label,
+                "versions": versions, "max_reward": float(reward.max())}
+        (folder / "meta.json").write_text(json.dumps(meta, indent=1) + "\n")
+        print(f"{folder}: {len(reward)} steps, max reward {reward.max()}")
+
+
+if __name__ == "__main__":
+    main()
