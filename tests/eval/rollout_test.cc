@@ -50,7 +50,7 @@ manifest::RobotDescription SliderRobot() {
   group.control_mode = "joint_position";
   group.vla_action_key = "action";
   group.n_dof = 1;
-  group.dofs.push_back({.joint = "x", .actuator = "drive"});
+  group.dofs.push_back({.joint = "x", .actuator = {.name = "drive"}});
   robot.action_groups.push_back(group);
   return robot;
 }

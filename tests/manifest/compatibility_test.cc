@@ -23,7 +23,8 @@ RobotDescription TwoDofRobot() {
                     .vla_feature_key = "observation.images.wrist"}};
   ActionGroup g{
       .group = 2, .control_mode = "joint_position", .vla_action_key = "action", .n_dof = 2};
-  g.dofs = {{.joint = "j1", .actuator = "a1"}, {.joint = "j2", .actuator = "a2"}};
+  g.dofs = {{.joint = "j1", .actuator = {.name = "a1"}},
+            {.joint = "j2", .actuator = {.name = "a2"}}};
   robot.action_groups = {g};
   return robot;
 }

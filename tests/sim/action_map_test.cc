@@ -31,9 +31,9 @@ manifest::RobotDescription Robot() {
                   {.name = "gripper", .mjcf_joint = "finger", .type = "prismatic"}};
   manifest::ActionGroup g{
       .group = 1, .control_mode = "joint_position", .vla_action_key = "action", .n_dof = 2};
-  g.dofs = {{.joint = "arm", .actuator = "arm"},
+  g.dofs = {{.joint = "arm", .actuator = {.name = "arm"}},
             {.joint = "gripper",
-             .actuator = "gripper",
+             .actuator = {.name = "gripper"},
              .scale = 0.03956,
              .offset = 0.01844,
              .gripper_convention = "normalized_open_unit"}};
