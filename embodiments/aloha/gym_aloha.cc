@@ -42,7 +42,7 @@ std::vector<double> ObjectQpos(Task task, std::uint32_t seed) {
   return qpos;
 }
 
-void Reset(mjModel& model, mjData& data, std::span<const double> object_qpos) {
+void Reset(const mjModel& model, mjData& data, std::span<const double> object_qpos) {
   const auto arm = static_cast<int>(kStartArmPose.size());
   if (model.nq != arm + static_cast<int>(object_qpos.size()) || model.nu < arm) {
     throw Error("gym-aloha reset: the model has nq " + std::to_string(model.nq) + " and nu " +
@@ -53,11 +53,12 @@ void Reset(mjModel& model, mjData& data, std::span<const double> object_qpos) {
   std::copy(kStartArmPose.begin(), kStartArmPose.end(), data.qpos);
   std::copy(kStartArmPose.begin(), kStartArmPose.end(), data.ctrl);
   std::copy(object_qpos.begin(), object_qpos.end(), data.qpos + arm);
-  // physics.after_reset(): "no meaningful control inputs yet"
-  const int flags = model.opt.disableflags;
-  model.opt.disableflags |= mjDSBL_ACTUATION;
-  mj_forward(&model, &data);
-  model.opt.disableflags = flags;
+  // physics.after_reset(): "no meaningful control inputs yet". dm_control sets the flag on its
+  // model; here a copy of the struct carries it (every array still the shared model's, and
+  // mj_forward only reads them), so a model other workers use is never written.
+  mjModel without_actuation = model;
+  without_actuation.opt.disableflags |= mjDSBL_ACTUATION;
+  mj_forward(&without_actuation, &data);
 }
 
 void LegacyStep(const mjModel& model, mjData& data, int substeps) {

@@ -28,10 +28,10 @@ enum class Task { kTransferCube, kInsertion };
 std::vector<double> ObjectQpos(Task task, std::uint32_t seed);
 
 // dm_control's reset as gym-aloha's tasks run it: mj_resetData, START_ARM_POSE into qpos[:16] and
-// ctrl[:16], `object_qpos` into the last qpos, then mj_forward with actuation disabled. The flag
-// is set on `model` for that call and restored: not for a model other threads are using. Throws
-// rsim::Error when the model does not have gym-aloha's sizes for `object_qpos`.
-void Reset(mjModel& model, mjData& data, std::span<const double> object_qpos);
+// ctrl[:16], `object_qpos` into the last qpos, then mj_forward with actuation disabled. `model` is
+// only read, so workers may share it. Throws rsim::Error when the model does not have gym-aloha's
+// sizes for `object_qpos`.
+void Reset(const mjModel& model, mjData& data, std::span<const double> object_qpos);
 
 // One control step once ctrl is set: dm_control's legacy step, mj_step2, mj_step x (substeps - 1),
 // mj_step1, so contacts and poses are current when the reward and the cameras read them.
