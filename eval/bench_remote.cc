@@ -56,12 +56,6 @@ std::unique_ptr<SampleObservation> LoadSample(const fs::path& test_io) {
   return sample;
 }
 
-std::unique_ptr<policies::Policy> CreatePolicy(const Session& session) {
-  return session.policy().create({session.model(), session.spec(), session.actions(),
-                                  session.onnx_model(), &session.onnx_contract(),
-                                  session.onnx_encoder(), nullptr, session.remote()});
-}
-
 // The reply a server sends for `chunk`: {"actions": float32 [rows, dim]}, as openpi's do.
 std::string ReplyFor(const policies::ActionChunk& chunk) {
   std::vector<float> values(chunk.values.begin(), chunk.values.end());
@@ -89,7 +83,7 @@ RemoteComparison CompareRemote(const Workspace& ws, const Sizes& sizes, std::ost
   SessionOptions so;
   so.skill = "act-aloha";
   const std::unique_ptr<Session> local_session = Session::Open(ws, so);
-  const std::unique_ptr<policies::Policy> local = CreatePolicy(*local_session);
+  const std::unique_ptr<policies::Policy> local = local_session->CreatePolicy();
   policies::ActionChunk local_chunk;
   local->Reset(0);
   local->Act(sample->observation, local_chunk);
@@ -104,7 +98,7 @@ RemoteComparison CompareRemote(const Workspace& ws, const Sizes& sizes, std::ost
   so.policy = server.url();
   so.policy_mapping = "rsim";
   const std::unique_ptr<Session> remote_session = Session::Open(ws, so);
-  std::unique_ptr<policies::Policy> remote = CreatePolicy(*remote_session);
+  std::unique_ptr<policies::Policy> remote = remote_session->CreatePolicy();
   policies::ActionChunk remote_chunk;
   remote->Reset(0);
   remote->Act(sample->observation, remote_chunk);

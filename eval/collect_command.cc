@@ -235,9 +235,7 @@ int CollectCommand(const Workspace& ws, const CollectOptions& options, std::ostr
   CameraFrames frames(session->model(), ParseRendererChoice(session->renderer_choice()),
                       session->render(), session->cameras());
   auto task = session->task().create(spec, session->model());
-  RecordingPolicy policy(
-      session->policy().create({session->model(), session->spec(), session->actions(), nullptr,
-                                nullptr, nullptr, session->task().expert.create}));
+  RecordingPolicy policy(session->CreatePolicy());
   RolloutConfig rollout = session->rollout();
   rollout.chunks = {};  // one row per call: the dataset keeps what was commanded at each step
   EpisodeRunner runner(session->model(), *task, session->actions(), policy, &frames, rollout);

@@ -114,9 +114,7 @@ void StaticCases(const Workspace& ws, const GateOptions& options, const fs::path
       // The in-process export by name, so a skill that also declares a server is not served.
       so.policy = loaded.manifest.model_family == "diffusion" ? "onnx_diffusion" : "onnx";
       const std::unique_ptr<Session> session = Session::Open(ws, so);
-      session->policy().create({session->model(), session->spec(), session->actions(),
-                                session->onnx_model(), &session->onnx_contract(),
-                                session->onnx_encoder()});
+      session->CreatePolicy();
       c.message = loaded.local_weights.filename().string() + " fits; renders " +
                   std::to_string(session->render().width) + "x" +
                   std::to_string(session->render().height);

@@ -398,6 +398,11 @@ bool CameraFrames::Render(const mjData& data, std::string* error) {
   return true;
 }
 
+std::unique_ptr<policies::Policy> Session::CreatePolicy() const {
+  return policy_->create({*model_, spec_, actions_, onnx_model_.get(), &onnx_contract_,
+                          onnx_encoder_.get(), task_->expert.create, remote()});
+}
+
 Worker::Worker(const Session& session, bool need_renderer) {
   if (!session.cameras().empty() || need_renderer) {
     frames_ = std::make_unique<CameraFrames>(session.model(),
@@ -405,10 +410,7 @@ Worker::Worker(const Session& session, bool need_renderer) {
                                              session.render(), session.cameras());
   }
   task_ = session.task().create(session.spec(), session.model());
-  policy_ = session.policy().create({session.model(), session.spec(), session.actions(),
-                                     session.onnx_model(), &session.onnx_contract(),
-                                     session.onnx_encoder(), session.task().expert.create,
-                                     session.remote()});
+  policy_ = session.CreatePolicy();
   runner_ = std::make_unique<EpisodeRunner>(session.model(), *task_, session.actions(), *policy_,
                                             session.cameras().empty() ? nullptr : frames_.get(),
                                             session.rollout());

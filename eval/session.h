@@ -80,6 +80,10 @@ class Session {
   const std::optional<manifest::CompatibilityReport>& report() const { return report_; }
   const sim::ActionMap& actions() const { return actions_; }
   const policies::PolicyEntry& policy() const { return *policy_; }
+  // A new instance of the policy, built against everything the session resolved (model, task,
+  // action map, ONNX models, the task's expert, the served endpoint): one per worker. Throws what
+  // the policy's factory throws.
+  std::unique_ptr<policies::Policy> CreatePolicy() const;
   // True when the policy is the skill's own (not a --policy override): required for --record.
   bool policy_is_skills_own() const { return own_policy_; }
   // The file that identifies the policy's parameters (local weights), if any.
