@@ -14,9 +14,20 @@ function(rsim_add_test name)
   target_link_libraries(${name} PRIVATE GTest::gmock GTest::gtest_main ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE RSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              RSIM_TESTDATA_DIR="${PROJECT_SOURCE_DIR}/tests/testdata")
-  set(_labels unit ${ARG_LABELS})
   # The data for code that discovers it (Workspace::Discover): the source tree.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "${_labels}" TIMEOUT 120
+                       PROPERTIES LABELS unit TIMEOUT 120
                                   ENVIRONMENT "RSIM_ROOT=${PROJECT_SOURCE_DIR}")
+  # More labels, set by a ctest include file that runs after the discovered list: PROPERTIES is
+  # a flat key-value list that gtest_discover_tests re-splits, so a "unit;slurm" value there would
+  # end the labels at "unit" and shift every later key (TIMEOUT, ENVIRONMENT) by one.
+  if(ARG_LABELS)
+    set(_labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+    list(JOIN ARG_LABELS ";" _more)
+    file(WRITE ${_labels_file}
+         "if(${name}_TESTS)\n"
+         "  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"unit;${_more}\")\n"
+         "endif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${_labels_file})
+  endif()
 endfunction()
