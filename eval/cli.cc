@@ -58,7 +58,7 @@ std::vector<std::unique_ptr<Command>> AllCommands() {
                   AddNightlyFlags, NightlyCommand),
       MakeCommand("merge",
                   "Merge shard results (rsim eval --shard K/N) into the single run's result",
-                  AddMergeFlags, MergeCommand, /*needs_workspace=*/false),
+                  AddMergeFlags, MergeCommand),
       MakeCommand("bench",
                   "Measure rsim's overheads against bare MuJoCo (physics, rendering, 2 workers)",
                   AddBenchFlags, BenchCommand),

@@ -4,11 +4,13 @@
 #include "eval/cli.h"
 #include "eval/command.h"
 #include "eval/execute.h"
+#include "eval/gate.h"
 #include "eval/interrupt.h"
 #include "eval/plan.h"
 #include "eval/report.h"
 #include "eval/results.h"
 #include "eval/writeback.h"
+#include "manifest/manifest.h"
 
 namespace rsim::eval {
 
@@ -86,17 +88,77 @@ int RunEvalCli(const Workspace& ws, const EvalCliOptions& o, std::ostream& out, 
 
 void AddMergeFlags(CLI::App& c, MergeOptions& o) {
   c.add_option("--out", o.out, "Merged result.json to write")->required();
-  c.add_option("shards", o.inputs, "Shard result.json files")->required();
+  c.add_option("--skill", o.skill,
+               "The skill the shards evaluated (needed by --gate and --record)");
+  c.add_flag("--gate", o.gate,
+             "Gate the merged result against the skill's record as rsim gate --dynamic does "
+             "(exit 1, nothing recorded, unless it passes)");
+  c.add_flag("--record", o.record,
+             "Record the merged result as rsim eval --record does (full-protocol runs of the "
+             "skill's own policy only)");
+  c.add_option("shards", o.inputs, "Shard result.json files, or shard folders holding one")
+      ->required();
 }
 
-int MergeCommand(const Workspace&, const MergeOptions& o, std::ostream& out, std::ostream&) {
+int MergeCommand(const Workspace& ws, const MergeOptions& o, std::ostream& out, std::ostream&) {
+  if ((o.gate || o.record) && o.skill.empty()) {
+    ThrowInputError(o.gate ? "--gate" : "--record", "the skill is not named",
+                    "--skill NAME with --gate or --record");
+  }
+  // A folder stands for its result.json; every shard that did not finish is named at once.
+  std::vector<Diagnostic> missing;
   std::vector<nlohmann::json> shards;
-  for (const auto& f : o.inputs) shards.push_back(ReadJsonFile(f));
-  const nlohmann::json merged = MergeShards(shards);
+  std::vector<std::string> sources;
+  for (const auto& input : o.inputs) {
+    const fs::path file =
+        fs::is_directory(input) ? fs::path(input) / "result.json" : fs::path(input);
+    if (!fs::exists(file)) {
+      const fs::path log = file.parent_path() / "slurm.out";
+      missing.push_back({.file = file.string(),
+                         .what = "no shard result: the shard did not finish",
+                         .expected = "every shard's result.json",
+                         .hint = fs::exists(log) ? "its log: " + log.string() : ""});
+      continue;
+    }
+    shards.push_back(ReadJsonFile(file));
+    sources.push_back(file.string());
+  }
+  if (!missing.empty()) throw InputError(std::move(missing));
+  const nlohmann::json merged = MergeShards(shards, sources);
   WriteJsonAtomically(o.out, merged);
   out << "merged " << shards.size() << " shards (" << merged["episodes"].size()
       << " episodes, score " << merged["summary"]["score"].get<double>() << ") into " << o.out
       << '\n';
+  if (!o.gate && !o.record) return kExitOk;
+
+  const fs::path manifest = ws.ResolveSkill(o.skill);
+  const std::string name = manifest::LoadManifest(manifest, ws.ManifestContext()).manifest.name;
+  if (merged["skill"] != name) {
+    ThrowInputError("--skill", "the shards evaluated another skill", merged["skill"].dump(), {},
+                    o.skill + " (" + name + ")");
+  }
+  const std::string suite = merged["suite"].get<std::string>();
+  const bool own_policy = merged.value("policy_is_skills_own", false);
+  if (o.gate) {
+    const std::optional<nlohmann::json> record = ReadRecord(manifest, suite);
+    if (!record) {
+      ThrowInputError("--gate", "no record to gate against",
+                      "a recorded " + suite + " for " + name);
+    }
+    const SuiteVerdict verdict =
+        JudgeAgainstRecord(*record, merged, manifest.parent_path().filename().string(), own_policy);
+    out << "gate " << suite << ": " << verdict.Message() << '\n';
+    if (verdict.verdict != Verdict::kPass) return kExitGateFailed;
+  }
+  if (o.record) {
+    if (!merged["protocol"].value("full_protocol", false) || !own_policy) {
+      ThrowInputError("--record", "only a full-protocol run of the skill's own policy is recorded",
+                      "shards of rsim eval without --episodes or --policy");
+    }
+    const fs::path record = RecordResult(manifest, ws.ManifestContext(), suite, merged);
+    out << "  recorded " << suite << " = " << merged["summary"]["score"].get<double>() << " in "
+        << manifest.string() << " (record: " << record.string() << ")\n";
+  }
   return kExitOk;
 }
 

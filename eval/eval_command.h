@@ -40,11 +40,18 @@ void AddEvalFlags(CLI::App& command, EvalCliOptions& options);
 int RunEvalCli(const Workspace& ws, const EvalCliOptions& options, std::ostream& out,
                std::ostream& err);
 
-// `rsim merge`: shard results (rsim eval --shard K/N) into the single run's result. Throws
-// InputError for shards that do not belong together (report.h's MergeShards).
+// `rsim merge`: shard results (rsim eval --shard K/N), or shard folders holding them, into the
+// single run's result; then, as asked, the gate against the skill's record (exit 1 unless it
+// passes, nothing recorded) and the write-back. Throws InputError naming every shard that did not
+// finish (a folder without its result.json, and its log when it has one) and shards that do not
+// belong together (report.h's MergeShards), a --gate without a record, a --record of a run that
+// is not full protocol.
 struct MergeOptions {
   std::string out;
   std::vector<std::string> inputs;
+  std::string skill;  // for --gate and --record
+  bool gate = false;
+  bool record = false;
 };
 void AddMergeFlags(CLI::App& command, MergeOptions& options);
 int MergeCommand(const Workspace& ws, const MergeOptions& options, std::ostream& out,

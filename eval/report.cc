@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iomanip>
+#include <optional>
 #include <tuple>
 
 #include "core/confined_folder.h"
@@ -100,44 +101,65 @@ void PrintSuiteSummary(std::ostream& out, const nlohmann::json& result,
   }
 }
 
-nlohmann::json MergeShards(const std::vector<nlohmann::json>& shards) {
+nlohmann::json MergeShards(const std::vector<nlohmann::json>& shards,
+                           const std::vector<std::string>& sources) {
   if (shards.empty()) Fail("rsim merge", "no shard files", "", "at least one result.json");
+  const auto source = [&](std::size_t i) {
+    return i < sources.size() ? sources[i] : "shard input " + std::to_string(i + 1);
+  };
   const nlohmann::json& first = shards.front();
   const int count = first["protocol"]["shard"]["count"].get<int>();
-  std::vector<bool> seen(static_cast<std::size_t>(count), false);
+  // Which input holds each shard, for "duplicated" and "missing".
+  std::vector<std::optional<std::size_t>> holder(static_cast<std::size_t>(count));
   std::vector<EpisodeRecord> records;
   double wall_s = 0;
-  for (const auto& s : shards) {
+  for (std::size_t i = 0; i < shards.size(); ++i) {
+    const nlohmann::json& s = shards[i];
+    const std::string name = "shard " + s["protocol"]["shard"]["index"].dump() + "/" +
+                             s["protocol"]["shard"]["count"].dump() + " (" + source(i) + ")";
     if (s.value("partial", false)) {
-      Fail("rsim merge", "a shard was interrupted (partial results)",
-           "shard " + s["protocol"]["shard"]["index"].dump(),
+      Fail("rsim merge", "a shard was interrupted (partial results)", name,
            "complete shards; finish it with rsim eval ... --resume OUT_DIR");
     }
     for (const char* key : {"suite", "skill", "policy", "embodiment"}) {
       if (s[key] != first[key]) {
-        Fail("rsim merge", std::string("shards disagree on ") + key, s[key].dump(),
-             first[key].dump());
+        Fail("rsim merge", std::string("shards disagree on ") + key, s[key].dump() + " in " + name,
+             first[key].dump() + ", as in " + source(0));
       }
     }
-    if (s["provenance"]["scene_sha256"] != first["provenance"]["scene_sha256"] ||
-        s["provenance"]["suite_sha256"] != first["provenance"]["suite_sha256"]) {
-      Fail("rsim merge", "shards ran on different scene or suite files", "",
-           "one code and data revision");
+    const nlohmann::json& p = s["provenance"];
+    const nlohmann::json& p0 = first["provenance"];
+    if (p["scene_sha256"] != p0["scene_sha256"] || p["suite_sha256"] != p0["suite_sha256"]) {
+      Fail("rsim merge", "shards ran on different scene or suite files", name,
+           "one code and data revision, as in " + source(0));
+    }
+    // The model files and the code: shards of one run ran the same weights on the same build
+    // (a merged result stands for one revision; its record names one kernel path).
+    for (const char* key : {"policy_weights_sha256", "manifest_sha256", "git_revision",
+                            "fingerprint", "kernel_path", "mujoco_version"}) {
+      if (p.value(key, nlohmann::json()) != p0.value(key, nlohmann::json())) {
+        Fail("rsim merge", std::string("shards disagree on provenance.") + key,
+             p.value(key, nlohmann::json()).dump() + " in " + name,
+             p0.value(key, nlohmann::json()).dump() + ", as in " + source(0));
+      }
     }
     const int k = s["protocol"]["shard"]["index"].get<int>();
-    if (s["protocol"]["shard"]["count"].get<int>() != count || k < 0 || k >= count || seen[k]) {
-      Fail("rsim merge", "shard set is not 0..N-1 of one N",
-           std::to_string(k) + "/" + s["protocol"]["shard"]["count"].dump(),
+    if (s["protocol"]["shard"]["count"].get<int>() != count || k < 0 || k >= count) {
+      Fail("rsim merge", "shard set is not 0..N-1 of one N", name,
            "each of 0/" + std::to_string(count) + " .. " + std::to_string(count - 1) + "/" +
                std::to_string(count) + " once");
     }
-    seen[k] = true;
+    if (holder[k]) {
+      Fail("rsim merge", "duplicated shard", name,
+           "each shard once; " + source(*holder[k]) + " holds it too");
+    }
+    holder[k] = i;
     for (const auto& e : s["episodes"])
       records.push_back(EpisodeFromJson(e, "shard " + std::to_string(k)));
     wall_s = std::max(wall_s, s["summary"]["wall_s"].get<double>());
   }
   for (int k = 0; k < count; ++k) {
-    if (!seen[k])
+    if (!holder[k])
       Fail("rsim merge", "missing shard", std::to_string(k) + "/" + std::to_string(count),
            "every shard");
   }

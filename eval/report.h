@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -27,8 +28,12 @@ void PrintSuiteSummary(std::ostream& out, const nlohmann::json& result,
                        const std::filesystem::path& result_file);
 
 // `rsim merge OUT IN...`: shard results of one suite run into exactly the single run's result.
-// Throws rsim::InputError naming the shard and the field when shards are partial, disagree
-// (suite, skill, policy, embodiment, scene or suite hashes), or are not 0..N-1 of one N.
-nlohmann::json MergeShards(const std::vector<nlohmann::json>& shards);
+// Throws rsim::InputError naming the shard (and `sources[i]`, where shard i was read from) and
+// the field when shards are partial, disagree (suite, skill, policy, embodiment, scene or suite
+// hashes, the model files' and manifest's hashes, the code: git revision, executor and physics
+// fingerprints, kernel path, MuJoCo version), or are not 0..N-1 of one N (a duplicated shard
+// names both inputs, a missing one its K/N).
+nlohmann::json MergeShards(const std::vector<nlohmann::json>& shards,
+                           const std::vector<std::string>& sources = {});
 
 }  // namespace rsim::eval

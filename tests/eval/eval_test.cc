@@ -127,6 +127,47 @@ TEST_F(EvalTest, ThreeShardsMergeIntoTheSingleRun) {
   EXPECT_THROW(MergeShards(shards), InputError);  // an interrupted shard
 }
 
+// rsim merge as a Slurm merge job runs it: shard folders in, every unfinished shard named with
+// its log, --gate and --record only for the skill the shards evaluated.
+TEST_F(EvalTest, MergeOfShardFoldersNamesTheUnfinishedOnesAndRecordsAFullRun) {
+  for (int k = 0; k < 2; ++k) {
+    Eval({.out = (root_ / ("s" + std::to_string(k))).string(), .shard = std::to_string(k) + "/2"});
+  }
+  fs::create_directories(root_ / "s2");
+  std::ofstream(root_ / "s2" / "slurm.out") << "rsim shard 2/3: attempt 1\n";
+  const auto merge = [&](MergeOptions o) {
+    o.out = (root_ / "merged.json").string();
+    std::ostringstream out, err;
+    const int code = MergeCommand(ws_, o, out, err);
+    return std::to_string(code) + " " + out.str();
+  };
+  try {
+    merge({.inputs = {(root_ / "s0").string(), (root_ / "s2").string(), (root_ / "s3").string()}});
+    FAIL() << "unfinished shards merged";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr((root_ / "s2" / "result.json").string() +
+                                    ": error: no shard result: the shard did not finish; expected "
+                                    "every shard's result.json; its log: " +
+                                    (root_ / "s2" / "slurm.out").string()));
+    EXPECT_THAT(e.what(), HasSubstr((root_ / "s3").string() + ": error: no shard result"));
+  }
+  EXPECT_FALSE(fs::exists(root_ / "merged.json"));
+  EXPECT_THROW(merge({.inputs = {(root_ / "s0").string()}, .gate = true}), InputError);
+
+  const std::string recorded = merge({.inputs = {(root_ / "s1").string(), (root_ / "s0").string()},
+                                      .skill = "skill",
+                                      .record = true});
+  EXPECT_THAT(recorded, HasSubstr("0 merged 2 shards (6 episodes, score 1)"));
+  EXPECT_THAT(recorded, HasSubstr("recorded rsim_test_transfer = 1"));
+  EXPECT_EQ(ReadJsonFile(root_ / "rskills" / "skill" / "eval" / "rsim_test_transfer.json"),
+            ReadJsonFile(root_ / "merged.json"));
+  // The record just written is the baseline: the same shards pass its gate.
+  EXPECT_THAT(merge({.inputs = {(root_ / "s0").string(), (root_ / "s1").string()},
+                     .skill = "skill",
+                     .gate = true}),
+              HasSubstr("gate rsim_test_transfer: no real drop"));
+}
+
 TEST_F(EvalTest, RecordEditsOnlyTheBenchmarksBlock) {
   const fs::path manifest = root_ / "rskills" / "skill" / "rskill.yaml";
   const std::string before = ReadFile(manifest);

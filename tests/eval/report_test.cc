@@ -70,5 +70,32 @@ TEST(ReportTest, MergeRefusesIncompleteOrForeignShardSetsByName) {
   EXPECT_THAT(MergeError({}), HasSubstr("no shard files"));
 }
 
+TEST(ReportTest, MergeRefusesShardsOfOtherModelFilesOrAnotherBuild) {
+  for (const char* key : {"policy_weights_sha256", "manifest_sha256", "git_revision", "kernel_path",
+                          "mujoco_version"}) {
+    nlohmann::json a = Result(0, 2), b = Result(1, 2);
+    a["provenance"][key] = "aaa";
+    b["provenance"][key] = "bbb";
+    EXPECT_THAT(MergeError({a, b}), HasSubstr(std::string("shards disagree on provenance.") + key +
+                                              "; got \"bbb\" in shard 1/2 (shard input 2); "
+                                              "expected \"aaa\", as in shard input 1"));
+  }
+  nlohmann::json a = Result(0, 2), b = Result(1, 2);
+  a["provenance"]["fingerprint"] = {{"executor", "1"}, {"physics", "2"}};
+  b["provenance"]["fingerprint"] = {{"executor", "1"}, {"physics", "3"}};
+  EXPECT_THAT(MergeError({a, b}), HasSubstr("shards disagree on provenance.fingerprint"));
+}
+
+TEST(ReportTest, ADuplicatedShardNamesBothFiles) {
+  try {
+    MergeShards({Result(0, 2), Result(1, 2), Result(1, 2)},
+                {"runs/s0/result.json", "runs/s1/result.json", "runs/s1-again/result.json"});
+    FAIL() << "a duplicated shard merged";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("duplicated shard; got shard 1/2 (runs/s1-again/result.json); "
+                                    "expected each shard once; runs/s1/result.json holds it too"));
+  }
+}
+
 }  // namespace
 }  // namespace rsim::eval
