@@ -86,4 +86,10 @@ std::string EscapeXml(std::string_view text) {
   return out;
 }
 
+std::string ShellQuote(std::string_view text) {
+  std::string quoted = "'";
+  for (const char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
 }  // namespace rsim

@@ -1,7 +1,7 @@
 #pragma once
 
 // Small string helpers every layer's messages use: the closest of a set of names to a typo, a
-// readable list of choices, and text made safe inside XML or HTML.
+// readable list of choices, and text made safe inside XML or HTML or a POSIX shell's command line.
 
 #include <string>
 #include <string_view>
@@ -21,5 +21,8 @@ std::string JoinChoices(const std::vector<std::string>& choices);
 
 // `text` with &, <, > and " escaped: safe as XML or HTML text and inside a quoted attribute.
 std::string EscapeXml(std::string_view text);
+
+// `text` as one word of a POSIX shell command: in single quotes, each ' written as '\''.
+std::string ShellQuote(std::string_view text);
 
 }  // namespace rsim

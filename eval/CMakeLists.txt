@@ -12,6 +12,7 @@ add_library(rsim_eval
   bench_command.cc
   bench_loops.cc
   bench_peers.cc
+  batch_jobs.cc
   bench_probe.cc
   bench_remote.cc
   build_info.cc
@@ -35,6 +36,8 @@ add_library(rsim_eval
   render_command.cc
   report.cc
   session.cc
+  subprocess.cc
+  submit_command.cc
   results.cc
   rollout.cc
   run_command.cc

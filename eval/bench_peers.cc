@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "core/strings.h"
 #include "eval/session.h"
 #include "nn/executor.h"
 #include "nn/model.h"

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <thread>
 
+#include "core/strings.h"
 #include "eval/build_info.h"
 
 namespace rsim::eval::bench {
@@ -60,12 +61,6 @@ std::string FirstLine(const std::string& command) {
   line = line.substr(0, line.find('\n'));
   while (!line.empty() && line.back() == '\r') line.pop_back();
   return line;
-}
-
-std::string ShellQuote(const std::string& text) {
-  std::string quoted = "'";
-  for (const char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
 }
 
 json Machine() {

@@ -36,7 +36,6 @@ double Median(std::vector<double> values);
 std::string CommandOutput(const std::string& command);
 // The first line of a command's output, or "" (git revision, dirty state).
 std::string FirstLine(const std::string& command);
-std::string ShellQuote(const std::string& text);
 
 // CPU model, logical cores, load average at the start.
 nlohmann::json Machine();

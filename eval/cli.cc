@@ -19,6 +19,7 @@
 #include "eval/render_command.h"
 #include "eval/run_command.h"
 #include "eval/session.h"
+#include "eval/submit_command.h"
 #include "eval/workspace.h"
 #include "nn/kernel_path.h"
 #include "policies/remote_policy.h"
@@ -59,6 +60,10 @@ std::vector<std::unique_ptr<Command>> AllCommands() {
       MakeCommand("merge",
                   "Merge shard results (rsim eval --shard K/N) into the single run's result",
                   AddMergeFlags, MergeCommand),
+      MakeCommand("submit",
+                  "Shard a suite over a scheduler: a Slurm job array and its merge job (sbatch), "
+                  "or a Kubernetes Indexed Job (printed)",
+                  AddSubmitFlags, SubmitCommand),
       MakeCommand("bench",
                   "Measure rsim's overheads against bare MuJoCo (physics, rendering, 2 workers)",
                   AddBenchFlags, BenchCommand),

@@ -80,4 +80,12 @@ bool PerturbActions() {
   return perturb;
 }
 
+int FailingShard() {
+  static const int shard = [] {
+    const char* text = std::getenv("RSIM_FAULT_FAIL_SHARD");
+    return text != nullptr && *text != '\0' ? std::atoi(text) : -1;
+  }();
+  return shard;
+}
+
 }  // namespace rsim::eval

@@ -30,6 +30,10 @@ std::size_t WriteChunkBytes();
 // show the replay check reporting the drift (tests/eval/gate_test.cc). Unset: false.
 bool PerturbActions();
 
+// RSIM_FAULT_FAIL_SHARD=K (read once): `rsim eval --shard K/N` fails at its plan, every time, a
+// stand-in for a shard that fails for good on a scheduler (tests/eval/slurm_test.cc). Unset: -1.
+int FailingShard();
+
 // For in-process tests (typically in a fork()ed child): abort at step `n` of the steps counted
 // from now on (0: never), chunks of `chunk_bytes` (0: keep). Overrides the environment.
 void SetFaultInjection(long n, std::size_t chunk_bytes);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <fstream>
 #include <sstream>
 
 #include "core/error.h"
@@ -15,6 +16,7 @@
 #include "eval/results.h"
 #include "eval/run_command.h"
 #include "eval/session.h"
+#include "eval/submit_command.h"
 #include "eval/writeback.h"
 #include "manifest/manifest.h"
 #include "manifest/suite.h"
@@ -109,31 +111,162 @@ NightlyHeader HeaderOf(const std::vector<NightlyRun>& runs, const NightlyOptions
   return header;
 }
 
-}  // namespace
+std::string ReadText(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
-int NightlyCommand(const Workspace& ws, const NightlyOptions& options, std::ostream& out,
-                   std::ostream& err) {
-  const fs::path dir = options.out;
-  fs::create_directories(dir);
-  const auto suites = manifest::LoadSuites(ws.suites_dir(), ws.embodiments().names());
-  const manifest::ManifestContext context = ws.ManifestContext();
-  std::vector<NightlyRun> runs;
-  const std::time_t started_at = std::time(nullptr);
-  const auto start = std::chrono::steady_clock::now();
-  // Every (skill, suite) pair first, so that progress can say "3/12".
-  std::vector<std::pair<fs::path, std::vector<manifest::Suite>>> plan;
-  std::size_t total = 0;
+// Tonight's (skill, suite) pairs: each --skill (every skill when none) with its suites.
+using NightlyPlan = std::vector<std::pair<fs::path, std::vector<manifest::Suite>>>;
+
+NightlyPlan PlanNightly(const Workspace& ws, const NightlyOptions& options) {
   if (!options.policy.empty() && options.skills.empty()) {
     ThrowInputError("--policy", "one policy in place of every skill's own",
                     "--policy with the skills it stands in for: --skill NAME (repeatable)", {},
                     options.policy);
   }
+  if (options.dry_run && !options.slurm) {
+    ThrowInputError("--dry-run", "nothing to print without --slurm", "--slurm --dry-run");
+  }
+  if (options.slurm && options.from_merged) {
+    ThrowInputError("--slurm", "two sources of tonight's results",
+                    "--slurm (submit) or --from-merged (the report job), not both");
+  }
+  const auto suites = manifest::LoadSuites(ws.suites_dir(), ws.embodiments().names());
+  const manifest::ManifestContext context = ws.ManifestContext();
   std::vector<fs::path> files;
   for (const std::string& skill : options.skills) files.push_back(ws.ResolveSkill(skill));
   if (options.skills.empty()) files = ws.SkillManifests();
+  NightlyPlan plan;
   for (const auto& file : files) {
     plan.emplace_back(file, SuitesOf(manifest::LoadManifest(file, context).manifest, suites));
-    total += plan.back().second.size();
+  }
+  return plan;
+}
+
+// What a suite that could not be submitted left for the report job: its reason.
+constexpr const char* kSubmitProblemFile = "could_not_submit.txt";
+
+// --slurm: one array and merge job per (skill, suite) into OUT/<skill>/<suite>/, then the report
+// job after every merge job (afterany), which runs `rsim nightly --from-merged`.
+int SubmitNightly(const Workspace& ws, const NightlyOptions& options, const NightlyPlan& plan,
+                  std::ostream& out, std::ostream& err) {
+  const fs::path dir = fs::absolute(options.out).lexically_normal();
+  if (fs::exists(dir / "slurm" / "jobs.json") && !options.dry_run) {
+    ThrowInputError("--out", "the folder holds an earlier Slurm nightly", "a new folder", {},
+                    dir.string());
+  }
+  std::vector<std::string> merge_jobs;
+  nlohmann::json submitted = nlohmann::json::array();
+  fs::path rsim, root;
+  for (const auto& [file, skill_suites] : plan) {
+    const std::string skill = file.parent_path().filename().string();
+    for (const manifest::Suite& suite : skill_suites) {
+      SubmitOptions submit;
+      submit.scheduler = "slurm";
+      submit.skill = file.string();
+      submit.suite = suite.id;
+      submit.shards = static_cast<int>(std::min<std::int64_t>(options.shards, suite.episodes));
+      submit.jobs = options.jobs;
+      submit.policy = options.policy;
+      submit.policy_mapping = options.policy_mapping;
+      submit.renderer = options.renderer;
+      submit.partition = options.partition;
+      submit.time_limit = options.time_limit;
+      submit.out = (dir / skill / suite.id).string();
+      submit.dry_run = options.dry_run;
+      submit.command_line = options.command_line;
+      err << "nightly --slurm: " << skill << " / " << suite.id << '\n';
+      try {
+        const ShardedRun run = PlanSubmission(ws, submit);
+        rsim = run.rsim;
+        root = run.root;
+        const SubmittedJobs jobs = SubmitSlurm(run, submit, out);
+        if (!jobs.merge_job.empty()) merge_jobs.push_back(jobs.merge_job);
+        submitted.push_back({{"skill", skill},
+                             {"suite", suite.id},
+                             {"array_job", jobs.array_job},
+                             {"merge_job", jobs.merge_job}});
+      } catch (const PolicyUnavailable& e) {
+        err << "  skipped: " << e.what() << '\n';
+        break;  // not runnable here: no suite of this skill is
+      } catch (const InputError&) {
+        throw;  // a bad flag, an OUT in use: nothing of tonight should run
+      } catch (const Error& e) {
+        // This suite's entry on tonight's page, as a local nightly shows it.
+        err << "  could not submit: " << e.what() << '\n';
+        if (!options.dry_run) {
+          fs::create_directories(dir / skill / suite.id);
+          WriteFileAtomically(
+              dir / skill / suite.id / kSubmitProblemFile,
+              std::string(dynamic_cast<const MismatchError*>(&e) ? "does not fit: "
+                                                                 : "could not run: ") +
+                  e.what());
+        }
+      }
+    }
+  }
+  if (rsim.empty()) {
+    err << "rsim nightly --slurm: no runnable skill found\n";
+    return kExitGateFailed;
+  }
+  std::vector<std::string> flags = {"--jobs", std::to_string(options.jobs)};
+  for (const std::string& skill : options.skills) flags.insert(flags.end(), {"--skill", skill});
+  if (!options.policy.empty()) flags.insert(flags.end(), {"--policy", options.policy});
+  if (!options.policy_mapping.empty())
+    flags.insert(flags.end(), {"--policy-mapping", options.policy_mapping});
+  if (!options.videos) flags.push_back("--no-videos");
+  if (options.renderer != "auto") flags.insert(flags.end(), {"--renderer", options.renderer});
+  const std::string script =
+      SlurmNightlyReportScript(rsim, root, dir, options.partition, options.jobs, flags);
+  const fs::path script_file = dir / "slurm" / "report.sbatch";
+  if (options.dry_run) {
+    out << "# " << script_file.string() << "\n"
+        << script << "\n# submitted as:\n"
+        << "#   sbatch --parsable --dependency=afterany:<every merge job> " << script_file.string()
+        << "\n";
+    return kExitOk;
+  }
+  fs::create_directories(script_file.parent_path());
+  WriteFileAtomically(script_file, script);
+  std::vector<std::string> sbatch = {"sbatch", "--parsable"};
+  std::string after;
+  for (const std::string& job : merge_jobs) after += (after.empty() ? "" : ":") + job;
+  if (!after.empty()) sbatch.push_back("--dependency=afterany:" + after);
+  sbatch.push_back(script_file.string());
+  const std::string report_job = SubmitBatchScript(sbatch);
+  WriteJsonAtomically(dir / "slurm" / "jobs.json",
+                      {{"scheduler", "slurm"},
+                       {"suites", submitted},
+                       {"report_job", report_job},
+                       {"submitted_unix", static_cast<std::int64_t>(std::time(nullptr))},
+                       {"command", options.command_line}});
+  out << "nightly --slurm: " << submitted.size() << " suite runs submitted; report job "
+      << report_job << " writes " << (dir / "index.html").string() << " after them\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+int NightlyCommand(const Workspace& ws, const NightlyOptions& options, std::ostream& out,
+                   std::ostream& err) {
+  const fs::path dir = options.out;
+  std::vector<NightlyRun> runs;
+  std::time_t started_at = std::time(nullptr);
+  auto start = std::chrono::steady_clock::now();
+  // Every (skill, suite) pair first, so that progress can say "3/12".
+  const NightlyPlan plan = PlanNightly(ws, options);
+  std::size_t total = 0;
+  for (const auto& [file, skill_suites] : plan) total += skill_suites.size();
+  if (options.slurm) return SubmitNightly(ws, options, plan, out, err);
+  fs::create_directories(dir);
+  if (options.from_merged) {
+    // Tonight started when the Slurm nightly was submitted.
+    const nlohmann::json jobs = ReadJsonFile(dir / "slurm" / "jobs.json");
+    started_at = static_cast<std::time_t>(jobs.at("submitted_unix").get<std::int64_t>());
+    start -= std::chrono::seconds(std::time(nullptr) - started_at);
   }
   std::size_t started = 0;
   for (const auto& [file, skill_suites] : plan) {
@@ -153,25 +286,48 @@ int NightlyCommand(const Workspace& ws, const NightlyOptions& options, std::ostr
       eval.command_line = options.command_line;
       nlohmann::json result;
       std::ostringstream quiet;  // the summary line below says it shorter
-      try {
-        result = RunEvaluation(ws, eval, quiet, err);
-      } catch (const PolicyUnavailable& e) {
-        err << "  skipped: " << e.what() << '\n';
-        started += skill_suites.size() - (&suite - skill_suites.data()) - 1;
-        break;  // not runnable here: no suite of this skill is
-      } catch (const MismatchError& e) {
-        runs.push_back({.skill = skill,
-                        .suite = suite.id,
-                        .problem = std::string("does not fit: ") + e.what()});
-        continue;
-      } catch (const Error& e) {
-        // A server that is down, a bad file: tonight's entry for this suite, not the end of the
-        // night.
-        err << "  could not run: " << e.what() << '\n';
-        runs.push_back({.skill = skill,
-                        .suite = suite.id,
-                        .problem = std::string("could not run: ") + e.what()});
-        continue;
+      if (options.from_merged) {
+        // The report job of a Slurm nightly: this suite's merged shards, or why there are none.
+        const fs::path folder = dir / skill / suite.id;
+        if (!fs::exists(folder)) {
+          err << "  skipped: not submitted\n";
+          continue;
+        }
+        if (fs::exists(folder / kSubmitProblemFile)) {
+          runs.push_back({.skill = skill,
+                          .suite = suite.id,
+                          .problem = ReadText(folder / kSubmitProblemFile)});
+          continue;
+        }
+        if (!fs::exists(folder / "merged.json")) {
+          runs.push_back({.skill = skill,
+                          .suite = suite.id,
+                          .problem = "could not run: its shards did not merge (" +
+                                     (folder / "merge.out").string() + ")"});
+          continue;
+        }
+        result = ReadJsonFile(folder / "merged.json");
+      } else {
+        try {
+          result = RunEvaluation(ws, eval, quiet, err);
+        } catch (const PolicyUnavailable& e) {
+          err << "  skipped: " << e.what() << '\n';
+          started += skill_suites.size() - (&suite - skill_suites.data()) - 1;
+          break;  // not runnable here: no suite of this skill is
+        } catch (const MismatchError& e) {
+          runs.push_back({.skill = skill,
+                          .suite = suite.id,
+                          .problem = std::string("does not fit: ") + e.what()});
+          continue;
+        } catch (const Error& e) {
+          // A server that is down, a bad file: tonight's entry for this suite, not the end of
+          // the night.
+          err << "  could not run: " << e.what() << '\n';
+          runs.push_back({.skill = skill,
+                          .suite = suite.id,
+                          .problem = std::string("could not run: ") + e.what()});
+          continue;
+        }
       }
       NightlyRun run = RunOf(skill, suite.id, std::move(result), file, options.policy.empty());
       if (options.videos) FilmEpisodes(ws, options, file, suite, run);
@@ -205,6 +361,15 @@ void AddNightlyFlags(CLI::App& c, NightlyOptions& o) {
                "A candidate in place of each --skill's own policy: a registered one, or "
                "ws://HOST:PORT for a policy served over openpi's WebSocket protocol");
   AddPolicyMappingOption(c, o.policy_mapping);
+  c.add_flag("--slurm", o.slurm,
+             "Submit tonight to Slurm: a job array and merge job per suite, then a report job "
+             "(run where sbatch is)");
+  c.add_option("--shards", o.shards, "--slurm: array tasks per suite")->capture_default_str();
+  c.add_option("--partition", o.partition, "--slurm: the partition (default: the cluster's)");
+  c.add_option("--time", o.time_limit, "--slurm: each shard's time limit, e.g. 30:00");
+  c.add_flag("--dry-run", o.dry_run, "--slurm: print the batch scripts and submit nothing");
+  c.add_flag("--from-merged", o.from_merged,
+             "Page tonight from OUT/<skill>/<suite>/merged.json (what --slurm's report job runs)");
 }
 
 }  // namespace rsim::eval

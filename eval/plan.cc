@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "eval/fault_injection.h"
 #include "eval/writeback.h"
 #include "sim/task.h"
 
@@ -172,6 +173,11 @@ EvalPlan PlanEvaluation(const Workspace& ws, const EvalOptions& options) {
   EvalPlan plan;
   plan.suite = LoadNamedSuite(ws, options.suite, &plan.suite_file);
   plan.shard = ResolveShard(options.shard);
+  if (plan.shard.count > 1 && plan.shard.index == FailingShard()) {
+    throw Error("rsim eval: shard " + std::to_string(plan.shard.index) + "/" +
+                std::to_string(plan.shard.count) +
+                " fails: fault injected (RSIM_FAULT_FAIL_SHARD)");
+  }
   plan.episodes = options.episodes.value_or(static_cast<int>(plan.suite.episodes));
   if (plan.episodes < 1)
     Fail("--episodes", "at least one episode", std::to_string(plan.episodes), ">= 1");

@@ -118,3 +118,13 @@ rsim_add_test(remote_policy_test SRCS remote_policy_test.cc LIBS rsim::eval)
 target_compile_definitions(remote_policy_test
                            PRIVATE RSIM_TEST_POLICY_SERVER="$<TARGET_FILE:test_policy_server>")
 add_dependencies(remote_policy_test test_policy_server)
+
+# Past one machine: `rsim submit slurm` against a real one-node Slurm that each case starts on
+# loopback (scripts/slurm/local_cluster.sh, Debian's slurmctld, slurmd and munge) and stops by
+# its daemons' pids: a 4-shard array merges into the single run's result, a requeued task
+# resumes from its journal, a failing shard fails the merge by name and records nothing.
+rsim_add_test(slurm_test SRCS slurm_test.cc LIBS rsim::eval LABELS slurm)
+target_compile_definitions(slurm_test PRIVATE RSIM_BINARY="$<TARGET_FILE:rsim>")
+add_dependencies(slurm_test rsim)
+rsim_add_test(batch_jobs_test SRCS batch_jobs_test.cc LIBS rsim::eval)
+rsim_add_test(submit_command_test SRCS submit_command_test.cc LIBS rsim::eval)
