@@ -158,6 +158,14 @@ int SubmitNightly(const Workspace& ws, const NightlyOptions& options, const Nigh
     ThrowInputError("--out", "the folder holds an earlier Slurm nightly", "a new folder", {},
                     dir.string());
   }
+  // Bad flags are refused before anything is submitted; past here a suite that cannot be
+  // submitted (a bad manifest, a scene that does not fit) is tonight's entry, not the end of it.
+  if (options.shards < 1) {
+    ThrowInputError("--shards", "too few shards", "1 or more", {}, std::to_string(options.shards));
+  }
+  if (options.jobs < 1) {
+    ThrowInputError("--jobs", "too few workers", "1 or more", {}, std::to_string(options.jobs));
+  }
   std::vector<std::string> merge_jobs;
   nlohmann::json submitted = nlohmann::json::array();
   fs::path rsim, root;
@@ -192,8 +200,6 @@ int SubmitNightly(const Workspace& ws, const NightlyOptions& options, const Nigh
       } catch (const PolicyUnavailable& e) {
         err << "  skipped: " << e.what() << '\n';
         break;  // not runnable here: no suite of this skill is
-      } catch (const InputError&) {
-        throw;  // a bad flag, an OUT in use: nothing of tonight should run
       } catch (const Error& e) {
         // This suite's entry on tonight's page, as a local nightly shows it.
         err << "  could not submit: " << e.what() << '\n';
