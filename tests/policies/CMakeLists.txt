@@ -8,3 +8,13 @@ rsim_add_test(expert_test SRCS scripted/expert_test.cc LIBS rsim::eval)
 add_executable(test_policy_server test_policy_server.cc)
 rsim_target_defaults(test_policy_server)
 target_link_libraries(test_policy_server PRIVATE rsim::net Boost::headers Threads::Threads)
+
+# lerobot checkpoints in (policies/export/import_lerobot.py), proven against lerobot itself: only
+# where its venv exists (scripts/lerobot/setup_venv.sh; several GiB, so not part of the set-up).
+set(_lerobot_python ${PROJECT_SOURCE_DIR}/.venv-lerobot/bin/python)
+if(EXISTS ${_lerobot_python})
+  add_test(NAME import_lerobot
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/import_lerobot_test.sh ${_lerobot_python}
+                   $<TARGET_FILE:rsim>)
+  set_tests_properties(import_lerobot PROPERTIES LABELS "lerobot" TIMEOUT 600)
+endif()

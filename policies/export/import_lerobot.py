@@ -1,0 +1,350 @@
+"""Turns a lerobot checkpoint (a folder `save_pretrained` wrote) into an rSkill rsim runs.
+
+    .venv-lerobot/bin/python policies/export/import_lerobot.py CHECKPOINT_DIR --embodiment E \\
+        --out rskills/NAME [--name OWNER/NAME] [--license L] [--rsim build/eval/rsim]
+
+It reads the checkpoint as lerobot 0.4 writes it (config.json, model.safetensors, and the
+processor pipelines policy_preprocessor.json / policy_postprocessor.json with their statistics),
+checks its features against the embodiment's robot file before any export work (policy type,
+state and action dimensions, every camera), then writes OUT/model.onnx in rsim's I/O contract
+(docs/onnx.md) with lerobot's own pre-processor (normalisation) and post-processor
+(unnormalisation) traced into it, so that rsim's call on raw observations is lerobot's
+pre-processor -> policy -> post-processor; OUT/rskill.yaml from the features; and
+OUT/provenance.json with the checkpoint's file hashes and the conversion's check: the exported
+model against lerobot's own inference on the same inputs, in onnxruntime and in `rsim policy run`.
+Finally it runs `rsim validate` and `rsim check --skill OUT` and prints their verdicts.
+
+Supported: ACT (chunking, n_action_steps and temporal ensembling carried over). Not yet: Diffusion
+Policy (refused, by name), and checkpoints older than lerobot 0.4 that keep their normalisation
+buffers inside model.safetensors (refused, by name). Run in .venv-lerobot
+(scripts/lerobot/setup_venv.sh).
+"""
+
+import argparse
+import hashlib
+import json
+import math
+import pathlib
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import warnings
+
+import numpy as np
+import yaml
+
+SUPPORTED = ("act",)
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+class Refused(Exception):
+    """A checkpoint rsim cannot import as asked; nothing has been written."""
+
+
+def sha256(path: pathlib.Path) -> str:
+    digest = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def features(config: dict, kind: str) -> dict:
+    """{key: shape} of the config's input or output features of one lerobot FeatureType."""
+    out = {}
+    for key, feature in {**config.get("input_features", {}),
+                         **config.get("output_features", {})}.items():
+        if feature.get("type") == kind:
+            out[key] = tuple(feature["shape"])
+    return out
+
+
+def check_fit(checkpoint: pathlib.Path, config: dict, embodiment: str) -> dict:
+    """The robot file's interface, after refusing every way the checkpoint does not fit it."""
+    problems = []
+    policy_type = config.get("type")
+    if policy_type not in SUPPORTED:
+        problems.append(f"{checkpoint / 'config.json'}: type: unsupported policy type "
+                        f"{policy_type!r}; expected one of {', '.join(SUPPORTED)}"
+                        + (" (Diffusion Policy is not imported yet)" if policy_type == "diffusion"
+                           else ""))
+    if not (checkpoint / "policy_preprocessor.json").is_file():
+        problems.append(f"{checkpoint}: no policy_preprocessor.json: a checkpoint from before "
+                        "lerobot 0.4 (normalisation buffers inside model.safetensors) is not "
+                        "imported yet; expected lerobot 0.4's processor files")
+    robot_file = ROOT / "embodiments" / embodiment / "robot.yaml"
+    if not robot_file.is_file():
+        known = sorted(p.parent.name for p in (ROOT / "embodiments").glob("*/robot.yaml"))
+        raise Refused(f"--embodiment: no embodiment {embodiment!r}; expected one of "
+                      f"{', '.join(known)}")
+    robot = yaml.safe_load(robot_file.read_text())
+    cameras = {c["vla_feature_key"]: c for c in robot.get("cameras", [])}
+    groups = {g["group"]: g for g in robot.get("action_groups", [])}
+    state_key = robot.get("state", {}).get("vla_feature_key", "observation.state")
+    state_group = groups.get(robot.get("state", {}).get("group"))
+    state_dim = state_group["n_dof"] if state_group else None
+    action_dim = sum(g["n_dof"] for g in groups.values())
+
+    for key, shape in features(config, "STATE").items():
+        if key != state_key:
+            problems.append(f"state feature {key!r}: {embodiment}'s state is {state_key!r}")
+        elif shape != (state_dim,):
+            problems.append(f"state feature {key!r} has shape {list(shape)}; {embodiment}'s "
+                            f"state has {state_dim} values")
+    for key, shape in features(config, "VISUAL").items():
+        if key not in cameras:
+            problems.append(f"camera {key!r}: the {embodiment} scene has no such camera; it has "
+                            f"{', '.join(sorted(cameras)) or 'none'}")
+        elif len(shape) != 3 or shape[0] != 3:
+            problems.append(f"camera {key!r} has shape {list(shape)}; expected [3, H, W] (RGB)")
+    for key in features(config, "ENV"):
+        problems.append(f"environment-state feature {key!r}: rsim feeds no environment state")
+    actions = features(config, "ACTION")
+    if list(actions) != ["action"]:
+        problems.append(f"action features {list(actions)}; expected one, 'action'")
+    elif actions["action"] != (action_dim,):
+        problems.append(f"action feature has shape {list(actions['action'])}; {embodiment}'s "
+                        f"action groups have {action_dim} DoF")
+    if problems:
+        raise Refused("the checkpoint does not fit:\n  " + "\n  ".join(problems))
+    return {"state_key": state_key, "state_dim": state_dim, "action_dim": action_dim}
+
+
+def load(checkpoint: pathlib.Path):
+    """lerobot's own policy and processor pipelines, as its inference loads them."""
+    import torch
+    from lerobot.policies.act.modeling_act import ACTPolicy
+    from lerobot.policies.factory import make_pre_post_processors
+
+    torch.set_grad_enabled(False)
+    policy = ACTPolicy.from_pretrained(str(checkpoint))
+    policy.eval()
+    preprocessor, postprocessor = make_pre_post_processors(policy.config,
+                                                           pretrained_path=str(checkpoint))
+    return policy, preprocessor, postprocessor
+
+
+def lerobot_chunk(policy, preprocessor, postprocessor, inputs: dict):
+    """What lerobot computes for one call: pre-processor -> the chunk -> post-processor."""
+    batch = preprocessor(dict(inputs))
+    return postprocessor(policy.predict_action_chunk(batch))
+
+
+def export(policy, preprocessor, postprocessor, keys: list, example: dict, out: pathlib.Path):
+    """Traces lerobot's pipeline into ONNX (opset 17): inputs named as rsim feeds them, batch 1,
+    every shape static (with a symbolic batch the exporter also leaves the chunk axis unnamed)."""
+    import torch
+
+    class Pipeline(torch.nn.Module):
+        def __init__(self):
+            super().__init__()
+            self.policy = policy
+
+        def forward(self, *tensors):
+            return lerobot_chunk(self.policy, preprocessor, postprocessor,
+                                 dict(zip(keys, tensors)))
+
+    # The tracer warns about lerobot's Python loops over tensors: their counts are fixed by the
+    # features (cameras, chunk), which the trace fixes too.
+    warnings.filterwarnings("ignore", category=torch.jit.TracerWarning)
+    torch.onnx.export(Pipeline(), tuple(example[k] for k in keys), str(out), opset_version=17,
+                      input_names=keys, output_names=["action"], dynamo=False)
+
+
+def random_inputs(keys: list, config: dict, seed: int) -> dict:
+    import torch
+
+    g = torch.Generator().manual_seed(seed)
+    shapes = {**features(config, "STATE"), **features(config, "VISUAL")}
+    inputs = {}
+    for k in keys:
+        if len(shapes[k]) == 3:
+            inputs[k] = torch.rand((1, *shapes[k]), generator=g)  # RGB in [0, 1]
+        else:
+            inputs[k] = torch.randn((1, *shapes[k]), generator=g) * 0.5
+    return inputs
+
+
+def relative_error(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.max(np.abs(a - b)) / max(float(np.max(np.abs(b))), 1e-12))
+
+
+def verify(policy, preprocessor, postprocessor, keys, config, model: pathlib.Path, rsim: str,
+           work: pathlib.Path, calls: int = 3) -> dict:
+    """The exported model against lerobot on the same inputs: onnxruntime and rsim's executor."""
+    import onnxruntime
+
+    session = onnxruntime.InferenceSession(str(model), providers=["CPUExecutionProvider"])
+    worst_ort = worst_rsim = 0.0
+    for call in range(calls):
+        inputs = random_inputs(keys, config, seed=100 + call)
+        expected = lerobot_chunk(policy, preprocessor, postprocessor, inputs).numpy()
+        feed = {k: v.numpy() for k, v in inputs.items()}
+        worst_ort = max(worst_ort, relative_error(session.run(["action"], feed)[0], expected))
+        args = [rsim, "policy", "run", str(model)]
+        for k, v in feed.items():
+            np.save(work / f"{k}.npy", v)
+            args += ["--input", f"{k}={work / (k + '.npy')}"]
+        args += ["--output", f"action={work / 'action.npy'}"]
+        subprocess.run(args, check=True, capture_output=True, text=True)
+        worst_rsim = max(worst_rsim, relative_error(np.load(work / "action.npy"), expected))
+    return {"calls": calls, "max_relative_error_onnxruntime": worst_ort,
+            "max_relative_error_rsim": worst_rsim}
+
+
+def call_latency_ms(rsim: str, model: pathlib.Path, work: pathlib.Path, keys: list) -> float:
+    """rsim's median time per call of the exported model on this machine (inputs from verify)."""
+    args = [rsim, "policy", "run", str(model), "--repeat", "6"]
+    for k in keys:
+        args += ["--input", f"{k}={work / (k + '.npy')}"]
+    args += ["--output", f"action={work / 'action.npy'}"]
+    out = subprocess.run(args, check=True, capture_output=True, text=True).stdout
+    match = re.search(r"median ([0-9.]+) ms", out)
+    if not match:
+        raise RuntimeError(f"rsim policy run --repeat printed no median: {out}")
+    return float(match.group(1))
+
+
+def manifest(config: dict, fit: dict, embodiment: str, name: str, license_: str,
+             checkpoint: pathlib.Path, actions: list, latency_ms: float) -> str:
+    cameras = features(config, "VISUAL")
+    lines = [
+        f"# Imported from the lerobot {config['type']} checkpoint {checkpoint.name} by",
+        "# policies/export/import_lerobot.py: lerobot's normalisation and unnormalisation are inside",
+        "# model.onnx. provenance.json beside this file has the checkpoint's file hashes and the",
+        "# conversion's check against lerobot's own inference.",
+        'schema_version: "0.1"',
+        f"name: {name}",
+        "version: 0.1.0",
+        f"license: {license_}",
+        "role: s1",
+        "kind: vla",
+        f"model_family: {config['type']}",
+        f"embodiment_tags: [{embodiment}]",
+        "sensors_required:",
+    ]
+    for key, (_, height, width) in cameras.items():
+        lines += ["  - modality: rgb", f"    vla_feature_key: {key}",
+                  f"    min_width: {width}", f"    min_height: {height}"]
+    lines += [
+        f"# n_dof ({fit['action_dim']}) and vla_action_key are filled from {embodiment}'s action group.",
+        "actuators_required:",
+        "  - kind: joint_position",
+        "    control_mode_semantics:",
+        "      mode: absolute",
+        "runtime: onnx",
+        "quantization:",
+        "  dtype: fp32",
+        "  backend: onnx",
+        "weights_uri: local://model.onnx",
+        f"chunk_size: {config['chunk_size']}",
+        f"# Four times rsim's median call on the importing machine ({latency_ms:.1f} ms); edit it for",
+        "# the machine that evaluates.",
+        "latency_budget:",
+        f"  per_chunk_ms: {max(5, 5 * math.ceil(4 * latency_ms / 5))}",
+    ]
+    if config.get("temporal_ensemble_coeff") is not None:
+        lines += ["# lerobot re-infers every step and blends the overlapping chunks.",
+                  "policy_extras:",
+                  f"  temporal_ensemble_coeff: {config['temporal_ensemble_coeff']}"]
+    else:
+        lines.append(f"n_action_steps: {config['n_action_steps']}")
+    lines += [
+        "description: >-",
+        f"  A lerobot {config['type'].upper()} policy imported from its checkpoint: "
+        + ", ".join(f"{k} at {w}x{h}" for k, (_, h, w) in cameras.items())
+        + f" and the {fit['state_dim']}-D state in, chunks of {config['chunk_size']} "
+        f"{fit['action_dim']}-D actions out.",
+        f"actions: [{', '.join(actions)}]",
+        f"state_contract:\n  dim: {fit['state_dim']}",
+        f"action_contract:\n  dim: {fit['action_dim']}\n  representation: joint_positions",
+        "benchmarks: {}",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def run_rsim(rsim: str, args: list) -> tuple[int, str]:
+    p = subprocess.run([rsim, *args], capture_output=True, text=True)
+    return p.returncode, (p.stdout + p.stderr).strip()
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("checkpoint", type=pathlib.Path)
+    parser.add_argument("--embodiment", required=True)
+    parser.add_argument("--out", type=pathlib.Path, required=True)
+    parser.add_argument("--name", help="manifest name (default: lerobot/<out folder name>)")
+    parser.add_argument("--license", default="apache-2.0")
+    parser.add_argument("--actions", default="generalist",
+                        help="the manifest's actions, comma-separated, from the manifest schema's "
+                             "list (default: generalist; a checkpoint does not say what it does)")
+    parser.add_argument("--rsim", default=str(ROOT / "build" / "eval" / "rsim"))
+    parser.add_argument("--tolerance", type=float, default=1e-4,
+                        help="largest relative error against lerobot accepted")
+    args = parser.parse_args()
+
+    try:
+        config_file = args.checkpoint / "config.json"
+        if not config_file.is_file():
+            raise Refused(f"{args.checkpoint}: no config.json; expected a folder lerobot's "
+                          "save_pretrained wrote")
+        config = json.loads(config_file.read_text())
+        fit = check_fit(args.checkpoint, config, args.embodiment)
+        if args.out.exists() and any(args.out.iterdir()):
+            raise Refused(f"--out {args.out}: the folder is not empty; expected a new folder")
+    except Refused as e:
+        print(f"import_lerobot: refused, nothing written: {e}", file=sys.stderr)
+        return 2
+
+    policy, preprocessor, postprocessor = load(args.checkpoint)
+    keys = [fit["state_key"], *features(config, "VISUAL")]
+    with tempfile.TemporaryDirectory() as scratch:
+        work = pathlib.Path(scratch)
+        model = work / "model.onnx"
+        export(policy, preprocessor, postprocessor, keys, random_inputs(keys, config, 0), model)
+        check = verify(policy, preprocessor, postprocessor, keys, config, model, args.rsim, work)
+        print(f"import_lerobot: against lerobot's own inference over {check['calls']} calls: max "
+              f"relative error {check['max_relative_error_onnxruntime']:.2e} (onnxruntime), "
+              f"{check['max_relative_error_rsim']:.2e} (rsim)")
+        worst = max(check["max_relative_error_onnxruntime"], check["max_relative_error_rsim"])
+        if worst > args.tolerance:
+            print(f"import_lerobot: the export differs from lerobot by {worst:.2e} > "
+                  f"{args.tolerance:.0e}; nothing written", file=sys.stderr)
+            return 1
+        latency_ms = call_latency_ms(args.rsim, model, work, keys)
+        args.out.mkdir(parents=True, exist_ok=True)
+        shutil.copy(model, args.out / "model.onnx")
+
+    name = args.name or f"lerobot/{args.out.name}"
+    (args.out / "rskill.yaml").write_text(
+        manifest(config, fit, args.embodiment, name, args.license, args.checkpoint,
+                 args.actions.split(","), latency_ms))
+    from importlib.metadata import version
+    (args.out / "provenance.json").write_text(json.dumps({
+        "source": "lerobot checkpoint",
+        "checkpoint": str(args.checkpoint),
+        "checkpoint_sha256": {p.name: sha256(p) for p in sorted(args.checkpoint.iterdir())
+                              if p.is_file()},
+        "lerobot_version": version("lerobot"),
+        "torch_version": version("torch"),
+        "policy_type": config["type"],
+        "check_against_lerobot": check,
+        "command": " ".join(sys.argv),
+    }, indent=2) + "\n")
+    print(f"import_lerobot: wrote {args.out}/rskill.yaml, model.onnx, provenance.json")
+
+    verdict = 0
+    for label, command in (("rsim validate", ["validate", str(args.out / "rskill.yaml")]),
+                           ("rsim check", ["check", "--skill", str(args.out)])):
+        code, output = run_rsim(args.rsim, command)
+        print(f"{label}: {'ok' if code == 0 else f'exit {code}'}")
+        if code != 0:
+            print(output)
+            verdict = code
+    return verdict
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# policies/export/import_lerobot.py against lerobot itself (ctest label lerobot, registered where
+# .venv-lerobot exists): checkpoints made by lerobot's own classes (scripts/lerobot/
+# make_checkpoint.py), one chunked (n_action_steps 10) and one with temporal ensembling, become
+# rSkills that match lerobot's inference (the importer refuses to write one that differs by more
+# than 1e-4), pass rsim validate and rsim check, and run under rsim run; a checkpoint for another
+# embodiment and an unsupported policy type are refused with the reason, nothing written.
+#   import_lerobot_test.sh VENV_PYTHON RSIM
+set -euo pipefail
+python=$1
+rsim=$2
+root=$(cd "$(dirname "$0")/../.." && pwd)
+work=$(mktemp -d /tmp/rsim_import_lerobot.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "import_lerobot_test: $*" >&2; exit 1; }
+
+"$python" "$root/scripts/lerobot/make_checkpoint.py" "$work/ckpt-chunked" --n-action-steps 10 >/dev/null
+"$python" "$root/scripts/lerobot/make_checkpoint.py" "$work/ckpt-ensembled" \
+  --temporal-ensemble-coeff 0.01 --seed 1 >/dev/null
+
+for kind in chunked ensembled; do
+  log=$work/import-$kind.log
+  "$python" "$root/policies/export/import_lerobot.py" "$work/ckpt-$kind" --embodiment aloha \
+    --out "$work/skill-$kind" --rsim "$rsim" >"$log" 2>&1 || { cat "$log"; fail "$kind: import failed"; }
+  grep -E "^import_lerobot: against lerobot" "$log"
+  grep -q "^rsim validate: ok" "$log" || { cat "$log"; fail "$kind: rsim validate"; }
+  grep -q "^rsim check: ok" "$log" || { cat "$log"; fail "$kind: rsim check"; }
+  "$rsim" run --skill "$work/skill-$kind" --episodes 1 --max-steps 20 >"$work/run-$kind.log" 2>&1 ||
+    { cat "$work/run-$kind.log"; fail "$kind: rsim run"; }
+done
+grep -q "^n_action_steps: 10$" "$work/skill-chunked/rskill.yaml" || fail "chunked: no n_action_steps 10"
+grep -q "^  temporal_ensemble_coeff: 0.01$" "$work/skill-ensembled/rskill.yaml" ||
+  fail "ensembled: no temporal_ensemble_coeff"
+grep -q '"checkpoint_sha256"' "$work/skill-chunked/provenance.json" || fail "no checkpoint hashes"
+
+# Refusals: before any export work, with the reason, nothing written.
+set +e
+"$python" "$root/policies/export/import_lerobot.py" "$work/ckpt-chunked" --embodiment ur5e \
+  --out "$work/refused-ur5e" --rsim "$rsim" >"$work/ur5e.log" 2>&1
+code=$?
+set -e
+[ "$code" = 2 ] || { cat "$work/ur5e.log"; fail "ur5e: exit $code, expected 2"; }
+grep -q "state feature 'observation.state' has shape \[14\]; ur5e's state has 6 values" "$work/ur5e.log" ||
+  { cat "$work/ur5e.log"; fail "ur5e: the state mismatch is not named"; }
+grep -q "camera 'observation.images.top': the ur5e scene has no such camera" "$work/ur5e.log" ||
+  fail "ur5e: the camera mismatch is not named"
+[ ! -e "$work/refused-ur5e" ] || fail "ur5e: something was written"
+
+cp -r "$work/ckpt-chunked" "$work/ckpt-diffusion"
+sed -i 's/"type": "act"/"type": "diffusion"/' "$work/ckpt-diffusion/config.json"
+set +e
+"$python" "$root/policies/export/import_lerobot.py" "$work/ckpt-diffusion" --embodiment aloha \
+  --out "$work/refused-diffusion" --rsim "$rsim" >"$work/diffusion.log" 2>&1
+code=$?
+set -e
+[ "$code" = 2 ] || { cat "$work/diffusion.log"; fail "diffusion: exit $code, expected 2"; }
+grep -q "unsupported policy type 'diffusion'" "$work/diffusion.log" || fail "diffusion: not named"
+[ ! -e "$work/refused-diffusion" ] || fail "diffusion: something was written"
+echo "import_lerobot_test: passed"
