@@ -9,6 +9,7 @@ add_custom_target(rsim_git_revision
   VERBATIM)
 
 add_library(rsim_eval
+  action_schedule.cc
   bench_command.cc
   bench_loops.cc
   bench_peers.cc

@@ -82,32 +82,8 @@ EpisodeRunner::EpisodeRunner(const mjModel& model, const sim::Task& task,
       config_(config),
       data_(mj_makeData(&model)),
       state_(actions.dim()),
-      action_(actions.dim()) {
-  if (config_.chunks.temporal_ensemble_coefficient) {
-    const int keep = std::max(1, config_.chunks.chunk_size);
-    history_.resize(keep);
-    history_start_.assign(keep, 0);
-  }
-}
-
-void EpisodeRunner::Reset() {
-  chunk_.rows = 0;
-  chunk_row_ = 0;
-  chunk_executed_ = 0;
-  history_next_ = 0;
-  history_count_ = 0;
-}
-
-bool EpisodeRunner::NextAction(int step, std::vector<double>& action) {
-  if (config_.chunks.temporal_ensemble_coefficient) return false;  // ask every step
-  const int limit = config_.chunks.n_action_steps > 0 ? config_.chunks.n_action_steps : chunk_.rows;
-  if (chunk_row_ >= chunk_.rows || chunk_executed_ >= limit) return false;
-  (void)step;
-  const auto row = chunk_.Row(chunk_row_++);
-  ++chunk_executed_;
-  std::copy(row.begin(), row.end(), action.begin());
-  return true;
-}
+      action_(actions.dim()),
+      schedule_(config.chunks) {}
 
 EpisodeResult EpisodeRunner::Run(std::uint64_t seed, StepObserver* observer) {
   Fnv1a64 digest;
@@ -122,7 +98,7 @@ EpisodeResult EpisodeRunner::RunSteps(std::uint64_t seed, StepObserver* observer
   EpisodeResult result;
   result.seed = seed;
   result.policy_call_ms.reserve(static_cast<std::size_t>(config_.max_steps));
-  Reset();
+  schedule_.Reset();
   mjData& d = *data_;
   if (!ResetTask(seed, result)) return result;
   policy_.Reset(seed);
@@ -151,15 +127,9 @@ EpisodeResult EpisodeRunner::RunSteps(std::uint64_t seed, StepObserver* observer
     }
     actions_.ReadState(d, state_);
     // Decide.
-    if (!NextAction(step, action_)) {
+    if (!schedule_.Next(action_)) {
       if (!CallPolicy(step, images, result)) break;
-      if (config_.chunks.temporal_ensemble_coefficient) {
-        EnsembleAction(step);
-      } else {
-        chunk_row_ = 0;
-        chunk_executed_ = 0;
-        NextAction(step, action_);
-      }
+      schedule_.Accept(step, action_);
     }
     if (!std::all_of(action_.begin(), action_.end(), [](double v) { return std::isfinite(v); })) {
       result.outcome = Outcome::kActionInvalid;
@@ -218,7 +188,7 @@ bool EpisodeRunner::CallPolicy(int step, std::span<const policies::ImageView> im
   bool thrown = false;
   bool invalid = false;
   try {
-    policy_.Act(obs, chunk_);
+    policy_.Act(obs, schedule_.chunk());
   } catch (const policies::InvalidActionError& e) {
     thrown = invalid = true;
     result.detail = std::string("policy: ") + e.what();
@@ -251,36 +221,15 @@ bool EpisodeRunner::CallPolicy(int step, std::span<const policies::ImageView> im
     return false;
   }
   if (ms > config_.latency.ViolationMs(first_call)) ++result.budget_violations;
-  if (chunk_.rows < 1 || chunk_.dim != static_cast<int>(dim) ||
-      chunk_.values.size() != static_cast<std::size_t>(chunk_.rows) * dim) {
+  const policies::ActionChunk& chunk = schedule_.chunk();
+  if (chunk.rows < 1 || chunk.dim != static_cast<int>(dim) ||
+      chunk.values.size() != static_cast<std::size_t>(chunk.rows) * dim) {
     result.outcome = Outcome::kActionInvalid;
-    result.detail = "policy returned a chunk of " + std::to_string(chunk_.rows) + " x " +
-                    std::to_string(chunk_.dim) + "; expected rows >= 1 x " + std::to_string(dim);
+    result.detail = "policy returned a chunk of " + std::to_string(chunk.rows) + " x " +
+                    std::to_string(chunk.dim) + "; expected rows >= 1 x " + std::to_string(dim);
     return false;
   }
   return true;
-}
-
-void EpisodeRunner::EnsembleAction(int step) {
-  std::swap(history_[history_next_], chunk_);
-  history_start_[history_next_] = step;
-  const int slots = static_cast<int>(history_.size());
-  history_next_ = (history_next_ + 1) % slots;
-  history_count_ = std::min<int>(history_count_ + 1, slots);
-  // Average every stored chunk's prediction for this step, oldest first.
-  std::fill(action_.begin(), action_.end(), 0.0);
-  double weight_sum = 0;
-  int i = 0;
-  for (int k = history_count_; k >= 1; --k) {
-    const int slot = (history_next_ - k + slots) % slots;
-    const int row = step - history_start_[slot];
-    if (row < 0 || row >= history_[slot].rows) continue;
-    const double w = std::exp(-*config_.chunks.temporal_ensemble_coefficient * i++);
-    const auto values = history_[slot].Row(row);
-    for (std::size_t j = 0; j < action_.size(); ++j) action_[j] += w * values[j];
-    weight_sum += w;
-  }
-  for (double& v : action_) v /= weight_sum;
 }
 
 bool EpisodeRunner::StepPhysics(int step, EpisodeResult& result) {

@@ -16,6 +16,7 @@
 #include <mujoco/mujoco.h>
 
 #include "core/digest.h"
+#include "eval/action_schedule.h"
 #include "policies/policy.h"
 #include "sim/action_map.h"
 #include "sim/mujoco_ptr.h"
@@ -62,16 +63,6 @@ struct EpisodeResult {
   std::uint64_t digest = 0;
   StepTimings total;                   // summed over the episode
   std::vector<double> policy_call_ms;  // one entry per policy call
-};
-
-// How chunks become per-step actions.
-struct ChunkExecution {
-  // Execute this many rows of each chunk before asking again (0: every row of the chunk).
-  int n_action_steps = 0;
-  // ACT temporal ensembling: ask every step and average, for the current step, every earlier
-  // chunk's prediction with weights exp(-coefficient * i), i = 0 for the oldest. Off when unset.
-  std::optional<double> temporal_ensemble_coefficient;
-  int chunk_size = 1;  // the policy's chunk length (ensembling keeps that many chunks)
 };
 
 // Renders the cameras a policy observes; the runner calls it once per control step.
@@ -154,18 +145,12 @@ class EpisodeRunner {
   void set_watch(CallWatch* watch) { config_.watch = watch; }
 
  private:
-  // The action to apply at `step`, from the queued chunk or the ensemble; false when the
-  // policy must be asked first.
-  bool NextAction(int step, std::vector<double>& action);
-  void Reset();
   // Run's step loop; every step's reward and ctrl go into `digest`.
   EpisodeResult RunSteps(std::uint64_t seed, StepObserver* observer, Fnv1a64& digest);
   // The loop's steps. Each returns false after writing the outcome and detail into `result`.
   bool ResetTask(std::uint64_t seed, EpisodeResult& result);
   bool CallPolicy(int step, std::span<const policies::ImageView> images, EpisodeResult& result);
   bool StepPhysics(int step, EpisodeResult& result);
-  // action_ = the ensemble of the stored chunks' rows for `step` (after the new chunk_ is stored).
-  void EnsembleAction(int step);
 
   const mjModel& model_;
   const sim::Task& task_;
@@ -176,14 +161,7 @@ class EpisodeRunner {
   sim::DataPtr data_;
   std::vector<double> state_;
   std::vector<double> action_;
-  policies::ActionChunk chunk_;
-  int chunk_row_ = 0;       // next row of chunk_ to execute
-  int chunk_executed_ = 0;  // rows executed from chunk_
-  // Temporal ensembling: the chunks of the last chunk_size calls, with the step they start at.
-  std::vector<policies::ActionChunk> history_;
-  std::vector<int> history_start_;
-  int history_next_ = 0;
-  int history_count_ = 0;
+  ActionSchedule schedule_;
 };
 
 // 95 % Wilson score interval for k successes in n trials.
