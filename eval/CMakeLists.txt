@@ -35,6 +35,7 @@ add_library(rsim_eval
   policy_command.cc
   progress.cc
   render_command.cc
+  replay_command.cc
   report.cc
   session.cc
   subprocess.cc

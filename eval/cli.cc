@@ -17,6 +17,7 @@
 #include "eval/nightly_command.h"
 #include "eval/policy_command.h"
 #include "eval/render_command.h"
+#include "eval/replay_command.h"
 #include "eval/run_command.h"
 #include "eval/session.h"
 #include "eval/submit_command.h"
@@ -64,6 +65,10 @@ std::vector<std::unique_ptr<Command>> AllCommands() {
                   "Shard a suite over a scheduler: a Slurm job array and its merge job (sbatch), "
                   "or a Kubernetes Indexed Job (printed)",
                   AddSubmitFlags, SubmitCommand),
+      MakeCommand("replay",
+                  "Feed a recorded observation sequence through a skill's policy and its chunk "
+                  "schedule: the actions an episode would apply (no physics)",
+                  AddReplayFlags, ReplayCommand),
       MakeCommand("bench",
                   "Measure rsim's overheads against bare MuJoCo (physics, rendering, 2 workers)",
                   AddBenchFlags, BenchCommand),

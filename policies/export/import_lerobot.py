@@ -10,9 +10,12 @@ state and action dimensions, every camera), then writes OUT/model.onnx in rsim's
 (docs/onnx.md) with lerobot's own pre-processor (normalisation) and post-processor
 (unnormalisation) traced into it, so that rsim's call on raw observations is lerobot's
 pre-processor -> policy -> post-processor; OUT/rskill.yaml from the features; and
-OUT/provenance.json with the checkpoint's file hashes and the conversion's check: the exported
-model against lerobot's own inference on the same inputs, in onnxruntime and in `rsim policy run`.
-Finally it runs `rsim validate` and `rsim check --skill OUT` and prints their verdicts.
+OUT/provenance.json with the checkpoint's file hashes and the conversion's checks: the exported
+model against lerobot's own inference on the same inputs, in onnxruntime and in `rsim policy run`,
+and one episode's worth of observations through lerobot's select_action (its action queue or its
+temporal ensembler) against `rsim replay` of the staged skill (rsim's chunk schedule). A check
+that differs by more than --tolerance (1e-4 relative) writes nothing. Finally it runs
+`rsim validate` and `rsim check --skill OUT` and prints their verdicts.
 
 Supported: ACT (chunking, n_action_steps and temporal ensembling carried over). Not yet: Diffusion
 Policy (refused, by name), and checkpoints older than lerobot 0.4 that keep their normalisation
@@ -194,6 +197,42 @@ def verify(policy, preprocessor, postprocessor, keys, config, model: pathlib.Pat
             "max_relative_error_rsim": worst_rsim}
 
 
+def episode_check(policy, preprocessor, postprocessor, keys: list, config: dict, skill: pathlib.Path,
+                  rsim: str, work: pathlib.Path, seed: int = 7) -> dict:
+    """One episode's worth of observations through lerobot's select_action (its queue or its
+    temporal ensembler, post-processed) and through `rsim replay` of the imported skill (rsim's
+    chunk schedule): the largest relative difference over all steps."""
+    import torch
+
+    steps = 2 * config["chunk_size"] + 5  # several chunk boundaries, a full ensemble window
+    rng = np.random.default_rng(seed)
+    state_key, image_keys = keys[0], keys[1:]
+    state = rng.normal(0, 0.5, (steps, features(config, "STATE")[state_key][0])).astype(np.float32)
+    images = {}
+    for k in image_keys:
+        _, h, w = features(config, "VISUAL")[k]
+        images[k] = rng.integers(0, 256, (steps, h, w, 3), dtype=np.uint8)
+    policy.reset()
+    expected = []
+    for t in range(steps):
+        batch = {state_key: torch.from_numpy(state[t:t + 1])}
+        for k in image_keys:
+            batch[k] = torch.from_numpy(images[k][t]).permute(2, 0, 1)[None].float() / 255
+        expected.append(postprocessor(policy.select_action(preprocessor(batch))).numpy()[0])
+    expected = np.stack(expected)
+    np.save(work / "episode_state.npy", state)
+    args = [rsim, "replay", "--skill", str(skill), "--state", str(work / "episode_state.npy"),
+            "--out", str(work / "episode_actions.npy")]
+    for k in image_keys:
+        np.save(work / f"episode_{k}.npy", images[k])
+        args += ["--image", f"{k}={work / f'episode_{k}.npy'}"]
+    p = subprocess.run(args, capture_output=True, text=True)
+    if p.returncode != 0:
+        raise RuntimeError(f"rsim replay failed: {p.stdout}{p.stderr}")
+    actual = np.load(work / "episode_actions.npy")
+    return {"steps": steps, "max_relative_error": relative_error(actual, expected)}
+
+
 def call_latency_ms(rsim: str, model: pathlib.Path, work: pathlib.Path, keys: list) -> float:
     """rsim's median time per call of the exported model on this machine (inputs from verify)."""
     args = [rsim, "policy", "run", str(model), "--repeat", "6"]
@@ -314,25 +353,40 @@ def main() -> int:
                   f"{args.tolerance:.0e}; nothing written", file=sys.stderr)
             return 1
         latency_ms = call_latency_ms(args.rsim, model, work, keys)
+        # The skill is staged in the scratch folder: the episode check replays it there, and a
+        # failed check leaves nothing in --out.
+        stage = work / "skill"
+        stage.mkdir()
+        shutil.copy(model, stage / "model.onnx")
+        name = args.name or f"lerobot/{args.out.name}"
+        (stage / "rskill.yaml").write_text(
+            manifest(config, fit, args.embodiment, name, args.license, args.checkpoint,
+                     args.actions.split(","), latency_ms))
+        episode = episode_check(policy, preprocessor, postprocessor, keys, config, stage,
+                                args.rsim, work)
+        check["episode"] = episode
+        print(f"import_lerobot: one episode ({episode['steps']} steps) of lerobot's select_action "
+              f"against rsim replay: max relative error {episode['max_relative_error']:.2e}")
+        if episode["max_relative_error"] > args.tolerance:
+            print(f"import_lerobot: the episode differs from lerobot by "
+                  f"{episode['max_relative_error']:.2e} > {args.tolerance:.0e}; nothing written",
+                  file=sys.stderr)
+            return 1
+        from importlib.metadata import version
+        (stage / "provenance.json").write_text(json.dumps({
+            "source": "lerobot checkpoint",
+            "checkpoint": str(args.checkpoint),
+            "checkpoint_sha256": {p.name: sha256(p) for p in sorted(args.checkpoint.iterdir())
+                                  if p.is_file()},
+            "lerobot_version": version("lerobot"),
+            "torch_version": version("torch"),
+            "policy_type": config["type"],
+            "check_against_lerobot": check,
+            "command": " ".join(sys.argv),
+        }, indent=2) + "\n")
         args.out.mkdir(parents=True, exist_ok=True)
-        shutil.copy(model, args.out / "model.onnx")
-
-    name = args.name or f"lerobot/{args.out.name}"
-    (args.out / "rskill.yaml").write_text(
-        manifest(config, fit, args.embodiment, name, args.license, args.checkpoint,
-                 args.actions.split(","), latency_ms))
-    from importlib.metadata import version
-    (args.out / "provenance.json").write_text(json.dumps({
-        "source": "lerobot checkpoint",
-        "checkpoint": str(args.checkpoint),
-        "checkpoint_sha256": {p.name: sha256(p) for p in sorted(args.checkpoint.iterdir())
-                              if p.is_file()},
-        "lerobot_version": version("lerobot"),
-        "torch_version": version("torch"),
-        "policy_type": config["type"],
-        "check_against_lerobot": check,
-        "command": " ".join(sys.argv),
-    }, indent=2) + "\n")
+        for f in ("model.onnx", "rskill.yaml", "provenance.json"):
+            shutil.copy(stage / f, args.out / f)
     print(f"import_lerobot: wrote {args.out}/rskill.yaml, model.onnx, provenance.json")
 
     verdict = 0

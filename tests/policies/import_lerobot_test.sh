@@ -2,8 +2,8 @@
 # policies/export/import_lerobot.py against lerobot itself (ctest label lerobot, registered where
 # .venv-lerobot exists): checkpoints made by lerobot's own classes (scripts/lerobot/
 # make_checkpoint.py), one chunked (n_action_steps 10) and one with temporal ensembling, become
-# rSkills that match lerobot's inference (the importer refuses to write one that differs by more
-# than 1e-4), pass rsim validate and rsim check, and run under rsim run; a checkpoint for another
+# rSkills that match lerobot's inference, per call and over an episode of select_action against
+# rsim replay (the importer refuses to write one that differs by more than 1e-4), pass rsim validate and rsim check, and run under rsim run; a checkpoint for another
 # embodiment and an unsupported policy type are refused with the reason, nothing written.
 #   import_lerobot_test.sh VENV_PYTHON RSIM
 set -euo pipefail
@@ -22,7 +22,8 @@ for kind in chunked ensembled; do
   log=$work/import-$kind.log
   "$python" "$root/policies/export/import_lerobot.py" "$work/ckpt-$kind" --embodiment aloha \
     --out "$work/skill-$kind" --rsim "$rsim" >"$log" 2>&1 || { cat "$log"; fail "$kind: import failed"; }
-  grep -E "^import_lerobot: against lerobot" "$log"
+  grep -E "^import_lerobot: (against lerobot|one episode)" "$log"
+  grep -q "^import_lerobot: one episode" "$log" || fail "$kind: no episode check"
   grep -q "^rsim validate: ok" "$log" || { cat "$log"; fail "$kind: rsim validate"; }
   grep -q "^rsim check: ok" "$log" || { cat "$log"; fail "$kind: rsim check"; }
   "$rsim" run --skill "$work/skill-$kind" --episodes 1 --max-steps 20 >"$work/run-$kind.log" 2>&1 ||
