@@ -1,9 +1,12 @@
 include(GoogleTest)
 
-# rsim_add_test(<name> SRCS a_test.cc... LIBS rsim::manifest... [LABELS l...])
+# rsim_add_test(<name> SRCS a_test.cc... LIBS rsim::manifest... [LABELS l...] [TIMEOUT s])
 # Tests get absolute paths to the source tree, so they run from any working directory.
 function(rsim_add_test name)
-  cmake_parse_arguments(ARG "" "" "SRCS;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SRCS;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
   add_executable(${name} ${ARG_SRCS})
   rsim_target_defaults(${name})
   # Test code itself is compiled at -O1: its heavy translation units (gtest, gmock, nlohmann-json
@@ -16,7 +19,7 @@ function(rsim_add_test name)
                                              RSIM_TESTDATA_DIR="${PROJECT_SOURCE_DIR}/tests/testdata")
   # The data for code that discovers it (Workspace::Discover): the source tree.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS unit TIMEOUT 120
+                       PROPERTIES LABELS unit TIMEOUT ${ARG_TIMEOUT}
                                   ENVIRONMENT "RSIM_ROOT=${PROJECT_SOURCE_DIR}")
   # More labels, set by a ctest include file that runs after the discovered list: PROPERTIES is
   # a flat key-value list that gtest_discover_tests re-splits, so a "unit;slurm" value there would

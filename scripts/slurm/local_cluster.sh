@@ -4,18 +4,22 @@
 # slurm.conf, munge's key and socket, the daemons' state, logs and pid files. Localhost only:
 # the daemons listen on two free loopback ports and the node is 127.0.0.1.
 #
-#   scripts/slurm/local_cluster.sh start DIR   starts munged, slurmctld, slurmd; waits until
-#                                               the node is idle (at most 60 s); prints the
-#                                               export line that points clients at it
+#   scripts/slurm/local_cluster.sh start DIR [OWNER_PID]
+#       starts munged, slurmctld, slurmd; waits until the node is idle (at most 60 s); prints the
+#       export line that points clients at it. With OWNER_PID, a watcher stops the cluster once
+#       that process has ended, however it ended (a test killed by its timeout included).
 #   scripts/slurm/local_cluster.sh stop DIR    stops the three daemons by their pid files
 #
 # Needs Debian's slurmctld, slurmd, slurm-client and munge (scripts/debian-packages.txt).
 set -euo pipefail
 
 usage() { echo "usage: $0 start|stop DIR" >&2; exit 2; }
-[ $# -eq 2 ] || usage
+[ $# -eq 2 ] || [ $# -eq 3 ] || usage
 action=$1
+# stop of a folder that is gone (the owner's tear-down removed it): nothing left to stop.
+[ "$action" = stop ] && [ ! -d "$2" ] && exit 0
 dir=$(mkdir -p "$2" && cd "$2" && pwd)
+owner=${3:-}
 
 stop_pid_file() {
   local file=$1 pid
@@ -118,7 +122,17 @@ daemon slurmd -f "$dir/slurm.conf" -N "$node"
 
 for _ in $(seq 1 120); do
   state=$(sinfo -h -N -o '%t' 2>/dev/null | head -1 || true)
-  case "$state" in idle*|mix*|alloc*) echo "export SLURM_CONF=$dir/slurm.conf"; exit 0 ;; esac
+  case "$state" in
+    idle*|mix*|alloc*)
+      if [ -n "$owner" ]; then
+        # Detached, with none of our pipes: it outlives this script and stops the cluster by pid.
+        nohup bash -c 'while kill -0 "$1" 2>/dev/null; do sleep 1; done; bash "$2" stop "$3"' \
+          _ "$owner" "$0" "$dir" </dev/null >>"$dir/log/watcher.out" 2>&1 &
+      fi
+      echo "export SLURM_CONF=$dir/slurm.conf"
+      exit 0
+      ;;
+  esac
   sleep 0.5
 done
 echo "local_cluster: the node did not come up within 60 s (state: ${state:-none});" \

@@ -122,8 +122,10 @@ add_dependencies(remote_policy_test test_policy_server)
 # Past one machine: `rsim submit slurm` against a real one-node Slurm that each case starts on
 # loopback (scripts/slurm/local_cluster.sh, Debian's slurmctld, slurmd and munge) and stops by
 # its daemons' pids: a 4-shard array merges into the single run's result, a requeued task
-# resumes from its journal, a failing shard fails the merge by name and records nothing.
-rsim_add_test(slurm_test SRCS slurm_test.cc LIBS rsim::eval LABELS slurm)
+# resumes from its journal, a failing shard fails the merge by name and records nothing. Longer
+# than the default timeout: a case waits up to 150 s for its jobs, and a case ctest kills would
+# leave its daemons running (the tear-down that stops them would not run).
+rsim_add_test(slurm_test SRCS slurm_test.cc LIBS rsim::eval LABELS slurm TIMEOUT 300)
 target_compile_definitions(slurm_test PRIVATE RSIM_BINARY="$<TARGET_FILE:rsim>")
 add_dependencies(slurm_test rsim)
 rsim_add_test(batch_jobs_test SRCS batch_jobs_test.cc LIBS rsim::eval)

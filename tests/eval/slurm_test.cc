@@ -6,6 +6,8 @@
 // from its journal and the merge is unchanged; a shard that fails for good fails the merge job,
 // named, and nothing is recorded; a Slurm nightly pages the merged results after every merge.
 
+#include <unistd.h>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
