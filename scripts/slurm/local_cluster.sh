@@ -11,9 +11,9 @@
 #   scripts/slurm/local_cluster.sh stop DIR    stops the three daemons by their pid files
 #
 # Needs Debian's slurmctld, slurmd, slurm-client and munge (scripts/debian-packages.txt).
-set -euo pipefail
+set -Eeuo pipefail  # -E: the ERR trap below also fires inside functions
 
-usage() { echo "usage: $0 start|stop DIR" >&2; exit 2; }
+usage() { echo "usage: $0 start DIR [OWNER_PID] | stop DIR" >&2; exit 2; }
 [ $# -eq 2 ] || [ $# -eq 3 ] || usage
 action=$1
 # stop of a folder that is gone (the owner's tear-down removed it): nothing left to stop.
@@ -113,6 +113,8 @@ CONF
 # would otherwise wait for them to exit): their logs are under log/. munged, as root, wants
 # --force for a key outside /etc/munge.
 daemon() { "$@" </dev/null >>"$dir/log/daemons.out" 2>&1; }
+# A daemon that refuses to start stops the ones started before it.
+trap 'echo "local_cluster: a daemon did not start; logs: $dir/log/" >&2; bash "$0" stop "$dir"' ERR
 daemon munged --socket="$dir/munge/munge.socket" --key-file="$dir/munge/munge.key" \
   --pid-file="$dir/munged.pid" --log-file="$dir/log/munged.log" \
   --seed-file="$dir/munge/munged.seed" --force
@@ -129,6 +131,7 @@ for _ in $(seq 1 120); do
         nohup bash -c 'while kill -0 "$1" 2>/dev/null; do sleep 1; done; bash "$2" stop "$3"' \
           _ "$owner" "$0" "$dir" </dev/null >>"$dir/log/watcher.out" 2>&1 &
       fi
+      trap - ERR
       echo "export SLURM_CONF=$dir/slurm.conf"
       exit 0
       ;;
@@ -137,4 +140,5 @@ for _ in $(seq 1 120); do
 done
 echo "local_cluster: the node did not come up within 60 s (state: ${state:-none});" \
   "logs: $dir/log/" >&2
+bash "$0" stop "$dir"  # nothing half-started is left running
 exit 1
