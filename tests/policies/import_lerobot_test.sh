@@ -34,27 +34,23 @@ grep -q "^  temporal_ensemble_coeff: 0.01$" "$work/skill-ensembled/rskill.yaml" 
   fail "ensembled: no temporal_ensemble_coeff"
 grep -q '"checkpoint_sha256"' "$work/skill-chunked/provenance.json" || fail "no checkpoint hashes"
 
-# Refusals: before any export work, with the reason, nothing written.
-set +e
-"$python" "$root/policies/export/import_lerobot.py" "$work/ckpt-chunked" --embodiment ur5e \
-  --out "$work/refused-ur5e" --rsim "$rsim" >"$work/ur5e.log" 2>&1
-code=$?
-set -e
-[ "$code" = 2 ] || { cat "$work/ur5e.log"; fail "ur5e: exit $code, expected 2"; }
+# Refusals: before any export work, with the reason (exit 2), nothing written.
+#   expect_refusal LABEL CHECKPOINT EMBODIMENT: the log is $work/LABEL.log
+expect_refusal() {
+  local label=$1 code=0
+  "$python" "$root/policies/export/import_lerobot.py" "$2" --embodiment "$3" \
+    --out "$work/refused-$label" --rsim "$rsim" >"$work/$label.log" 2>&1 || code=$?
+  [ "$code" = 2 ] || { cat "$work/$label.log"; fail "$label: exit $code, expected 2"; }
+  [ ! -e "$work/refused-$label" ] || fail "$label: something was written"
+}
+expect_refusal ur5e "$work/ckpt-chunked" ur5e
 grep -q "state feature 'observation.state' has shape \[14\]; ur5e's state has 6 values" "$work/ur5e.log" ||
   { cat "$work/ur5e.log"; fail "ur5e: the state mismatch is not named"; }
 grep -q "camera 'observation.images.top': the ur5e scene has no such camera" "$work/ur5e.log" ||
   fail "ur5e: the camera mismatch is not named"
-[ ! -e "$work/refused-ur5e" ] || fail "ur5e: something was written"
 
 cp -r "$work/ckpt-chunked" "$work/ckpt-diffusion"
 sed -i 's/"type": "act"/"type": "diffusion"/' "$work/ckpt-diffusion/config.json"
-set +e
-"$python" "$root/policies/export/import_lerobot.py" "$work/ckpt-diffusion" --embodiment aloha \
-  --out "$work/refused-diffusion" --rsim "$rsim" >"$work/diffusion.log" 2>&1
-code=$?
-set -e
-[ "$code" = 2 ] || { cat "$work/diffusion.log"; fail "diffusion: exit $code, expected 2"; }
+expect_refusal diffusion "$work/ckpt-diffusion" aloha
 grep -q "unsupported policy type 'diffusion'" "$work/diffusion.log" || fail "diffusion: not named"
-[ ! -e "$work/refused-diffusion" ] || fail "diffusion: something was written"
 echo "import_lerobot_test: passed"
