@@ -62,7 +62,7 @@ double Percentile(std::vector<double> v, double q) {
 nlohmann::json EpisodeToJson(const EpisodeRecord& rec) {
   const EpisodeResult& r = rec.result;
   std::vector<double> calls = r.policy_call_ms;
-  return {
+  nlohmann::json j = {
       {"task", rec.task},
       {"index", rec.index},
       {"seed", r.seed},
@@ -83,6 +83,8 @@ nlohmann::json EpisodeToJson(const EpisodeRecord& rec) {
         {"policy", r.total.policy_ms},
         {"policy_call_p50", Percentile(calls, 0.5)},
         {"policy_call_max", calls.empty() ? 0.0 : *std::max_element(calls.begin(), calls.end())}}}};
+  if (!r.reset_draws.is_null()) j["reset_draws"] = r.reset_draws;
+  return j;
 }
 
 EpisodeRecord EpisodeFromJson(const nlohmann::json& j, const std::string& file) {
@@ -104,6 +106,7 @@ EpisodeRecord EpisodeFromJson(const nlohmann::json& j, const std::string& file) 
     r.detail = j.value("detail", "");
     // Records made before digests have none (0 here); replay checks skip those episodes.
     if (j.contains("digest")) r.digest = std::stoull(j["digest"].get<std::string>(), nullptr, 16);
+    if (j.contains("reset_draws")) r.reset_draws = j["reset_draws"];
     if (j.contains("timings_ms")) {
       r.total.physics_ms = j["timings_ms"].value("physics", 0.0);
       r.total.render_ms = j["timings_ms"].value("render", 0.0);

@@ -161,6 +161,7 @@ bool EpisodeRunner::ResetTask(std::uint64_t seed, EpisodeResult& result) {
   // calls (sim::Forward), whose errors arrive here as sim::MujocoError.
   try {
     task_.Reset(model_, *data_, seed);
+    result.reset_draws = task_.ResetDraws(seed);
     return true;
   } catch (const sim::MujocoError& e) {
     result.detail = std::string("reset: MuJoCo: ") + e.what();
@@ -236,9 +237,7 @@ bool EpisodeRunner::StepPhysics(int step, EpisodeResult& result) {
   mjData& d = *data_;
   std::string error;
   const auto start = Clock::now();
-  auto physics = [&] {
-    for (int s = 0; s < config_.substeps; ++s) mj_step(&model_, &d);
-  };
+  auto physics = [&] { task_.Step(model_, d, config_.substeps); };
   const bool stepped = sim::Guarded(physics, &error);
   result.total.physics_ms += MillisecondsSince(start);
   if (!stepped) {

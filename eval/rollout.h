@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <mujoco/mujoco.h>
+#include <nlohmann/json.hpp>
 
 #include "core/digest.h"
 #include "eval/action_schedule.h"
@@ -58,6 +59,7 @@ struct EpisodeResult {
   int budget_violations = 0;        // policy calls over the latency budget x violation_factor
   bool interrupted = false;         // stopped by RolloutConfig::stop: not a finished episode
   std::string detail;               // why the episode ended early, if it did
+  nlohmann::json reset_draws;       // what the reset drew (sim::Task::ResetDraws), or null
   // FNV-1a 64 over the bytes of every step's reward and ctrl, then the final qpos and qvel: two
   // runs with equal digests took the same trajectory to the bit (what replay checks compare).
   std::uint64_t digest = 0;

@@ -1,6 +1,7 @@
 #include "eval/session.h"
 
 #include <algorithm>
+#include <fstream>
 
 #include "core/confined_folder.h"
 #include "core/strings.h"
@@ -70,6 +71,56 @@ nn::Model LoadSkillModel(const manifest::LoadedManifest& skill, const fs::path& 
   return nn::Model::FromBytes(bytes, file.string());
 }
 
+// Every file of a reference scene's package against its sha256 list, before MuJoCo reads any
+// of them: rsim runs the reference's scene as it ships, or not at all. Throws rsim::InputError
+// naming the list's line, the file, both hashes and the command that unpacks the package.
+void VerifyReferenceScene(const sim::ReferenceScene& reference) {
+  std::ifstream list(reference.hashes);
+  std::vector<Diagnostic> errors;
+  std::string line;
+  int number = 0;
+  const std::string refetch = "run " + reference.fetch;
+  while (std::getline(list, line)) {
+    ++number;
+    if (line.empty()) continue;
+    const std::size_t gap = line.find("  ");
+    Diagnostic d;
+    d.file = reference.hashes.string();
+    d.line = number;
+    d.column = 1;
+    if (gap != 64) {
+      d.what = "not a sha256sum line";
+      d.expected = "64 hex digits, two spaces, a path under " + reference.root.string();
+      d.got = line;
+      errors.push_back(d);
+      continue;
+    }
+    const std::string expected = line.substr(0, gap);
+    const fs::path file = reference.root / line.substr(gap + 2);
+    if (!fs::is_regular_file(file)) {
+      d.what = reference.package + " " + reference.version + " file missing: " + file.string();
+      d.expected = "the file its package ships";
+      d.hint = refetch;
+      errors.push_back(d);
+      continue;
+    }
+    if (const std::string found = Sha256File(file); found != expected) {
+      d.what = file.string() + " differs from " + reference.package + " " + reference.version +
+               "'s (a reference scene is loaded unmodified)";
+      d.expected = "sha256 " + expected;
+      d.got = found;
+      d.hint = refetch;
+      errors.push_back(d);
+    }
+  }
+  if (number == 0) {
+    errors.push_back({.file = reference.hashes.string(),
+                      .what = "empty or unreadable hash list",
+                      .expected = "one sha256sum line per file of the package"});
+  }
+  if (!errors.empty()) throw InputError(errors);
+}
+
 // A diffusion skill's observation encoder: policy_extras.observation_encoder, a file inside the
 // skill folder (the same confinement as local:// weights).
 nn::Model LoadEncoder(const manifest::LoadedManifest& skill) {
@@ -112,7 +163,12 @@ std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions
   s->LoadSkillAndTask(ws, options);
   const manifest::Manifest* m = s->skill_ ? &s->skill_->manifest : nullptr;
   // The scene, checked against the skill before any control is applied.
-  s->model_ = sim::LoadModel(s->spec_.scene_xml, s->embodiment_dir_);
+  if (s->spec_.reference_scene) {
+    VerifyReferenceScene(*s->spec_.reference_scene);
+    s->model_ = sim::LoadModel(s->spec_.scene_xml, s->spec_.reference_scene->root);
+  } else {
+    s->model_ = sim::LoadModel(s->spec_.scene_xml, s->embodiment_dir_);
+  }
   // A skill whose own policy is an ONNX export: the model is loaded first because its image
   // inputs decide the render size (unless --width/--height say otherwise).
   const bool onnx_policy = m != nullptr && m->runtime == "onnx" &&
@@ -358,6 +414,9 @@ void Session::ConfigureRollout(const SessionOptions& options) {
 
 std::vector<fs::path> Session::scene_files() const {
   std::vector<fs::path> files = {spec_.file, spec_.scene_xml, robot_.file, robot_.mjcf_path};
+  // A reference scene's includes and meshes are covered by its package's verified hash list.
+  if (spec_.reference_scene) files.push_back(spec_.reference_scene->hashes);
+  std::erase_if(files, [](const fs::path& f) { return f.empty(); });  // a robot without mjcf
   std::sort(files.begin(), files.end());
   files.erase(std::unique(files.begin(), files.end()), files.end());
   return files;
@@ -366,7 +425,8 @@ std::vector<fs::path> Session::scene_files() const {
 nlohmann::json Session::SceneFileHashes() const {
   nlohmann::json hashes = nlohmann::json::object();
   for (const fs::path& f : scene_files()) {
-    hashes[fs::relative(f, embodiment_dir_.parent_path()).string()] = Sha256File(f);
+    // Lexically: a key names the file as the workspace lays it out, wherever links lead.
+    hashes[f.lexically_relative(embodiment_dir_.parent_path()).string()] = Sha256File(f);
   }
   return hashes;
 }

@@ -116,8 +116,9 @@ void ParseRobotFields(ObjectReader& r, RobotDescription& robot) {
   r.Required("embodiment_kind", robot.embodiment_kind, Enum(EmbodimentKinds()));
   r.Required("embodiment_tags", robot.embodiment_tags, ListOf(Name(), {.min_items = 1}),
              "open tags; a canonical robot carries its embodiment's tag");
-  r.Required("mjcf", robot.mjcf, String({.min_length = 1}),
-             "the robot's MJCF, relative to this file's folder");
+  r.Default("mjcf", robot.mjcf, String({.min_length = 1}),
+            "the robot's MJCF, relative to this file's folder; omitted by a robot file of scenes "
+            "another project ships, whose tasks name them (task.yaml scene)");
   r.Default("actuator_groups", robot.actuator_groups,
             Enum(EnumSet{"actuator group source", {"mjcf", "robot_file"}}),
             "mjcf: a group is the MJCF actuators of its number; robot_file: the actuators listed "

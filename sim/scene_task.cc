@@ -26,6 +26,11 @@ int RequireId(const mjModel& model, const TaskSpec& spec, int type, const std::s
 }
 
 int RequireKeyframe(const mjModel& model, const TaskSpec& spec) {
+  if (spec.keyframe.empty()) {
+    ThrowInputError(spec.file.string() + ": keyframe",
+                    "task '" + spec.name + "' resets to a keyframe and task.yaml names none",
+                    "keyframe: NAME, a <key> of " + spec.scene_xml.string());
+  }
   const int key = mj_name2id(&model, mjOBJ_KEY, spec.keyframe.c_str());
   if (key >= 0) return key;
   std::vector<std::string> names;

@@ -13,20 +13,52 @@ using manifest::ListOf;
 using manifest::Number;
 using manifest::ObjectReader;
 
-void ParseTaskFields(ObjectReader& r, TaskSpec& t, std::string& scene) {
+// reference_scene as written: paths relative to task.yaml, resolved by LoadTaskSpec.
+struct ReferenceSceneFields {
+  std::string package, version, root, hashes, fetch;
+};
+
+void ParseReferenceScene(ObjectReader& r, ReferenceSceneFields& s) {
+  r.Required("package", s.package,
+             manifest::String({.pattern = "^[A-Za-z0-9][A-Za-z0-9._-]*$",
+                               .expected = "the package's PyPI name, e.g. gym-aloha"}));
+  r.Required("version", s.version,
+             manifest::String({.pattern = "^[0-9][A-Za-z0-9.+-]*$",
+                               .expected = "the pinned version, e.g. 0.1.5"}));
+  r.Required("root", s.root, manifest::String({.min_length = 1}),
+             "where the set-up unpacked the package, relative to task.yaml");
+  r.Required("hashes", s.hashes, manifest::String({.min_length = 1}),
+             "sha256sum list of every file it ships, paths relative to root");
+  r.Required("fetch", s.fetch, manifest::String({.min_length = 1}),
+             "the command that unpacks it (named when a file is missing or differs)");
+}
+
+struct TaskFields {
+  std::string scene = "scene.xml";
+  std::string robot = "../robot.yaml";
+  std::optional<ReferenceSceneFields> reference_scene;
+};
+
+void ParseTaskFields(ObjectReader& r, TaskSpec& t, TaskFields& f) {
   r.Required("task", t.name,
              manifest::String({.pattern = "^[a-z][a-z0-9_]*$", .expected = "a task name"}));
   r.Required("embodiment", t.embodiment,
              manifest::String({.pattern = "^[a-z][a-z0-9_]*$",
                                .expected = "the name of the embodiment folder task.yaml sits in"}));
   r.Required("description", t.description, manifest::String({.min_length = 1, .max_length = 500}));
-  r.Default("scene", scene, manifest::String({.min_length = 1}), "MJCF, relative to task.yaml");
+  r.Default("scene", f.scene, manifest::String({.min_length = 1}), "MJCF, relative to task.yaml");
+  r.Default("robot", f.robot, manifest::String({.min_length = 1}),
+            "the robot file, relative to task.yaml (default: the embodiment's)");
   r.Required("control_hz", t.control_hz, Number({.exclusive_minimum = 0.0}));
   r.Required("episode_steps", t.episode_steps, manifest::Integer({.minimum = 1}));
-  r.Required("keyframe", t.keyframe, manifest::String({.min_length = 1}));
+  r.Default("keyframe", t.keyframe, manifest::String({.min_length = 1}),
+            "the reset keyframe; a task whose reset writes the whole state needs none");
   r.Default("objects", t.objects, manifest::AnyMapping(), "object sizes, in metres");
   r.Default("randomize", t.randomize, manifest::AnyMapping(),
             "reset ranges drawn from the episode seed, name -> [lo, hi]");
+  r.Optional("reference_scene", f.reference_scene,
+             manifest::ObjectOf<ReferenceSceneFields>("ReferenceScene", ParseReferenceScene),
+             "the scene is another project's, as its package ships it");
 }
 
 }  // namespace
@@ -56,16 +88,29 @@ TaskSpec LoadTaskSpec(const std::filesystem::path& task_yaml) {
   manifest::Context ctx(doc.file);
   ObjectReader reader(ctx, doc.root, "");
   TaskSpec spec;
-  std::string scene = "scene.xml";
-  ParseTaskFields(reader, spec, scene);
+  TaskFields fields;
+  ParseTaskFields(reader, spec, fields);
   reader.Finish();
   spec.file = task_yaml;
   if (const YAML::Mark mark = ctx.MarkOf("keyframe"); mark.line >= 0) {
     spec.keyframe_line = mark.line + 1;
     spec.keyframe_column = mark.column + 1;
   }
-  spec.scene_xml = (task_yaml.parent_path() / scene).lexically_normal();
-  spec.robot_file = task_yaml.parent_path().parent_path() / "robot.yaml";
+  const std::filesystem::path folder = task_yaml.parent_path();
+  spec.scene_xml = (folder / fields.scene).lexically_normal();
+  spec.robot_file = (folder / fields.robot).lexically_normal();
+  if (fields.reference_scene) {
+    const ReferenceSceneFields& r = *fields.reference_scene;
+    spec.reference_scene = ReferenceScene{.package = r.package,
+                                          .version = r.version,
+                                          .root = (folder / r.root).lexically_normal(),
+                                          .hashes = (folder / r.hashes).lexically_normal(),
+                                          .fetch = r.fetch};
+    if (!std::filesystem::is_regular_file(spec.reference_scene->hashes)) {
+      ctx.ErrorAtPath("reference_scene.hashes", "hash list not found",
+                      spec.reference_scene->hashes.string(), "a sha256sum file");
+    }
+  }
   for (const auto& [name, range] : spec.randomize.items()) {
     if (!range.is_array() || range.size() != 2 || !range[0].is_number() || !range[1].is_number() ||
         range[0].get<double>() > range[1].get<double>()) {
@@ -74,12 +119,20 @@ TaskSpec LoadTaskSpec(const std::filesystem::path& task_yaml) {
     }
   }
   if (!std::filesystem::is_regular_file(spec.scene_xml)) {
-    ctx.ErrorAtPath("scene", "scene file not found", spec.scene_xml.string(), "an MJCF file");
+    ctx.ErrorAtPath("scene",
+                    spec.reference_scene
+                        ? "scene file not found: " + spec.reference_scene->package + " " +
+                              spec.reference_scene->version + " is not unpacked; run " +
+                              spec.reference_scene->fetch
+                        : std::string("scene file not found"),
+                    spec.scene_xml.string(), "an MJCF file");
   }
-  if (spec.embodiment != task_yaml.parent_path().parent_path().filename().string() &&
-      !spec.embodiment.empty()) {
+  if (!std::filesystem::is_regular_file(spec.robot_file)) {
+    ctx.ErrorAtPath("robot", "robot file not found", spec.robot_file.string(), "a robot.yaml");
+  }
+  if (spec.embodiment != folder.parent_path().filename().string() && !spec.embodiment.empty()) {
     ctx.ErrorAtPath("embodiment", "task.yaml sits in another embodiment's folder", spec.embodiment,
-                    task_yaml.parent_path().parent_path().filename().string());
+                    folder.parent_path().filename().string());
   }
   ctx.ThrowIfErrors();
   return spec;

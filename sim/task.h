@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,20 +16,33 @@
 
 namespace rsim::sim {
 
+// A scene that is not rsim's: the package it comes from, where a set-up script unpacked it, and
+// the sha256 of every file it ships (sha256sum's format, paths relative to `root`), which the
+// session checks before loading it (eval/session.h).
+struct ReferenceScene {
+  std::string package;           // the PyPI name, e.g. "gym-aloha"
+  std::string version;           // pinned, e.g. "0.1.5"
+  std::filesystem::path root;    // resolved: where the package's files were unpacked
+  std::filesystem::path hashes;  // resolved: the sha256 list
+  std::string fetch;             // the command that unpacks it, for error messages
+};
+
 struct TaskSpec {
   std::string name;  // task.yaml `task`
   std::string embodiment;
   std::string description;
   std::filesystem::path file;        // task.yaml
   std::filesystem::path scene_xml;   // resolved
-  std::filesystem::path robot_file;  // <embodiment folder>/robot.yaml
+  std::filesystem::path robot_file;  // task.yaml `robot`, default <embodiment folder>/robot.yaml
   double control_hz = 0;
   std::int64_t episode_steps = 0;
-  std::string keyframe;   // reset keyframe in scene.xml
+  std::string keyframe;   // reset keyframe in scene.xml ("": the task resets without one)
   int keyframe_line = 0;  // where task.yaml names it (1-based; 0: not from a file)
   int keyframe_column = 0;
   nlohmann::json objects;    // object sizes (documentation and task parameters)
   nlohmann::json randomize;  // ranges, e.g. {"cube_x": [0, 0.2], ...}
+  // Set when the scene is another project's, loaded as its package ships it (gym-aloha's).
+  std::optional<ReferenceScene> reference_scene;
 
   // Physics steps per control step: round(1 / (control_hz * timestep)). Throws rsim::Error if
   // the control period is not a whole number of physics steps.
@@ -52,6 +66,15 @@ class Task {
   // The reward of the current state, in [0, max_reward()].
   virtual double Reward(const mjModel& model, const mjData& data) const = 0;
   virtual double max_reward() const = 0;
+  // One control step after ctrl is written: `substeps` mj_step by default. A reference task
+  // steps as its reference does (gym-aloha: dm_control's legacy step). MuJoCo calls only: the
+  // runner calls it inside a guard that longjmps on a MuJoCo error.
+  virtual void Step(const mjModel& model, mjData& data, int substeps) const {
+    for (int s = 0; s < substeps; ++s) mj_step(&model, &data);
+  }
+  // What the reset drew for `seed`, recorded with each episode so anyone can hold it against
+  // the reference's own sampler (gym-aloha: the objects' qpos, full precision). Default: null.
+  virtual nlohmann::json ResetDraws(std::uint64_t /*seed*/) const { return nullptr; }
   // The reward at or above which a step counts as a success: max_reward() unless a task succeeds
   // below its best reward (PushT: reward = coverage in [0, 1], success at coverage >= 0.95).
   virtual double SuccessThreshold() const { return max_reward(); }

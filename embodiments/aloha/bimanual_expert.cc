@@ -11,15 +11,31 @@ constexpr int kFirstReachIterations = 300;
 
 }  // namespace
 
-BimanualExpert::BimanualExpert(const policies::PolicyContext& context, std::string name)
-    : ScriptedExpert(context, std::move(name)) {
-  arms_[kLeft] = MakeArm("left");
-  arms_[kRight] = MakeArm("right");
+BimanualExpert::BimanualExpert(const policies::PolicyContext& context, std::string name,
+                               const GripperSites& sites)
+    : ScriptedExpert(context, std::move(name)), grasp_behind_site_(sites.grasp_behind_site) {
+  arms_[kLeft] = MakeArm("left", sites.left);
+  arms_[kRight] = MakeArm("right", sites.right);
 }
 
-BimanualArm BimanualExpert::MakeArm(const std::string& side) const {
+Vec3 BimanualExpert::SiteFromGrasp(const Vec3& grasp, const Quat& quat, double sign) const {
+  if (grasp_behind_site_ == 0) return grasp;  // rsim's scene: bit-identical to no offset
+  const double x[3] = {1, 0, 0};
+  double axis[3];
+  mju_rotVecQuat(axis, x, quat.data());
+  return grasp + (sign * grasp_behind_site_) * Vec3{axis[0], axis[1], axis[2]};
+}
+
+Vec3 BimanualExpert::GraspPos(const mjData& data, int site) const {
+  const Vec3 pos = policies::scripted::SitePos(data, site);
+  if (grasp_behind_site_ == 0) return pos;
+  const double* r = data.site_xmat + 9 * site;  // the site's x axis is r's first column
+  return pos - grasp_behind_site_ * Vec3{r[0], r[3], r[6]};
+}
+
+BimanualArm BimanualExpert::MakeArm(const std::string& side, const std::string& site) const {
   BimanualArm arm;
-  arm.ik = BindArm(side + "/gripper_site", {.prefix = side + "/", .gripper = true},
+  arm.ik = BindArm(site, {.prefix = side + "/", .gripper = true},
                    "ALOHA's 14-D action (an arm and a gripper per side)");
   for (std::size_t j = 0; j < arm.ik.action_index.size(); ++j) {
     if (actions().dofs()[arm.ik.action_index[j]].joint == side + "/wrist_angle") {
@@ -40,6 +56,7 @@ void BimanualExpert::Act(const policies::Observation& observation, policies::Act
     for (BimanualArm& arm : arms_) {
       arm.ik.LoadJoints(data);
       policies::scripted::EePose start = SitePose(data, arm.ik.site);
+      start.pos = SiteFromGrasp(start.pos, start.quat, -1);  // the grasp point
       start.gripper = NormalisedOpening(data, *arm.ik.gripper);
       arm.trajectory.Start(start);
     }
@@ -70,7 +87,7 @@ void BimanualExpert::Act(const policies::Observation& observation, policies::Act
       arm.ik.q = arm.joint_move_to;  // warm start on the chosen branch
       arm.joint_move_to.clear();
     }
-    arm.target.pos = arm.pos_override ? *arm.pos_override : pose.pos;
+    arm.target.pos = SiteFromGrasp(arm.pos_override ? *arm.pos_override : pose.pos, pose.quat);
     arm.target.quat = pose.quat;
     arm.target.use_orientation = true;
     arm.ik.Solve(data, arm.target);
@@ -88,7 +105,7 @@ void BimanualExpert::PlanFirstReach(BimanualArm& arm, const mjData& data) {
   arm.joint_move_to.clear();
   if (arm.trajectory.size() < 2 || arm.trajectory.time(1) <= 0) return;
   const policies::scripted::EePose& goal = arm.trajectory.pose(1);
-  const policies::scripted::IkTarget target{goal.pos, goal.quat, true};
+  const policies::scripted::IkTarget target{SiteFromGrasp(goal.pos, goal.quat), goal.quat, true};
   std::vector<std::vector<double>> seeds = {arm.ik.q};
   if (arm.wrist_angle >= 0) {
     for (double pitch : {1.0, -1.0}) {

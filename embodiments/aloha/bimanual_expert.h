@@ -9,6 +9,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "policies/scripted/expert.h"
@@ -36,6 +37,15 @@ struct BimanualArm {
   std::vector<double> joint_move_from, joint_move_to;
 };
 
+// Where each arm's IK aims: a site on each gripper, and how far the grasp point (between the
+// finger pads) lies behind that site along the gripper's x axis. Waypoints are grasp points; rsim's
+// scene puts its site there (offset 0), gym-aloha's only has sites at its fingertips.
+struct GripperSites {
+  std::string left, right;
+  double grasp_behind_site = 0;  // metres
+};
+inline const GripperSites kRsimGripperSites{"left/gripper_site", "right/gripper_site", 0};
+
 class BimanualExpert : public policies::scripted::ScriptedExpert {
  public:
   void Reset(std::uint64_t seed) override;
@@ -44,7 +54,8 @@ class BimanualExpert : public policies::scripted::ScriptedExpert {
  protected:
   enum Side { kLeft = 0, kRight = 1 };
 
-  BimanualExpert(const policies::PolicyContext& context, std::string name);
+  BimanualExpert(const policies::PolicyContext& context, std::string name,
+                 const GripperSites& sites = kRsimGripperSites);
 
   // Lays out both arms' waypoints; each trajectory already starts at the arm's current pose.
   virtual void Plan(const mjData& data) = 0;
@@ -52,12 +63,18 @@ class BimanualExpert : public policies::scripted::ScriptedExpert {
   virtual void Correct(double /*time*/, const mjData& /*data*/) {}
 
   BimanualArm& arm(Side side) { return arms_[side]; }
+  // Where the grasp point of the gripper carrying `site` is now (the site itself on rsim's scene).
+  Vec3 GraspPos(const mjData& data, int site) const;
 
  private:
-  BimanualArm MakeArm(const std::string& side) const;
+  BimanualArm MakeArm(const std::string& side, const std::string& site) const;
   void PlanFirstReach(BimanualArm& arm, const mjData& data);
+  // The site position that puts the grasp point at `grasp` with the gripper at `quat`; with
+  // sign -1, the grasp point of a site at `grasp`.
+  Vec3 SiteFromGrasp(const Vec3& grasp, const Quat& quat, double sign = 1) const;
 
   std::array<BimanualArm, 2> arms_;
+  double grasp_behind_site_ = 0;
   bool planned_ = false;
   int start_step_ = 0;
 };

@@ -8,6 +8,14 @@
 namespace rsim::embodiments::aloha::gym_aloha {
 namespace {
 
+std::uint32_t NumpySeed(std::uint64_t seed) {
+  if (seed > 0xffffffffULL) {
+    throw Error("gym-aloha seed " + std::to_string(seed) +
+                " is out of range: np.random.RandomState takes 0 <= seed < 2^32");
+  }
+  return static_cast<std::uint32_t>(seed);
+}
+
 int GeomId(const mjModel& model, const std::string& name) {
   const int id = mj_name2id(&model, mjOBJ_GEOM, name.c_str());
   if (id < 0) throw Error("gym-aloha scene: no geom '" + name + "' (is it gym-aloha's MJCF?)");
@@ -119,6 +127,31 @@ int Reward::operator()(const mjData& data) const {
   if (peg_in_socket && !peg_on_table && !socket_on_table) reward = 3;  // peg and socket touch
   if (pin) reward = 4;                                                 // inserted
   return reward;
+}
+
+ReferenceTask::ReferenceTask(const sim::TaskSpec& spec, const mjModel& model, gym_aloha::Task task)
+    : task_(task), reward_(model, task), file_(spec.file.string()) {
+  const int objects = task == gym_aloha::Task::kTransferCube ? 1 : 2;
+  const int nq = static_cast<int>(kStartArmPose.size()) + 7 * objects;
+  if (model.nq != nq || model.nu != static_cast<int>(kStartArmPose.size())) {
+    throw Error(file_ + ": error: task '" + spec.name + "' needs gym-aloha's scene (nq " +
+                std::to_string(nq) + ", 16 actuators); " + spec.scene_xml.string() + " has nq " +
+                std::to_string(model.nq) + " and " + std::to_string(model.nu) + " actuators");
+  }
+  if (spec.Substeps(model) != 10) {
+    throw Error(file_ + ": error: gym-aloha steps 10 physics steps of 0.002 s per control step; " +
+                "control_hz " + std::to_string(spec.control_hz) + " gives " +
+                std::to_string(spec.Substeps(model)));
+  }
+}
+
+void ReferenceTask::Reset(const mjModel& model, mjData& data, std::uint64_t seed) const {
+  const std::vector<double> objects = ObjectQpos(task_, NumpySeed(seed));
+  gym_aloha::Reset(model, data, objects);
+}
+
+nlohmann::json ReferenceTask::ResetDraws(std::uint64_t seed) const {
+  return {{"object_qpos", ObjectQpos(task_, NumpySeed(seed))}};
 }
 
 }  // namespace rsim::embodiments::aloha::gym_aloha

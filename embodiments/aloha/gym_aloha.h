@@ -14,6 +14,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "sim/task.h"
+
 namespace rsim::embodiments::aloha::gym_aloha {
 
 // gym_aloha.constants.START_ARM_POSE: per arm six joints and the two fingers.
@@ -51,6 +53,29 @@ class Reward {
   std::vector<int> object_;   // red_box, or red_peg
   std::vector<int> sockets_;  // socket-1 ... socket-4
   int left_finger_ = -1, right_finger_ = -1, table_ = -1, pin_ = -1;
+};
+
+// A gym-aloha task as rsim's runner runs it (the registered tasks transfer_cube_gym_aloha and
+// insertion_gym_aloha): its reset for the episode's seed, dm_control's legacy step, its reward,
+// and the object pose each reset drew. Throws rsim::Error when built on a scene without
+// gym-aloha's sizes, geoms or 0.02 s control step; Reset throws for a seed NumPy's RandomState
+// does not take (it needs 0 <= seed < 2^32).
+class ReferenceTask : public sim::Task {
+ public:
+  ReferenceTask(const sim::TaskSpec& spec, const mjModel& model, gym_aloha::Task task);
+  void Reset(const mjModel& model, mjData& data, std::uint64_t seed) const override;
+  void Step(const mjModel& model, mjData& data, int substeps) const override {
+    LegacyStep(model, data, substeps);
+  }
+  double Reward(const mjModel&, const mjData& data) const override { return reward_(data); }
+  double max_reward() const override { return gym_aloha::Reward::kMax; }
+  // {"object_qpos": [...]}: the objects' free-joint qpos for `seed`, at full precision.
+  nlohmann::json ResetDraws(std::uint64_t seed) const override;
+
+ private:
+  gym_aloha::Task task_;
+  gym_aloha::Reward reward_;
+  std::string file_;
 };
 
 }  // namespace rsim::embodiments::aloha::gym_aloha

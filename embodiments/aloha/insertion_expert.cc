@@ -5,40 +5,39 @@
 #include <algorithm>
 #include <cmath>
 
-#include "embodiments/aloha/bimanual_expert.h"
+#include "embodiments/aloha/insertion_expert.h"
 
-namespace rsim::embodiments::aloha::insertion {
+namespace rsim::embodiments::aloha {
 namespace {
 
 class InsertionExpert : public BimanualExpert {
  public:
-  explicit InsertionExpert(const policies::PolicyContext& context)
-      : BimanualExpert(context, "scripted_insertion"),
+  InsertionExpert(const policies::PolicyContext& context, const InsertionLayout& layout)
+      : BimanualExpert(context, layout.expert_name, layout.sites),
+        layout_(layout),
         peg_(Require(mjOBJ_BODY, "peg")),
         socket_(Require(mjOBJ_BODY, "socket")) {}
 
  private:
   static constexpr Vec3 kMeet = {0.0, 0.5, 0.15};
-  static constexpr Vec3 kPegGrasp = {0.03, 0, 0.008};  // right site vs the peg centre
-  static constexpr Vec3 kSocketGrasp = {0, 0, 0.003};  // left site vs the socket centre
-  // Peg centre on the socket axis at (kAxisOffset - depth) from the socket centre: 0.04 to the
-  // mouth plus 0.06 half-length, so depth 0 puts the peg's tip at the mouth; the pin is 5 cm in.
-  static constexpr double kAxisOffset = 0.10;
   static constexpr double kAlignDepth = -0.02;
-  static constexpr double kFinalDepth = 0.055;  // 5 mm past the pin's tip: presses on it
-  static constexpr double kLateralGain = 0.1;   // per control step
-  static constexpr double kMaxBias = 0.01;      // m
-  static constexpr double kMaxSpeed = 0.15;     // m/s of the corrected target
+  static constexpr double kLateralGain = 0.1;  // per control step
+  static constexpr double kMaxBias = 0.01;     // m
+  static constexpr double kMaxSpeed = 0.15;    // m/s of the corrected target
 
   void Plan(const mjData& data) override {
-    const Vec3 peg = policies::scripted::BodyPos(data, peg_);
-    const Vec3 socket = policies::scripted::BodyPos(data, socket_);
+    Vec3 peg = policies::scripted::BodyPos(data, peg_);
+    Vec3 socket = policies::scripted::BodyPos(data, socket_);
+    if (layout_.rest_z) {
+      peg[2] = layout_.rest_z->peg;
+      socket[2] = layout_.rest_z->socket;
+    }
     const Quat right_down = policies::scripted::QuatFromAxes({0, 0, -1}, {0, -1, 0});
     const Quat left_down = policies::scripted::QuatFromAxes({0, 0, -1}, {0, 1, 0});
     policies::scripted::Trajectory& right = arm(kRight).trajectory;
     policies::scripted::Trajectory& left = arm(kLeft).trajectory;
-    const Vec3 peg_grasp = peg + kPegGrasp;
-    const Vec3 socket_grasp = socket + kSocketGrasp;
+    const Vec3 peg_grasp = peg + layout_.peg_grasp;
+    const Vec3 socket_grasp = socket + layout_.socket_grasp;
     const Vec3 above = {0, 0, 0.08};
 
     double t = 1.0;  // above the objects
@@ -79,7 +78,7 @@ class InsertionExpert : public BimanualExpert {
       right.pos_override = right.trajectory.At(time).pos;
       lateral_bias_ = {0, 0, 0};
     }
-    const Vec3 site = policies::scripted::SitePos(data, right.ik.site);
+    const Vec3 site = GraspPos(data, right.ik.site);
     const double* r = data.site_xmat + 9 * right.ik.site;
     const Vec3 peg = policies::scripted::BodyPos(data, peg_);
     if (time < insert_start_) {  // peg offset in the gripper frame: R^T (peg - site)
@@ -92,9 +91,10 @@ class InsertionExpert : public BimanualExpert {
                   r[3 * i + 2] * peg_in_hand_[2];
     }
     const double s = std::clamp((time - insert_start_) / (insert_end_ - insert_start_), 0.0, 1.0);
-    const double depth = kAlignDepth + s * (kFinalDepth - kAlignDepth);
+    const double depth = kAlignDepth + s * (layout_.final_depth - kAlignDepth);
     const Vec3 axis = policies::scripted::BodyAxisX(data, socket_);
-    const Vec3 goal = policies::scripted::BodyPos(data, socket_) + (kAxisOffset - depth) * axis;
+    const Vec3 goal =
+        policies::scripted::BodyPos(data, socket_) + (layout_.axis_offset - depth) * axis;
     const Vec3 error = goal - peg;
     lateral_bias_ =
         lateral_bias_ + kLateralGain * (error - policies::scripted::Dot(error, axis) * axis);
@@ -105,6 +105,7 @@ class InsertionExpert : public BimanualExpert {
     policies::scripted::MoveToward(*right.pos_override, desired, kMaxSpeed / control_hz());
   }
 
+  InsertionLayout layout_;
   Vec3 lateral_bias_{};
   Vec3 peg_in_hand_{};
   int peg_, socket_;
@@ -113,8 +114,21 @@ class InsertionExpert : public BimanualExpert {
 
 }  // namespace
 
-std::unique_ptr<policies::Policy> CreateExpert(const policies::PolicyContext& context) {
-  return std::make_unique<InsertionExpert>(context);
+std::unique_ptr<policies::Policy> MakeInsertionExpert(const policies::PolicyContext& context,
+                                                      const InsertionLayout& layout) {
+  return std::make_unique<InsertionExpert>(context, layout);
 }
 
-}  // namespace rsim::embodiments::aloha::insertion
+namespace insertion {
+// rsim's socket: 0.04 m from its centre to the mouth, the pin 5 cm in.
+std::unique_ptr<policies::Policy> CreateExpert(const policies::PolicyContext& context) {
+  return MakeInsertionExpert(context, {.expert_name = "scripted_insertion",
+                                       .sites = kRsimGripperSites,
+                                       .peg_grasp = {0.03, 0, 0.008},
+                                       .socket_grasp = {0, 0, 0.003},
+                                       .axis_offset = 0.10,
+                                       .final_depth = 0.055});
+}
+}  // namespace insertion
+
+}  // namespace rsim::embodiments::aloha

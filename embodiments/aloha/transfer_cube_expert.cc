@@ -5,15 +5,17 @@
 #include <cmath>
 #include <numbers>
 
-#include "embodiments/aloha/bimanual_expert.h"
+#include "embodiments/aloha/transfer_cube_expert.h"
 
-namespace rsim::embodiments::aloha::transfer_cube {
+namespace rsim::embodiments::aloha {
 namespace {
 
 class TransferCubeExpert : public BimanualExpert {
  public:
-  explicit TransferCubeExpert(const policies::PolicyContext& context)
-      : BimanualExpert(context, "scripted_transfer_cube"), cube_(Require(mjOBJ_BODY, "cube")) {}
+  TransferCubeExpert(const policies::PolicyContext& context, const TransferCubeLayout& layout)
+      : BimanualExpert(context, layout.expert_name, layout.sites),
+        cube_(Require(mjOBJ_BODY, layout.cube_body)),
+        cube_rest_z_(layout.cube_rest_z) {}
 
  private:
   static constexpr Vec3 kMeet = {0.0, 0.5, 0.25};  // hand-over point
@@ -24,7 +26,8 @@ class TransferCubeExpert : public BimanualExpert {
   static constexpr Vec3 kLeftGraspOffset = {-0.005, 0, 0};  // left site vs the cube centre
 
   void Plan(const mjData& data) override {
-    const Vec3 cube = policies::scripted::BodyPos(data, cube_);
+    Vec3 cube = policies::scripted::BodyPos(data, cube_);
+    if (cube_rest_z_) cube[2] = *cube_rest_z_;
     const double c = std::cos(kRightTilt), s = std::sin(kRightTilt);
     // Right: pointing kRightTilt below the horizontal towards -x, fingers closing along y.
     const Quat right_grasp = policies::scripted::QuatFromAxes({-c, 0, -s}, {0, -1, 0});
@@ -72,14 +75,24 @@ class TransferCubeExpert : public BimanualExpert {
   }
 
   int cube_;
+  std::optional<double> cube_rest_z_;
   double approach_start_ = 0, close_start_ = 0;
   std::vector<std::size_t> left_grasp_;
 };
 
 }  // namespace
 
-std::unique_ptr<policies::Policy> CreateExpert(const policies::PolicyContext& context) {
-  return std::make_unique<TransferCubeExpert>(context);
+std::unique_ptr<policies::Policy> MakeTransferCubeExpert(const policies::PolicyContext& context,
+                                                         const TransferCubeLayout& layout) {
+  return std::make_unique<TransferCubeExpert>(context, layout);
 }
 
-}  // namespace rsim::embodiments::aloha::transfer_cube
+namespace transfer_cube {
+std::unique_ptr<policies::Policy> CreateExpert(const policies::PolicyContext& context) {
+  return MakeTransferCubeExpert(
+      context,
+      {.expert_name = "scripted_transfer_cube", .sites = kRsimGripperSites, .cube_body = "cube"});
+}
+}  // namespace transfer_cube
+
+}  // namespace rsim::embodiments::aloha

@@ -1,9 +1,10 @@
-// gym-aloha's own episodes, replayed in rsim (embodiments/aloha/gym_aloha.h) on gym-aloha's own
+// gym-aloha's own episodes, replayed in rsim (embodiments/aloha/gym_aloha.h: the registered tasks
+// transfer_cube_gym_aloha and insertion_gym_aloha, run by rsim's episode runner) on gym-aloha's own
 // scene: the episodes in tests/testdata/gym_aloha/parity/ were written by gym-aloha 0.1.5 itself
 // on mujoco 3.17.0 (scripts/peers/make_gym_aloha_parity.py in .venv-gym-aloha-exact), each a
 // seed's reset and a fixed float32 action sequence. rsim must give the same initial state to the
 // bit, the same qpos and qvel at every step within 1e-9, and the same rewards. The actions go
-// through the robot file's action map (tests/testdata/gym_aloha/robot.yaml: actuators bound by
+// through the robot file's action map (embodiments/aloha/gym_aloha_robot.yaml: actuators bound by
 // joint, the second finger mirrored, float32 arithmetic), as a policy's would.
 
 #include "embodiments/aloha/gym_aloha.h"
@@ -20,11 +21,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "embodiments/registry.h"
+#include "eval/rollout.h"
 #include "manifest/robot_description.h"
 #include "nn/npy.h"
 #include "sim/action_map.h"
 #include "sim/mujoco_ptr.h"
 #include "sim/scene.h"
+#include "sim/task.h"
 
 namespace rsim::embodiments::aloha::gym_aloha {
 namespace {
@@ -46,14 +50,48 @@ Episode LoadEpisode(const fs::path& folder) {
           nn::ReadNpy(folder / "reward.npy")};
 }
 
-// The robot file, read as if it sat beside the scene (its mjcf names gym-aloha's scene file).
-manifest::RobotDescription GymAlohaRobot() {
-  std::stringstream text;
-  text << std::ifstream(fs::path(RSIM_TESTDATA_DIR) / "gym_aloha/robot.yaml").rdbuf();
-  return manifest::ParseRobot(
-             manifest::LoadYamlString(text.str(), (kAssets / "robot.yaml").string()))
-      .robot;
-}
+// The fixture's float32 actions, one row per control step, as a policy would send them.
+class Playback : public policies::Policy {
+ public:
+  explicit Playback(const nn::Tensor& actions) : actions_(actions) {}
+  void Reset(std::uint64_t) override {}
+  void Act(const policies::Observation& observation, policies::ActionChunk& chunk) override {
+    const int dim = static_cast<int>(actions_.dim(1));
+    const float* row = actions_.data<float>() + observation.step * dim;
+    chunk.Resize(1, dim);
+    std::copy(row, row + dim, chunk.values.begin());
+  }
+
+ private:
+  const nn::Tensor& actions_;
+};
+
+// Compares every control step with gym-aloha's: qpos, qvel, reward.
+class Comparison : public eval::StepObserver {
+ public:
+  Comparison(const Episode& e, const mjModel& model) : e_(e), nq_(model.nq), nv_(model.nv) {}
+  void OnReset(const mjData& data) override {
+    for (int i = 0; i < nq_; ++i) {
+      initial_differs += data.qpos[i] != e_.qpos.data<double>()[i];
+    }
+  }
+  void OnStep(int t, const mjData& data, double reward) override {
+    const double* qpos = e_.qpos.data<double>() + (t + 1) * nq_;
+    const double* qvel = e_.qvel.data<double>() + (t + 1) * nv_;
+    for (int i = 0; i < nq_; ++i) max_qpos = std::max(max_qpos, std::abs(data.qpos[i] - qpos[i]));
+    for (int i = 0; i < nv_; ++i) max_qvel = std::max(max_qvel, std::abs(data.qvel[i] - qvel[i]));
+    stages.insert(static_cast<int>(reward));
+    rewards_differ += reward != e_.reward.data<double>()[t];
+  }
+
+  int initial_differs = 0, rewards_differ = 0;
+  double max_qpos = 0, max_qvel = 0;
+  std::set<int> stages;  // the reward stages the episode reached
+
+ private:
+  const Episode& e_;
+  int nq_, nv_;
+};
 
 class GymAlohaParityTest : public ::testing::TestWithParam<std::string> {
  protected:
@@ -64,57 +102,42 @@ class GymAlohaParityTest : public ::testing::TestWithParam<std::string> {
   }
 };
 
+// The registered task (its reset, legacy step and reward) run by rsim's episode runner, with the
+// actions through the robot file's action map, against the episode gym-aloha wrote.
 TEST_P(GymAlohaParityTest, RsimReplaysGymAlohasEpisode) {
   const Episode e = LoadEpisode(kParity / GetParam());
   ASSERT_EQ(e.meta["label"], "exact") << "the exactness fixtures come from mujoco 3.17.0";
   ASSERT_EQ(e.meta["versions"]["mujoco"], mj_versionString());
-  const bool transfer = e.meta["task"] == "transfer_cube";
-  const Task task = transfer ? Task::kTransferCube : Task::kInsertion;
-  const sim::ModelPtr model = sim::LoadModel(
-      kAssets / (transfer ? "bimanual_viperx_transfer_cube.xml" : "bimanual_viperx_insertion.xml"),
-      kAssets);
-  sim::DataPtr data(mj_makeData(model.get()));
-  const sim::ActionMap actions = sim::ActionMap::BuildAll(*model, GymAlohaRobot());
-  const Reward reward(*model, task);
-  const int substeps = static_cast<int>(std::lround(0.02 / model->opt.timestep));
-  ASSERT_EQ(substeps, 10);
-
-  Reset(*model, *data, ObjectQpos(task, e.meta["seed"].get<std::uint32_t>()));
-  const int nq = model->nq, nv = model->nv;
-  ASSERT_EQ(e.qpos.dim(1), nq);
-  const double* qpos = e.qpos.data<double>();
-  const double* qvel = e.qvel.data<double>();
-  for (int i = 0; i < nq; ++i) {
-    ASSERT_EQ(data->qpos[i], qpos[i]) << "initial qpos[" << i << "]";
-  }
-  const auto steps = e.actions.dim(0);
-  const float* a = e.actions.data<float>();
-  double max_qpos = 0, max_qvel = 0;
-  int rewards_differ = 0;
-  std::set<int> stages;  // the reward stages the episode reached
-  std::vector<double> action(14);
-  for (std::int64_t t = 0; t < steps; ++t) {
-    std::copy(a + t * 14, a + (t + 1) * 14, action.begin());
-    actions.Apply(action, *data);
-    LegacyStep(*model, *data, substeps);
-    for (int i = 0; i < nq; ++i) {
-      max_qpos = std::max(max_qpos, std::abs(data->qpos[i] - qpos[(t + 1) * nq + i]));
-    }
-    for (int i = 0; i < nv; ++i) {
-      max_qvel = std::max(max_qvel, std::abs(data->qvel[i] - qvel[(t + 1) * nv + i]));
-    }
-    const int r = reward(*data);
-    stages.insert(r);
-    rewards_differ += r != static_cast<int>(e.reward.data<double>()[t]);
-  }
-  std::cout << GetParam() << ": " << steps << " steps, max |qpos - gym-aloha's| " << max_qpos
-            << ", max |qvel - gym-aloha's| " << max_qvel << "\n";
-  EXPECT_LE(max_qpos, 1e-9);
-  EXPECT_LE(max_qvel, 1e-9);
-  EXPECT_EQ(rewards_differ, 0);
+  const std::string name = e.meta["task"].get<std::string>() + "_gym_aloha";
+  const sim::TaskSpec spec =
+      sim::LoadTaskSpec(fs::path(RSIM_SOURCE_DIR) / "embodiments/aloha" / name / "task.yaml");
+  ASSERT_TRUE(spec.reference_scene.has_value());
+  const sim::ModelPtr model = sim::LoadModel(spec.scene_xml, spec.reference_scene->root);
+  const auto task = Builtin().FindTask("aloha", name).create(spec, *model);
+  const sim::ActionMap actions =
+      sim::ActionMap::BuildAll(*model, manifest::LoadRobot(spec.robot_file).robot);
+  ASSERT_EQ(spec.Substeps(*model), 10);
+  Playback playback(e.actions);
+  const auto steps = static_cast<int>(e.actions.dim(0));
+  ASSERT_EQ(e.qpos.dim(1), model->nq);
+  eval::EpisodeRunner runner(*model, *task, actions, playback, nullptr,
+                             {.max_steps = steps, .substeps = spec.Substeps(*model)});
+  Comparison compare(e, *model);
+  const eval::EpisodeResult result = runner.Run(e.meta["seed"].get<std::uint64_t>(), &compare);
+  ASSERT_EQ(result.outcome, eval::Outcome::kCompleted) << result.detail;
+  ASSERT_EQ(result.steps, steps);
+  std::cout << GetParam() << ": " << steps << " steps, max |qpos - gym-aloha's| "
+            << compare.max_qpos << ", max |qvel - gym-aloha's| " << compare.max_qvel << "\n";
+  EXPECT_EQ(compare.initial_differs, 0) << "the initial qpos is gym-aloha's to the bit";
+  EXPECT_LE(compare.max_qpos, 1e-9);
+  EXPECT_LE(compare.max_qvel, 1e-9);
+  EXPECT_EQ(compare.rewards_differ, 0);
+  // The reset's draws are recorded as gym-aloha's sampler gives them.
+  EXPECT_EQ(result.reset_draws["object_qpos"].get<std::vector<double>>(),
+            std::vector<double>(e.qpos.data<double>() + 16, e.qpos.data<double>() + model->nq));
   // The reach episode is there for the contact stages: without them the reward check is empty.
   if (e.meta["actions"] == "reach") {
-    EXPECT_EQ(stages, (std::set<int>{0, 1, 2}));
+    EXPECT_EQ(compare.stages, (std::set<int>{0, 1, 2}));
   }
 }
 

@@ -107,6 +107,11 @@ TEST_P(TaskTest, ChecksItsKeyframeWhenBuilt) {
   sim::TaskSpec spec = sim::LoadTaskSpec(TaskFile(GetParam()));
   const sim::ModelPtr model = sim::LoadModel(spec.scene_xml);
   EXPECT_EQ(BuildError(spec, *model, GetParam()), "");
+  if (spec.keyframe.empty()) {
+    // Only a reference task resets without one: it writes the whole state as its reference does.
+    EXPECT_TRUE(spec.reference_scene.has_value()) << TaskFile(GetParam()) << " names no keyframe";
+    return;
+  }
   spec.keyframe = "no_such_keyframe";
   EXPECT_THAT(BuildError(spec, *model, GetParam()), HasSubstr("got 'no_such_keyframe'"));
 }

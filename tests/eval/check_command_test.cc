@@ -79,8 +79,6 @@ TEST_F(CheckTest, GymAlohasOwnSceneChecksWithActuatorsBoundByJoint) {
   const std::filesystem::path dir = rsim::testing::UniqueTempPath("rsim_check_gym");
   dirs_.push_back(dir);
   std::filesystem::copy(assets, dir);
-  std::filesystem::copy_file(std::filesystem::path(RSIM_TESTDATA_DIR) / "gym_aloha/robot.yaml",
-                             dir / "robot.yaml");
   auto check = [&](const std::string& robot_yaml) {
     std::ofstream(dir / "robot.yaml") << robot_yaml;
     CheckOptions options;
@@ -91,9 +89,12 @@ TEST_F(CheckTest, GymAlohasOwnSceneChecksWithActuatorsBoundByJoint) {
     const int code = CheckCommand(Workspace::Discover(), options, out);
     return std::pair<int, std::string>{code, out.str()};
   };
+  // The robot file of the gym-aloha tasks, given the scene beside it as a user would.
   std::stringstream text;
-  text << std::ifstream(std::filesystem::path(RSIM_TESTDATA_DIR) / "gym_aloha/robot.yaml").rdbuf();
-  const std::string robot = text.str();
+  text << std::ifstream(std::filesystem::path(RSIM_SOURCE_DIR) /
+                        "embodiments/aloha/gym_aloha_robot.yaml")
+              .rdbuf();
+  const std::string robot = "mjcf: bimanual_viperx_transfer_cube.xml\n" + text.str();
   const auto [code, report] = check(robot);
   EXPECT_EQ(code, kExitOk) << report;
   EXPECT_THAT(report,

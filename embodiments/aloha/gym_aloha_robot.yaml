@@ -1,16 +1,17 @@
 # gym-aloha 0.1.5's bimanual ViperX scene (bimanual_viperx_transfer_cube.xml, as its wheel ships
-# it) described as a robot file: its 16 actuators have no names and no MJCF groups, and each
-# gripper is two finger actuators driven +g and -g. So the DoFs bind actuators by the joint they
-# drive, the second finger mirrors the first, the file assigns the group, and the 14-D action is
-# mapped in float32 as gym-aloha maps its float32 action under NumPy 2 (unnormalize_puppet_
-# gripper_position: g * (0.058 - 0.01844) + 0.01844). A test places this file beside the
-# unpacked scene (tests/eval/check_command_test.cc).
+# it; scripts/fetch_gym_aloha.sh unpacks it under .deps/) described as a robot file: the robot of
+# the tasks transfer_cube_gym_aloha and insertion_gym_aloha (their task.yaml `robot`). Its 16
+# actuators have no names and no MJCF groups, and each gripper is two finger actuators driven +g
+# and -g. So the DoFs bind actuators by the joint they drive, the second finger mirrors the first,
+# the file assigns the group, and the 14-D action is mapped in float32 as gym-aloha maps its
+# float32 action under NumPy 2 (unnormalize_puppet_gripper_position: g * (0.058 - 0.01844) +
+# 0.01844). No `mjcf`: the scenes are the tasks' (task.yaml `scene`, outside this folder).
+# tests/eval/check_command_test.cc also checks it as a user would, beside the unpacked scene.
 schema_version: "0.1"
 name: aloha_gym
 description: gym-aloha's bimanual ViperX 300 s (two 6-DoF arms, two-finger grippers), as its wheel ships it.
 embodiment_kind: bimanual
 embodiment_tags: [aloha]
-mjcf: bimanual_viperx_transfer_cube.xml
 actuator_groups: robot_file
 joints:
   - {name: left/waist, mjcf_joint: vx300s_left/waist, type: revolute, role: arm, range: [-3.14158, 3.14158]}
