@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/strings.h"
 #include "eval/fault_injection.h"
 #include "eval/writeback.h"
 #include "sim/task.h"
@@ -75,6 +76,27 @@ void CheckScoreIsAFraction(const EvalPlan& plan) {
       got << "task " << session->spec().name << " rewards up to " << best;
       Fail(plan.suite_file.string(), "score: avg_max_reward needs tasks whose reward is in [0, 1]",
            got.str(), "score: success_rate, or tasks rewarding in [0, 1]");
+    }
+  }
+}
+
+// A reference suite runs on the reference's own scene files or not at all: each file its
+// `reference.scene_sha256` pins must be one the tasks loaded, with that hash.
+void CheckReferenceScenes(const EvalPlan& plan) {
+  if (!plan.suite.reference) return;
+  for (const auto& [file, pinned] : plan.suite.reference->scene_sha256) {
+    const std::string where = plan.suite_file.string() + ": reference.scene_sha256." + file;
+    if (!plan.scene_sha256.contains(file)) {
+      std::vector<std::string> loaded;
+      for (const auto& [name, hash] : plan.scene_sha256.items()) loaded.push_back(name);
+      Fail(where, "the suite's tasks do not load this file", file,
+           "one of the files they load: " + JoinChoices(loaded));
+    }
+    if (plan.scene_sha256[file] != pinned) {
+      Fail(where, "the tasks load another version of " + plan.suite.reference->package + "'s file",
+           "sha256 " + plan.scene_sha256[file].get<std::string>(),
+           "sha256 " + pinned + " (" + plan.suite.reference->package + " " +
+               plan.suite.reference->version + ")");
     }
   }
 }
@@ -185,14 +207,15 @@ EvalPlan PlanEvaluation(const Workspace& ws, const EvalOptions& options) {
   plan.full_protocol = plan.episodes == static_cast<int>(plan.suite.episodes);
 
   plan.sessions = OpenSessions(ws, plan.suite, options);
+  plan.scene_sha256 = nlohmann::json::object();
+  for (const auto& s : plan.sessions) plan.scene_sha256.update(s->SceneFileHashes());
+  CheckReferenceScenes(plan);
   CheckScoreIsAFraction(plan);
   if (options.record) CheckRecordRules(plan);
   plan.out_dir = OutputFolder(ws, plan, options);
   plan.items = ShardItems(plan.suite.tasks.size(), plan.episodes, plan.shard);
 
   const Session& first = plan.first();
-  plan.scene_sha256 = nlohmann::json::object();
-  for (const auto& s : plan.sessions) plan.scene_sha256.update(s->SceneFileHashes());
   plan.suite_sha256 = Sha256File(plan.suite_file);
   plan.policy_weights_sha256 = first.policy_weights_sha256();
   plan.render = {{"width", first.render().width},

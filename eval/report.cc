@@ -28,6 +28,13 @@ nlohmann::json Provenance(const EvalPlan& plan, const Execution& run, const Eval
   prov["mesa_version"] = sim::MesaVersion(run.gl_version);
   prov["scene_sha256"] = plan.scene_sha256;
   prov["suite_sha256"] = plan.suite_sha256;
+  if (const auto& reference = plan.suite.reference) {
+    // Which reference this run reproduces, with the pinned scene files it was checked against.
+    prov["reference"] = {
+        {"benchmark", reference->benchmark},       {"package", reference->package},
+        {"version", reference->version},           {"protocol", reference->protocol},
+        {"scene_sha256", reference->scene_sha256}, {"parity_test", reference->parity_test}};
+  }
   if (!plan.policy_weights_sha256.empty())
     prov["policy_weights_sha256"] = plan.policy_weights_sha256;
   if (const auto& skill = plan.first().skill()) {

@@ -763,10 +763,13 @@ class CrossChecks {
   const std::size_t field_errors_;  // diagnostics recorded before the cross-field pass
 };
 
-// rsim's suite ids first, then the external names kept for OpenRAL manifests.
+// rsim's suite ids first, then the external names kept for OpenRAL manifests that no suite runs.
 std::vector<std::string> BenchmarkKeys(const std::set<std::string>& suite_ids) {
   std::vector<std::string> keys(suite_ids.begin(), suite_ids.end());
-  for (const std::string& name : ExternalBenchmarkNames()) keys.push_back(name);
+  for (const std::string& name : ExternalBenchmarkNames()) {
+    // A reference suite carries an external name: list it once.
+    if (!suite_ids.contains(name)) keys.push_back(name);
+  }
   return keys;
 }
 

@@ -16,10 +16,28 @@ void ParseRender(ObjectReader& r, RenderSettings& s) {
   r.Default("msaa_samples", s.msaa_samples, Integer({.minimum = 0, .maximum = 16}));
 }
 
+void ParseReference(ObjectReader& r, SuiteReference& s) {
+  r.Required("benchmark", s.benchmark, String({.min_length = 1, .max_length = 200}),
+             "the reference's own name for the benchmark");
+  r.Required("package", s.package,
+             String({.pattern = "^[A-Za-z0-9][A-Za-z0-9._-]*$", .expected = "a PyPI name"}));
+  r.Required("version", s.version,
+             String({.pattern = "^[0-9][A-Za-z0-9.+-]*$", .expected = "a pinned version"}));
+  r.Required("protocol", s.protocol, String({.min_length = 1, .max_length = 500}),
+             "how the field runs it: seeds, steps, what counts as success");
+  r.Required("scene_sha256", s.scene_sha256,
+             MapOf(String({.min_length = 1}),
+                   String({.pattern = "^[0-9a-f]{64}$", .expected = "a sha256, 64 hex digits"})),
+             "the scene files the tasks load, keyed as a run's scene_sha256 keys them");
+  r.Required("parity_test", s.parity_test, String({.min_length = 1}),
+             "the ctest case holding rsim's episodes equal to the reference's");
+}
+
 void ParseSuiteFields(ObjectReader& r, Suite& s, const std::vector<std::string>& embodiments) {
   r.Required("id", s.id,
-             String({.pattern = "^rsim_[a-z0-9_]+$",
-                     .expected = "rsim_<lowercase_words>, equal to the file name"}));
+             String({.pattern = "^[a-z][a-z0-9_]*$",
+                     .expected = "rsim_<lowercase_words> (or, with a reference block, the "
+                                 "benchmark's own name), equal to the file name"}));
   r.Required("description", s.description, String({.min_length = 1, .max_length = 500}));
   r.Required("embodiment", s.embodiment, Enum(EnumSet{"embodiment", embodiments}));
   r.Required("tasks", s.tasks,
@@ -32,6 +50,9 @@ void ParseSuiteFields(ObjectReader& r, Suite& s, const std::vector<std::string>&
   r.Default("render", s.render, ObjectOf<RenderSettings>("RenderSettings", ParseRender));
   r.Default("score", s.score, Enum(EnumSet{"score metric", SuiteScoreMetrics()}),
             "the per-task aggregate whose mean over tasks is the suite's score");
+  r.Optional("reference", s.reference, ObjectOf<SuiteReference>("SuiteReference", ParseReference),
+             "the suite is another project's benchmark, verified equal; only then may its id be "
+             "the benchmark's own name");
 }
 
 }  // namespace
@@ -54,9 +75,20 @@ LoadedSuite ParseSuite(const YamlDocument& document, const std::vector<std::stri
     ctx.ErrorAtPath("id", "suite id differs from its file name", "'" + s.id + "'",
                     "'" + stem + "' (the file is " + loaded.file.filename().string() + ")");
   }
-  const auto& external = ExternalBenchmarkNames();
-  if (std::find(external.begin(), external.end(), s.id) != external.end()) {
-    ctx.ErrorAtPath("id", "suite id collides with an external benchmark name", s.id, "an rsim_ id");
+  const bool rsim_id = s.id.starts_with("rsim_");
+  if (s.reference && rsim_id) {
+    ctx.ErrorAtPath("id", "a suite with a reference block runs the reference's benchmark",
+                    "'" + s.id + "'", "the benchmark's own name, not an rsim_ id");
+  } else if (!s.reference && !rsim_id && !s.id.empty() && !document.root["reference"]) {
+    // (A reference block that failed to parse has its own errors; the id waits for it.)
+    const auto& external = ExternalBenchmarkNames();
+    const bool taken = std::find(external.begin(), external.end(), s.id) != external.end();
+    ctx.ErrorAtPath("id",
+                    taken ? "suite id collides with an external benchmark name"
+                          : "a suite of rsim's own scenes has an rsim_ id",
+                    s.id,
+                    "an rsim_ id (only a suite with a reference block, verified equal to the "
+                    "benchmark, carries its name)");
   }
   std::vector<std::string> seen;
   for (std::size_t i = 0; i < s.tasks.size(); ++i) {

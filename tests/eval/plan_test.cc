@@ -8,7 +8,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <sstream>
 
 #include "core/error.h"
 #include "tests/temp_path.h"
@@ -150,6 +152,45 @@ TEST_F(PlanEvaluationTest, BadRunsAreRefusedWithTheRule) {
   o.resume = true;
   EXPECT_THAT(ErrorOf([&] { PlanEvaluation(ws_, o); }), HasSubstr("--resume OUT_DIR"));
   EXPECT_FALSE(fs::exists(out_));
+}
+
+// A reference suite runs on the scene files its reference block pins, or is refused before
+// anything is written, naming the suite's key, both hashes and the package.
+TEST(ReferencePlanTest, ARunOnOtherSceneFilesThanTheReferencesIsRefused) {
+  const fs::path package = fs::path(RSIM_SOURCE_DIR) / ".deps/gym_aloha-0.1.5";
+  if (!fs::exists(package / ".complete")) {
+    GTEST_SKIP() << "no " << package << ": run bash scripts/fetch_gym_aloha.sh";
+  }
+  const fs::path root = rsim::testing::MakeTempWorkspace("rsim_reference_plan", true);
+  fs::create_directory_symlink(fs::path(RSIM_SOURCE_DIR) / ".deps", root / ".deps");
+  rsim::testing::CopySkillWithoutRecords("scripted-aloha-transfer-cube", root);
+  const Workspace ws{root};
+  EvalOptions o;
+  o.skill = "skill";
+  o.suite = "aloha_transfer_cube";
+  o.policy = "scripted";
+  o.out = (root / "out").string();
+  const EvalPlan plan = PlanEvaluation(ws, o);
+  ASSERT_TRUE(plan.suite.reference.has_value());
+  EXPECT_EQ(plan.first().policy().name, "scripted_transfer_cube_gym_aloha");
+
+  const fs::path suite = root / "eval/suites/aloha_transfer_cube.yaml";
+  std::stringstream text;
+  text << std::ifstream(suite).rdbuf();
+  std::string yaml = text.str();
+  const std::string key = "bimanual_viperx_transfer_cube.xml: ";
+  const std::size_t at = yaml.find(key) + key.size();
+  const std::string pinned = yaml.substr(at, 64);
+  yaml.replace(at, 64, std::string(64, 'a'));
+  std::ofstream(suite) << yaml;
+  const std::string error = ErrorOf([&] { PlanEvaluation(ws, o); });
+  EXPECT_THAT(error, HasSubstr(suite.string() + ": reference.scene_sha256.../.deps/gym_aloha-0.1.5/"
+                                                "assets/bimanual_viperx_transfer_cube.xml"));
+  EXPECT_THAT(error,
+              HasSubstr("the tasks load another version of gym-aloha's file; got sha256 " + pinned +
+                        "; expected sha256 " + std::string(64, 'a') + " (gym-aloha 0.1.5)"));
+  EXPECT_FALSE(fs::exists(root / "out"));
+  fs::remove_all(root);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 using testing::InputErrorFrom;
+using ::testing::Not;
 using testing::WithKey;
 
 constexpr char kSuite[] = R"(id: rsim_aloha_transfer_cube
@@ -53,7 +54,50 @@ TEST(SuiteTest, IdMustBeTheFileStemAndAnRsimId) {
                     HasSubstr("expected 'other'")));
   EXPECT_THAT(
       ErrorOf(WithKey(kSuite, "id", "id: aloha_transfer_cube"), "suites/aloha_transfer_cube.yaml"),
-      HasSubstr("id: malformed value; got aloha_transfer_cube; expected rsim_"));
+      HasSubstr("aloha_transfer_cube.yaml:1:5: error: id: suite id collides with an external "
+                "benchmark name; got aloha_transfer_cube; expected an rsim_ id (only a suite "
+                "with a reference block"));
+  EXPECT_THAT(ErrorOf(WithKey(kSuite, "id", "id: my_suite"), "suites/my_suite.yaml"),
+              HasSubstr("id: a suite of rsim's own scenes has an rsim_ id; got my_suite"));
+  EXPECT_THAT(ErrorOf(WithKey(kSuite, "id", "id: Rsim-x"), "suites/Rsim-x.yaml"),
+              HasSubstr("id: malformed value; got Rsim-x; expected rsim_<lowercase_words>"));
+}
+
+// A reference block alone lets a suite carry the benchmark's own name.
+constexpr char kReference[] = R"(reference:
+  benchmark: gym-aloha AlohaTransferCube-v0
+  package: gym-aloha
+  version: 0.1.5
+  protocol: seeds 1000 + i, 400 steps, success at reward 4
+  scene_sha256:
+    ../.deps/gym_aloha-0.1.5/assets/bimanual_viperx_transfer_cube.xml: f29eda25c5ac8df9388efa743bcbeeea8b3f49cb7126962fb510879f60381317
+  parity_test: Fixtures/GymAlohaParityTest.RsimReplaysGymAlohasEpisode
+)";
+
+TEST(SuiteTest, AReferenceSuiteCarriesTheBenchmarksName) {
+  const std::string yaml =
+      WithKey(kSuite, "id", "id: aloha_transfer_cube") + std::string(kReference);
+  const Suite s = Parse(yaml, "suites/aloha_transfer_cube.yaml");
+  ASSERT_TRUE(s.reference.has_value());
+  EXPECT_EQ(s.reference->package, "gym-aloha");
+  EXPECT_EQ(s.reference->scene_sha256.size(), 1u);
+  EXPECT_FALSE(Parse(kSuite).reference.has_value());
+
+  // An rsim_ id is rsim's own scene: it cannot also claim to be the reference.
+  EXPECT_THAT(ErrorOf(std::string(kSuite) + kReference),
+              HasSubstr("rsim_aloha_transfer_cube.yaml:1:5: error: id: a suite with a reference "
+                        "block runs the reference's benchmark; got 'rsim_aloha_transfer_cube'; "
+                        "expected the benchmark's own name, not an rsim_ id"));
+  std::string bad_hash = yaml;
+  bad_hash.replace(bad_hash.find("f29eda"), 6, "F29EDA");
+  EXPECT_THAT(ErrorOf(bad_hash, "suites/aloha_transfer_cube.yaml"),
+              AllOf(HasSubstr("aloha_transfer_cube.yaml:13:72: error: reference.scene_sha256."),
+                    HasSubstr("got F29EDA"), HasSubstr("expected a sha256, 64 hex digits"),
+                    Not(HasSubstr("collides"))));
+  std::string no_test = yaml;
+  no_test.erase(no_test.find("  parity_test:"));
+  EXPECT_THAT(ErrorOf(no_test, "suites/aloha_transfer_cube.yaml"),
+              HasSubstr("reference: missing required key 'parity_test'"));
 }
 
 TEST(SuiteTest, FieldRules) {
