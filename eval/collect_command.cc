@@ -188,6 +188,8 @@ nlohmann::json DatasetHeader(const Session& session, const CollectOptions& optio
   dataset["policy"] = session.policy().name;
   dataset["control_hz"] = session.spec().control_hz;
   dataset["image_size"] = {session.render().height, session.render().width};
+  dataset["render"] = {{"shadows", session.render().shadows},
+                       {"msaa_samples", session.render().msaa_samples}};
   dataset["cameras"] = nlohmann::json::array();
   for (const auto& c : session.cameras()) dataset["cameras"].push_back(c.feature_key);
   dataset["episodes"] = nlohmann::json::array();
@@ -216,6 +218,8 @@ int CollectCommand(const Workspace& ws, const CollectOptions& options, std::ostr
   so.policy = options.policy.empty() ? "scripted" : options.policy;
   so.width = options.width;
   so.height = options.height;
+  so.shadows = options.shadows;
+  so.msaa_samples = options.msaa_samples;
   so.renderer = options.renderer;
   so.max_steps = options.max_steps;
   const std::unique_ptr<Session> session = Session::Open(ws, so);
@@ -312,6 +316,10 @@ void AddCollectFlags(CLI::App& c, CollectOptions& o) {
       ->capture_default_str();
   c.add_option("--width", o.width, "Render width (default: the cameras' own)");
   c.add_option("--height", o.height, "Render height (default: the cameras' own)");
+  c.add_flag("--shadows", o.shadows, "Render shadows (as the suite the data is for does)");
+  c.add_option("--msaa", o.msaa_samples, "Offscreen multisampling, as the suite's msaa_samples")
+      ->check(CLI::Range(0, 16))
+      ->capture_default_str();
   c.add_option("--max-steps", o.max_steps, "Steps per episode (default: task's)");
   c.add_option("--out", o.out, "Dataset folder to create")->required();
   c.add_flag("--only-successes", o.only_successes, "Keep successful episodes only");

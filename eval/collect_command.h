@@ -32,9 +32,13 @@ struct CollectOptions {
   // Training seeds: disjoint from the suites' evaluation seeds (1000 and up) by default.
   std::uint64_t seed = 0;
   std::optional<int> width, height;  // render size (default: the cameras' own)
-  std::optional<int> max_steps;      // default: the task's episode length
-  std::string out;                   // folder to write; created, must not hold episodes yet
-  bool only_successes = false;       // keep failed episodes out of the dataset
+  // Render settings of the suite the data is for (a policy sees at evaluation what it trained
+  // on): gym-aloha's suites render with shadows and 4x MSAA, rsim's own without.
+  bool shadows = false;
+  int msaa_samples = 0;
+  std::optional<int> max_steps;  // default: the task's episode length
+  std::string out;               // folder to write; created, must not hold episodes yet
+  bool only_successes = false;   // keep failed episodes out of the dataset
   std::string renderer = "auto";
   std::string command_line;
 };
