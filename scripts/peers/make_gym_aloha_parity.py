@@ -9,10 +9,22 @@ reset); reward.npy float64 [T]; and meta.json (versions, seed, the stack's label
 
 Run it in .venv-gym-aloha-exact (bash scripts/peers/setup_exact_venv.sh: mujoco 3.17.0 as rsim,
 gym-aloha installed --no-deps, off its declared mujoco < 3.9.0) for the implementation-exactness
-fixtures; in .venv-peers (the stock mujoco 3.8.1 stack) with --label as_installed to measure what
-users' installs do.
+fixtures; in .venv-peers (the stock mujoco 3.8.1 stack) with --label as_installed --out
+tests/testdata/gym_aloha/as_installed to measure what users' installs do.
 
     MUJOCO_GL=egl .venv-gym-aloha-exact/bin/python scripts/peers/make_gym_aloha_parity.py
+
+With --expert-actions, it also writes one episode per task whose actions are those rsim's scripted
+expert sent on gym-aloha's scene for seed 1000, as `rsim collect` recorded them (the float64
+/action of episode_0.hdf5, rounded to float32 as rsim's float32 action map rounds them):
+
+    ./build/eval/rsim collect --skill act-aloha --task transfer_cube_gym_aloha --episodes 1 \
+        --seed 1000 --width 128 --height 96 --out data/expert_actions_transfer_cube_gym_aloha
+    (the same for insertion_gym_aloha)
+    MUJOCO_GL=egl .venv-gym-aloha-exact/bin/python scripts/peers/make_gym_aloha_parity.py \
+        --expert-actions data --only-expert
+
+gym-aloha replays them open loop; on the exact stack its episode must be rsim's, success included.
 """
 
 import argparse
@@ -65,6 +77,16 @@ def reach_actions(steps):
     return out.astype(np.float32)
 
 
+def expert_actions(folder, task):
+    """rsim's expert's actions on gym-aloha's scene for seed 1000, from `rsim collect`."""
+    import h5py  # only this path needs it (exact_requirements.txt pins it)
+    path = folder / f"expert_actions_{task}_gym_aloha" / "episode_0.hdf5"
+    with h5py.File(path, "r") as f:
+        if int(f.attrs["seed"]) != 1000:
+            raise SystemExit(f"{path}: seed {f.attrs['seed']}, expected 1000")
+        return np.asarray(f["action"], dtype=np.float64).astype(np.float32)
+
+
 def episode(task, seed, actions):
     env_id = {"transfer_cube": "gym_aloha/AlohaTransferCube-v0",
               "insertion": "gym_aloha/AlohaInsertion-v0"}[task]
@@ -90,13 +112,24 @@ def main():
     parser.add_argument("--label", default="exact",
                         help="exact (mujoco 3.17.0, gym-aloha --no-deps) or as_installed")
     parser.add_argument("--only", help="write only this episode, e.g. transfer_cube_seed1000_reach")
+    parser.add_argument("--expert-actions", type=pathlib.Path,
+                        help="folder holding rsim collect's expert_actions_<task>_gym_aloha/")
+    parser.add_argument("--only-expert", action="store_true", help="write the expert episodes only")
     args = parser.parse_args()
     versions = {d: metadata.version(d) for d in ("gym-aloha", "dm-control", "mujoco", "numpy")}
-    for task, seed, sequence in EPISODES:
+    episodes = [] if args.only_expert else list(EPISODES)
+    if args.expert_actions:
+        episodes += [("transfer_cube", 1000, "expert"), ("insertion", 1000, "expert")]
+    for task, seed, sequence in episodes:
         name = f"{task}_seed{seed}_{sequence}"
         if args.only and name != args.only:
             continue
-        actions = smooth_actions(seed, STEPS) if sequence == "smooth" else reach_actions(STEPS)
+        if sequence == "expert":
+            actions = expert_actions(args.expert_actions, task)
+        elif sequence == "smooth":
+            actions = smooth_actions(seed, STEPS)
+        else:
+            actions = reach_actions(STEPS)
         qpos, qvel, reward = episode(task, seed, actions)
         folder = args.out / name
         folder.mkdir(parents=True, exist_ok=True)

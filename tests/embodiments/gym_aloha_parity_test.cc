@@ -2,10 +2,12 @@
 // transfer_cube_gym_aloha and insertion_gym_aloha, run by rsim's episode runner) on gym-aloha's own
 // scene: the episodes in tests/testdata/gym_aloha/parity/ were written by gym-aloha 0.1.5 itself
 // on mujoco 3.17.0 (scripts/peers/make_gym_aloha_parity.py in .venv-gym-aloha-exact), each a
-// seed's reset and a fixed float32 action sequence. rsim must give the same initial state to the
-// bit, the same qpos and qvel at every step within 1e-9, and the same rewards. The actions go
-// through the robot file's action map (embodiments/aloha/gym_aloha_robot.yaml: actuators bound by
-// joint, the second finger mirrored, float32 arithmetic), as a policy's would.
+// seed's reset and a fixed float32 action sequence (smooth random ones, a reach, and the actions
+// rsim's own expert sent on this scene, which gym-aloha's episode must end in success too). rsim
+// must give the same initial state to the bit, the same qpos and qvel at every step within 1e-9,
+// and the same rewards. The actions go through the robot file's action map
+// (embodiments/aloha/gym_aloha_robot.yaml: actuators bound by joint, the second finger mirrored,
+// float32 arithmetic), as a policy's would.
 
 #include "embodiments/aloha/gym_aloha.h"
 
@@ -37,6 +39,14 @@ namespace fs = std::filesystem;
 
 const fs::path kAssets = fs::path(RSIM_SOURCE_DIR) / ".deps/gym_aloha-0.1.5/assets";
 const fs::path kParity = fs::path(RSIM_TESTDATA_DIR) / "gym_aloha/parity";
+const fs::path kAsInstalled = fs::path(RSIM_TESTDATA_DIR) / "gym_aloha/as_installed";
+// gym-aloha as users install it (mujoco 3.8.1) against rsim (3.17.0), on its free-motion episodes
+// (the smooth ones: no contact beyond the fingers' own): measured 9.8e-9 (qpos) and 4.8e-7 (qvel)
+// at most over 400 steps; the bounds are ten times that. Once objects are touched the versions'
+// contact solvers part ways (measured: 9e-4 to 2e-2 in qpos), so contact episodes are held to the
+// same reward stages and the same success instead.
+constexpr double kAsInstalledFreeQposBound = 1e-7;
+constexpr double kAsInstalledFreeQvelBound = 5e-6;
 
 struct Episode {
   nlohmann::json meta;
@@ -104,48 +114,99 @@ class GymAlohaParityTest : public ::testing::TestWithParam<std::string> {
 
 // The registered task (its reset, legacy step and reward) run by rsim's episode runner, with the
 // actions through the robot file's action map, against the episode gym-aloha wrote.
-TEST_P(GymAlohaParityTest, RsimReplaysGymAlohasEpisode) {
-  const Episode e = LoadEpisode(kParity / GetParam());
-  ASSERT_EQ(e.meta["label"], "exact") << "the exactness fixtures come from mujoco 3.17.0";
-  ASSERT_EQ(e.meta["versions"]["mujoco"], mj_versionString());
+struct Replay {
+  eval::EpisodeResult result;
+  Comparison compare;
+  int steps = 0;
+};
+
+Replay ReplayInRsim(const Episode& e) {
   const std::string name = e.meta["task"].get<std::string>() + "_gym_aloha";
   const sim::TaskSpec spec =
       sim::LoadTaskSpec(fs::path(RSIM_SOURCE_DIR) / "embodiments/aloha" / name / "task.yaml");
-  ASSERT_TRUE(spec.reference_scene.has_value());
+  EXPECT_TRUE(spec.reference_scene.has_value());
   const sim::ModelPtr model = sim::LoadModel(spec.scene_xml, spec.reference_scene->root);
   const auto task = Builtin().FindTask("aloha", name).create(spec, *model);
   const sim::ActionMap actions =
       sim::ActionMap::BuildAll(*model, manifest::LoadRobot(spec.robot_file).robot);
-  ASSERT_EQ(spec.Substeps(*model), 10);
+  EXPECT_EQ(spec.Substeps(*model), 10);
+  EXPECT_EQ(e.qpos.dim(1), model->nq);
   Playback playback(e.actions);
   const auto steps = static_cast<int>(e.actions.dim(0));
-  ASSERT_EQ(e.qpos.dim(1), model->nq);
   eval::EpisodeRunner runner(*model, *task, actions, playback, nullptr,
                              {.max_steps = steps, .substeps = spec.Substeps(*model)});
-  Comparison compare(e, *model);
-  const eval::EpisodeResult result = runner.Run(e.meta["seed"].get<std::uint64_t>(), &compare);
-  ASSERT_EQ(result.outcome, eval::Outcome::kCompleted) << result.detail;
-  ASSERT_EQ(result.steps, steps);
-  std::cout << GetParam() << ": " << steps << " steps, max |qpos - gym-aloha's| "
+  Replay replay{.compare = Comparison(e, *model), .steps = steps};
+  replay.result = runner.Run(e.meta["seed"].get<std::uint64_t>(), &replay.compare);
+  EXPECT_EQ(replay.result.outcome, eval::Outcome::kCompleted) << replay.result.detail;
+  EXPECT_EQ(replay.result.steps, steps);
+  return replay;
+}
+
+TEST_P(GymAlohaParityTest, RsimReplaysGymAlohasEpisode) {
+  const Episode e = LoadEpisode(kParity / GetParam());
+  ASSERT_EQ(e.meta["label"], "exact") << "the exactness fixtures come from mujoco 3.17.0";
+  ASSERT_EQ(e.meta["versions"]["mujoco"], mj_versionString());
+  const Replay r = ReplayInRsim(e);
+  const Comparison& compare = r.compare;
+  std::cout << GetParam() << ": " << r.steps << " steps, max |qpos - gym-aloha's| "
             << compare.max_qpos << ", max |qvel - gym-aloha's| " << compare.max_qvel << "\n";
   EXPECT_EQ(compare.initial_differs, 0) << "the initial qpos is gym-aloha's to the bit";
   EXPECT_LE(compare.max_qpos, 1e-9);
   EXPECT_LE(compare.max_qvel, 1e-9);
   EXPECT_EQ(compare.rewards_differ, 0);
   // The reset's draws are recorded as gym-aloha's sampler gives them.
-  EXPECT_EQ(result.reset_draws["object_qpos"].get<std::vector<double>>(),
-            std::vector<double>(e.qpos.data<double>() + 16, e.qpos.data<double>() + model->nq));
+  EXPECT_EQ(r.result.reset_draws["object_qpos"].get<std::vector<double>>(),
+            std::vector<double>(e.qpos.data<double>() + 16, e.qpos.data<double>() + e.qpos.dim(1)));
   // The reach episode is there for the contact stages: without them the reward check is empty.
   if (e.meta["actions"] == "reach") {
     EXPECT_EQ(compare.stages, (std::set<int>{0, 1, 2}));
   }
+  // rsim's expert's actions on this scene, replayed by gym-aloha itself: it succeeds there too.
+  if (e.meta["actions"] == "expert") {
+    EXPECT_TRUE(compare.stages.contains(4)) << "gym-aloha's episode reached reward 4";
+    EXPECT_TRUE(r.result.success);
+  }
 }
 
-INSTANTIATE_TEST_SUITE_P(Fixtures, GymAlohaParityTest,
-                         ::testing::Values("transfer_cube_seed1000_smooth",
-                                           "transfer_cube_seed1001_smooth",
-                                           "insertion_seed1000_smooth",
-                                           "transfer_cube_seed1000_reach"));
+// The same episodes written by gym-aloha as users install it (its own mujoco 3.8.1, dm-control
+// 1.0.41: .venv-peers), against rsim on 3.17.0. The initial state is the same to the bit (the
+// sampler and the reset are not physics); the steps differ by what the MuJoCo versions' physics
+// differ by (the bounds above); every episode reaches the same best reward stage, so success is
+// the same.
+class GymAlohaAsInstalledTest : public GymAlohaParityTest {};
+
+TEST_P(GymAlohaAsInstalledTest, RsimMatchesGymAlohaAsUsersInstallIt) {
+  const Episode e = LoadEpisode(kAsInstalled / GetParam());
+  ASSERT_EQ(e.meta["label"], "as_installed");
+  const Replay r = ReplayInRsim(e);
+  const Comparison& compare = r.compare;
+  std::cout << GetParam() << " (gym-aloha on mujoco "
+            << e.meta["versions"]["mujoco"].get<std::string>() << "): " << r.steps
+            << " steps, max |qpos - gym-aloha's| " << compare.max_qpos
+            << ", max |qvel - gym-aloha's| " << compare.max_qvel << ", rewards differ at "
+            << compare.rewards_differ << " steps\n";
+  EXPECT_EQ(compare.initial_differs, 0);
+  if (e.meta["actions"] == "smooth") {
+    EXPECT_LE(compare.max_qpos, kAsInstalledFreeQposBound);
+    EXPECT_LE(compare.max_qvel, kAsInstalledFreeQvelBound);
+  }
+  const double gym_max =
+      *std::max_element(e.reward.data<double>(), e.reward.data<double>() + e.reward.dim(0));
+  EXPECT_EQ(r.result.max_reward, gym_max);
+  EXPECT_EQ(r.result.success, gym_max >= 4);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fixtures, GymAlohaAsInstalledTest,
+    ::testing::Values("transfer_cube_seed1000_smooth", "transfer_cube_seed1001_smooth",
+                      "insertion_seed1000_smooth", "transfer_cube_seed1000_reach",
+                      "transfer_cube_seed1000_expert", "insertion_seed1000_expert"));
+
+INSTANTIATE_TEST_SUITE_P(
+    Fixtures, GymAlohaParityTest,
+    ::testing::Values("transfer_cube_seed1000_smooth", "transfer_cube_seed1001_smooth",
+                      "insertion_seed1000_smooth", "transfer_cube_seed1000_reach",
+                      "transfer_cube_seed1000_expert", "insertion_seed1000_expert"));
 
 }  // namespace
 }  // namespace rsim::embodiments::aloha::gym_aloha
