@@ -11,6 +11,9 @@ act-aloha:
 act-aloha-insertion:
   compatible: [aloha]
   default_reasons: [embodiment, sensor observation.images.top, action_contract]
+act-aloha-gym:  # the same contract as act-aloha, trained on gym-aloha's scene
+  compatible: [aloha]
+  default_reasons: [embodiment, sensor observation.images.top, action_contract]
 scripted-aloha-transfer-cube:
   compatible: [aloha]
   default_reasons: [embodiment]  # no camera, no action contract: only the tag rules it out

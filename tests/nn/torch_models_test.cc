@@ -91,9 +91,12 @@ TEST(TorchModelTest, NoAllocationAfterWarmUpAndLatency) {
               ms[ms.size() / 2], ms.front(), executor.node_count());
 }
 
-// The in-tree ACT as it ships: export_act.py wrote PyTorch's output for a sample input beside it.
-TEST(TorchModelTest, ShippedActAlohaMatchesPyTorch) {
-  const std::filesystem::path skill = std::filesystem::path(RSIM_SOURCE_DIR) / "rskills/act-aloha";
+// The in-tree ACTs as they ship (rsim's scene, gym-aloha's): export_act.py wrote PyTorch's output
+// for a sample input beside each.
+class ShippedActTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedActTest, MatchesPyTorch) {
+  const std::filesystem::path skill = std::filesystem::path(RSIM_SOURCE_DIR) / "rskills" / GetParam();
   const Model model = Model::Load(skill / "act.onnx");
   EXPECT_EQ(model.metadata().at("rsim.policy"), "act");
   EXPECT_EQ(model.metadata().at("rsim.chunk_size"), "50");
@@ -115,6 +118,15 @@ TEST(TorchModelTest, ShippedActAlohaMatchesPyTorch) {
   EXPECT_LE(error, 1e-4);
   RecordProperty("relative_error", std::to_string(error));
 }
+
+std::string SkillTestName(const ::testing::TestParamInfo<std::string>& skill) {
+  std::string name = skill.param;
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Skills, ShippedActTest, ::testing::Values("act-aloha", "act-aloha-gym"),
+                         SkillTestName);
 
 }  // namespace
 }  // namespace rsim::nn
