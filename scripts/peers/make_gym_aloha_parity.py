@@ -25,6 +25,9 @@ expert sent on gym-aloha's scene for seed 1000, as `rsim collect` recorded them 
         --expert-actions data --only-expert
 
 gym-aloha replays them open loop; on the exact stack its episode must be rsim's, success included.
+The expert episodes also keep a few frames of the top camera as gym-aloha renders it (frames.npy,
+uint8 [K, 480, 640, 3], the steps in meta.json), each rendered twice to measure the renderer's own
+repeat noise.
 """
 
 import argparse
@@ -87,18 +90,36 @@ def expert_actions(folder, task):
         return np.asarray(f["action"], dtype=np.float64).astype(np.float32)
 
 
-def episode(task, seed, actions):
+FRAME_STEPS = (0, 136)  # an expert episode's frames kept: after the reset, mid-grasp, and its last
+
+
+def render_top(physics):
+    """The top camera as gym-aloha's observation renders it: 480x640 through dm_control, with the
+    scene's own visual settings (4x MSAA, the one shadow-casting light)."""
+    return physics.render(height=480, width=640, camera_id="top")
+
+
+def episode(task, seed, actions, frames=None):
     env_id = {"transfer_cube": "gym_aloha/AlohaTransferCube-v0",
               "insertion": "gym_aloha/AlohaInsertion-v0"}[task]
     env = gym.make(env_id, obs_type="pixels_agent_pos", max_episode_steps=len(actions))
     env.reset(seed=seed)
     physics = env.unwrapped._env.physics
     qpos, qvel, reward = [physics.data.qpos.copy()], [physics.data.qvel.copy()], []
+
+    def keep_frame(step, last=False):
+        if frames is not None and (step in FRAME_STEPS or last):
+            first, second = render_top(physics), render_top(physics)  # twice: its own noise
+            frames.append((step, first, np.abs(first.astype(int) - second.astype(int))))
+
+    keep_frame(0)
     for action in actions:
         _, r, terminated, truncated, _ = env.step(action)
         qpos.append(physics.data.qpos.copy())
         qvel.append(physics.data.qvel.copy())
         reward.append(float(r))
+        done = terminated or truncated or len(reward) == len(actions)
+        keep_frame(len(reward), last=done)
         if terminated or truncated:
             break
     env.close()
@@ -130,9 +151,16 @@ def main():
             actions = smooth_actions(seed, STEPS)
         else:
             actions = reach_actions(STEPS)
-        qpos, qvel, reward = episode(task, seed, actions)
+        frames = [] if sequence == "expert" else None
+        qpos, qvel, reward = episode(task, seed, actions, frames)
         folder = args.out / name
         folder.mkdir(parents=True, exist_ok=True)
+        render = None
+        if frames:
+            np.save(folder / "frames.npy", np.stack([f for _, f, _ in frames]).astype(np.uint8))
+            render = {"camera": "top", "width": 640, "height": 480, "steps": [k for k, _, _ in frames],
+                      "repeat_max_abs_diff": int(max(d.max() for _, _, d in frames)),
+                      "repeat_mean_abs_diff": float(np.mean([d.mean() for _, _, d in frames]))}
         np.save(folder / "actions.npy", actions[: len(reward)])
         np.save(folder / "qpos.npy", qpos)
         np.save(folder / "qvel.npy", qvel)
@@ -140,6 +168,8 @@ def main():
         meta = {"written_by": "scripts/peers/make_gym_aloha_parity.py", "task": task, "seed": seed,
                 "actions": sequence, "steps": len(reward), "label": args.label,
                 "versions": versions, "max_reward": float(reward.max())}
+        if render:
+            meta["frames"] = render
         (folder / "meta.json").write_text(json.dumps(meta, indent=1) + "\n")
         print(f"{folder}: {len(reward)} steps, max reward {reward.max()}")
 

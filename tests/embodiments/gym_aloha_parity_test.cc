@@ -17,6 +17,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <string>
@@ -28,7 +30,9 @@
 #include "manifest/robot_description.h"
 #include "nn/npy.h"
 #include "sim/action_map.h"
+#include "sim/egl_context.h"
 #include "sim/mujoco_ptr.h"
+#include "sim/renderer.h"
 #include "sim/scene.h"
 #include "sim/task.h"
 
@@ -47,6 +51,12 @@ const fs::path kAsInstalled = fs::path(RSIM_TESTDATA_DIR) / "gym_aloha/as_instal
 // same reward stages and the same success instead.
 constexpr double kAsInstalledFreeQposBound = 1e-7;
 constexpr double kAsInstalledFreeQvelBound = 5e-6;
+// rsim's top-camera render against gym-aloha's of the same state
+// (RsimRendersTheTopCameraAsGymAlohaDoes): measured 0 and 0 (equal to the bit: the same MuJoCo, the
+// same settings, llvmpipe on both sides); the bounds leave room for another machine's llvmpipe
+// (other SIMD widths round edges apart).
+constexpr double kFrameMeanAbsBound = 1.0;
+constexpr double kFrameShareOver32Bound = 0.01;
 
 struct Episode {
   nlohmann::json meta;
@@ -84,8 +94,10 @@ class Comparison : public eval::StepObserver {
     for (int i = 0; i < nq_; ++i) {
       initial_differs += data.qpos[i] != e_.qpos.data<double>()[i];
     }
+    if (on_state) on_state(0, data);
   }
   void OnStep(int t, const mjData& data, double reward) override {
+    if (on_state) on_state(t + 1, data);
     const double* qpos = e_.qpos.data<double>() + (t + 1) * nq_;
     const double* qvel = e_.qvel.data<double>() + (t + 1) * nv_;
     for (int i = 0; i < nq_; ++i) max_qpos = std::max(max_qpos, std::abs(data.qpos[i] - qpos[i]));
@@ -97,6 +109,8 @@ class Comparison : public eval::StepObserver {
   int initial_differs = 0, rewards_differ = 0;
   double max_qpos = 0, max_qvel = 0;
   std::set<int> stages;  // the reward stages the episode reached
+  // Called with the state after each step (0: after the reset), for the frame checks.
+  std::function<void(int state, const mjData& data)> on_state;
 
  private:
   const Episode& e_;
@@ -120,7 +134,9 @@ struct Replay {
   int steps = 0;
 };
 
-Replay ReplayInRsim(const Episode& e) {
+using StateHook = std::function<void(const mjModel& model, int state, const mjData& data)>;
+
+Replay ReplayInRsim(const Episode& e, const StateHook& hook = {}) {
   const std::string name = e.meta["task"].get<std::string>() + "_gym_aloha";
   const sim::TaskSpec spec =
       sim::LoadTaskSpec(fs::path(RSIM_SOURCE_DIR) / "embodiments/aloha" / name / "task.yaml");
@@ -136,6 +152,9 @@ Replay ReplayInRsim(const Episode& e) {
   eval::EpisodeRunner runner(*model, *task, actions, playback, nullptr,
                              {.max_steps = steps, .substeps = spec.Substeps(*model)});
   Replay replay{.compare = Comparison(e, *model), .steps = steps};
+  if (hook) {
+    replay.compare.on_state = [&](int state, const mjData& data) { hook(*model, state, data); };
+  }
   replay.result = runner.Run(e.meta["seed"].get<std::uint64_t>(), &replay.compare);
   EXPECT_EQ(replay.result.outcome, eval::Outcome::kCompleted) << replay.result.detail;
   EXPECT_EQ(replay.result.steps, steps);
@@ -165,6 +184,76 @@ TEST_P(GymAlohaParityTest, RsimReplaysGymAlohasEpisode) {
   if (e.meta["actions"] == "expert") {
     EXPECT_TRUE(compare.stages.contains(4)) << "gym-aloha's episode reached reward 4";
     EXPECT_TRUE(r.result.success);
+  }
+}
+
+// The top camera as gym-aloha renders it (dm_control, 480x640, the scene's 4x MSAA and its one
+// shadow-casting light) against rsim's render of the same state with the reference suites'
+// settings (shadows, MSAA 4). gym-aloha's own repeat renders differ by nothing here (the fixture
+// records it), so the bounds are the two renderers' difference, measured: see kFrame*. The
+// frames of one episode differ from each other by far more, so the check can fail.
+struct FrameDifference {
+  double mean_abs = 0;       // over every channel of every pixel, in levels of 255
+  double share_over_32 = 0;  // pixels with some channel more than 32 levels apart
+};
+
+FrameDifference Difference(std::span<const std::uint8_t> a, std::span<const std::uint8_t> b) {
+  FrameDifference d;
+  std::size_t over = 0;
+  for (std::size_t i = 0; i < a.size(); i += 3) {
+    int worst = 0;
+    for (std::size_t c = 0; c < 3; ++c) {
+      const int diff = std::abs(static_cast<int>(a[i + c]) - static_cast<int>(b[i + c]));
+      d.mean_abs += diff;
+      worst = std::max(worst, diff);
+    }
+    over += worst > 32;
+  }
+  d.mean_abs /= static_cast<double>(a.size());
+  d.share_over_32 = static_cast<double>(over) / static_cast<double>(a.size() / 3);
+  return d;
+}
+
+TEST_P(GymAlohaParityTest, RsimRendersTheTopCameraAsGymAlohaDoes) {
+  if (!fs::exists(kParity / GetParam() / "frames.npy")) {
+    GTEST_SKIP() << GetParam() << " keeps no frames (only the expert episodes do)";
+  }
+  const Episode e = LoadEpisode(kParity / GetParam());
+  const nn::Tensor frames = nn::ReadNpy(kParity / GetParam() / "frames.npy");
+  const std::vector<int> steps = e.meta["frames"]["steps"].get<std::vector<int>>();
+  ASSERT_EQ(frames.dim(0), static_cast<std::int64_t>(steps.size()));
+  ASSERT_EQ(e.meta["frames"]["repeat_max_abs_diff"], 0) << "gym-aloha's repeat renders differ";
+  const auto context = sim::EglContext::Create(sim::RendererChoice::kAuto);
+  std::unique_ptr<sim::Renderer> renderer;
+  std::vector<std::uint8_t> rgb;
+  std::vector<FrameDifference> differences;
+  const std::size_t frame_bytes = 480 * 640 * 3;
+  ReplayInRsim(e, [&](const mjModel& model, int state, const mjData& data) {
+    const auto k = std::find(steps.begin(), steps.end(), state);
+    if (k == steps.end()) return;
+    if (!renderer) {
+      renderer = std::make_unique<sim::Renderer>(
+          model,
+          sim::RenderOptions{.width = 640, .height = 480, .shadows = true, .msaa_samples = 4});
+      rgb.resize(renderer->frame_bytes());
+    }
+    renderer->Render(data, mj_name2id(&model, mjOBJ_CAMERA, "top"), rgb);
+    const std::uint8_t* gym = frames.data<std::uint8_t>() + (k - steps.begin()) * frame_bytes;
+    differences.push_back(Difference(rgb, {gym, frame_bytes}));
+  });
+  ASSERT_EQ(differences.size(), steps.size());
+  const std::span<const std::uint8_t> first{frames.data<std::uint8_t>(), frame_bytes};
+  const std::span<const std::uint8_t> second{frames.data<std::uint8_t>() + frame_bytes,
+                                             frame_bytes};
+  const FrameDifference moved = Difference(first, second);  // measured: 7% of pixels
+  EXPECT_GT(moved.share_over_32, kFrameShareOver32Bound)
+      << "the arms moved between the first two frames: a difference the bounds must see";
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    std::cout << GetParam() << " frame after step " << steps[i] << ": mean |rsim - gym-aloha| "
+              << differences[i].mean_abs << " levels, " << 100 * differences[i].share_over_32
+              << "% of pixels more than 32 levels apart\n";
+    EXPECT_LE(differences[i].mean_abs, kFrameMeanAbsBound) << "step " << steps[i];
+    EXPECT_LE(differences[i].share_over_32, kFrameShareOver32Bound) << "step " << steps[i];
   }
 }
 
