@@ -96,7 +96,16 @@ void VerifyReferenceScene(const sim::ReferenceScene& reference) {
       continue;
     }
     const std::string expected = line.substr(0, gap);
-    const fs::path file = reference.root / line.substr(gap + 2);
+    const fs::path relative(line.substr(gap + 2));
+    const fs::path file = reference.root / relative;
+    if (relative.is_absolute() ||
+        std::find(relative.begin(), relative.end(), "..") != relative.end()) {
+      d.what = "a listed path leaves the package's folder";
+      d.expected = "a relative path under " + reference.root.string();
+      d.got = relative.string();
+      errors.push_back(d);
+      continue;
+    }
     if (!fs::is_regular_file(file)) {
       d.what = reference.package + " " + reference.version + " file missing: " + file.string();
       d.expected = "the file its package ships";

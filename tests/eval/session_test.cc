@@ -98,5 +98,21 @@ TEST_F(ReferenceSceneTest, APackageNotUnpackedNamesTheCommandThatUnpacksIt) {
             HasSubstr("bimanual_viperx_transfer_cube.xml")));
 }
 
+// The hash list itself is checked line by line: a line that is not sha256sum's, or a path that
+// leaves the package's folder, is refused at its line.
+TEST_F(ReferenceSceneTest, AHashListLineThatIsMalformedOrLeavesThePackageIsRefused) {
+  fs::remove(root_ / "embodiments");  // a copy of the embodiments, so the list can be edited
+  fs::copy(fs::path(RSIM_SOURCE_DIR) / "embodiments", root_ / "embodiments",
+           fs::copy_options::recursive);
+  const fs::path list = root_ / "embodiments/aloha/gym_aloha_assets.sha256";
+  std::ofstream(list, std::ios::app) << std::string(64, 'a') << "  ../../outside.xml\n"
+                                     << "not a hash line\n";
+  const std::string error = OpenError();
+  EXPECT_THAT(error, AllOf(HasSubstr("gym_aloha_assets.sha256:23:1: error: a listed path leaves "
+                                     "the package's folder; got ../../outside.xml"),
+                           HasSubstr("gym_aloha_assets.sha256:24:1: error: not a sha256sum line; "
+                                     "got not a hash line")));
+}
+
 }  // namespace
 }  // namespace rsim::eval
