@@ -101,6 +101,7 @@ void AddRatios(json& report, const bench::PhysicsRuns& physics, const bench::Ren
       {"scaling_vs_bare_scaling", scaling_median / bare_scaling_median},
       {"speedup_vs_gym_aloha", gym.ratio},
       {"speedup_vs_gym_aloha_equal_cameras", gym.equal_cameras_ratio},
+      {"speedup_vs_gym_aloha_same_scene", gym.same_scene_ratio},
       {"onnx_vs_onnxruntime", onnx.ratio},
   };
   report["ratio_notes"] = {
@@ -120,12 +121,18 @@ void AddRatios(json& report, const bench::PhysicsRuns& physics, const bench::Ren
       {"speedup_vs_gym_aloha", gym.note},
       {"speedup_vs_gym_aloha_equal_cameras",
        "the same, with rsim rendering gym-aloha's camera (top at 640x480) every step"},
+      {"speedup_vs_gym_aloha_same_scene",
+       "the same on gym-aloha's own scene (task transfer_cube_gym_aloha, seeds 1000 + i): both "
+       "sides load bimanual_viperx_transfer_cube.xml and render the top camera at 640x480 every "
+       "step with 4x MSAA and shadows (dm_control's settings for this scene; rsim's own suites "
+       "render with neither); rsim on MuJoCo 3.17.0, gym-aloha on its own 3.8.1"},
       {"onnx_vs_onnxruntime", onnx.note},
   };
   report["targets"] = {{"rollout_vs_bare_step", ">= 0.95"},
                        {"render_vs_bare_render", "<= 1.10"},
                        {"scaling_2_workers", ">= 0.95 * bare_scaling_2_threads"},
                        {"speedup_vs_gym_aloha", ">= 10"},
+                       {"speedup_vs_gym_aloha_same_scene", ">= 10"},
                        {"onnx_vs_onnxruntime", "<= 1.5"}};
 }
 

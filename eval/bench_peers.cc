@@ -128,20 +128,24 @@ GymAlohaComparison CompareGymAloha(const Workspace& ws, const std::string& peer_
                            " --episodes " + std::to_string(sizes.peer_episodes) + " --steps " +
                            std::to_string(sizes.peer_steps);
 
-  // The two rsim sides: act-aloha's observation, and gym-aloha's camera.
-  auto open = [&](int width, int height) {
+  // The three rsim sides: act-aloha's observation and gym-aloha's camera on rsim's scene, and
+  // gym-aloha's camera on gym-aloha's scene rendered as dm_control renders it.
+  auto open = [&](const std::string& task, int width, int height, bool as_dm_control) {
     SessionOptions so;
     so.skill = "act-aloha";
-    so.task = "transfer_cube";
+    so.task = task;
     so.policy = "hold";
     so.width = width;
     so.height = height;
+    so.shadows = as_dm_control;               // the scene's one shadow-casting light
+    so.msaa_samples = as_dm_control ? 4 : 0;  // its <quality offsamples="4"/>
     so.max_steps = sizes.peer_steps;
     return Session::Open(ws, so);
   };
-  const std::unique_ptr<Session> users = open(128, 96);
-  const std::unique_ptr<Session> equal = open(640, 480);
-  Worker users_worker(*users), equal_worker(*equal);
+  const std::unique_ptr<Session> users = open("transfer_cube", 128, 96, false);
+  const std::unique_ptr<Session> equal = open("transfer_cube", 640, 480, false);
+  const std::unique_ptr<Session> same = open("transfer_cube_gym_aloha", 640, 480, true);
+  Worker users_worker(*users), equal_worker(*equal), same_worker(*same);
   std::string fault;
   auto episodes_per_s = [&](Worker& worker, std::uint64_t seed0) {
     const auto start = Clock::now();
@@ -155,6 +159,7 @@ GymAlohaComparison CompareGymAloha(const Workspace& ws, const std::string& peer_
   };
   episodes_per_s(users_worker, 0);  // warm-up: contexts, buffers, caches
   episodes_per_s(equal_worker, 0);
+  episodes_per_s(same_worker, 1000);  // gym-aloha's seeds: NumPy's RandomState takes 32 bits
   json peer_report;
   auto peer_episodes_per_s = [&] {
     peer_report = json::parse(CommandOutput(peer + " 2>/dev/null"), nullptr, false);
@@ -167,29 +172,35 @@ GymAlohaComparison CompareGymAloha(const Workspace& ws, const std::string& peer_
     for (const auto& t : peer_report["episode_seconds"]) seconds += t.get<double>();
     return static_cast<double>(peer_report["episode_seconds"].size()) / seconds;
   };
-  std::vector<double> rsim_eps, equal_eps, peer_eps, ratios, equal_ratios;
+  std::vector<double> rsim_eps, equal_eps, same_eps, peer_eps, ratios, equal_ratios, same_ratios;
   for (int r = 0; r < sizes.peer_repeats; ++r) {
-    double a = 0, b = 0, g = 0;
+    double a = 0, b = 0, c = 0, g = 0;
     if (r % 2 == 0) {
       a = episodes_per_s(users_worker, 0);
       b = episodes_per_s(equal_worker, 0);
+      c = episodes_per_s(same_worker, 1000);
       g = peer_episodes_per_s();
     } else {
       g = peer_episodes_per_s();
+      c = episodes_per_s(same_worker, 1000);
       b = episodes_per_s(equal_worker, 0);
       a = episodes_per_s(users_worker, 0);
     }
     rsim_eps.push_back(a);
     equal_eps.push_back(b);
+    same_eps.push_back(c);
     peer_eps.push_back(g);
     ratios.push_back(a / g);
     equal_ratios.push_back(b / g);
+    same_ratios.push_back(c / g);
     out << "  gym-aloha repeat " << r + 1 << "/" << sizes.peer_repeats << ": rsim " << a
-        << " episodes/s (128x96), " << b << " (640x480); gym-aloha " << g << " episodes/s\n";
+        << " episodes/s (128x96), " << b << " (640x480), " << c
+        << " (gym-aloha's scene, 640x480, MSAA 4, shadows); gym-aloha " << g << " episodes/s\n";
   }
   if (!fault.empty()) throw Error("bench: an rsim episode did not complete: " + fault);
   result.ratio = Median(ratios);
   result.equal_cameras_ratio = Median(equal_ratios);
+  result.same_scene_ratio = Median(same_ratios);
   result.note = "episodes/s of transfer_cube (" + std::to_string(sizes.peer_steps) +
                 " control steps, hold policy) in rsim as `rsim run --skill act-aloha` observes "
                 "(top camera at 128x96) over gym-aloha " +
@@ -200,9 +211,11 @@ GymAlohaComparison CompareGymAloha(const Workspace& ws, const std::string& peer_
                 {"episodes_per_repeat", sizes.peer_episodes},
                 {"rsim_episodes_per_s", rsim_eps},
                 {"rsim_equal_cameras_episodes_per_s", equal_eps},
+                {"rsim_same_scene_episodes_per_s", same_eps},
                 {"gym_aloha_episodes_per_s", peer_eps},
                 {"rsim_median_episodes_per_s", Median(rsim_eps)},
                 {"rsim_equal_cameras_median_episodes_per_s", Median(equal_eps)},
+                {"rsim_same_scene_median_episodes_per_s", Median(same_eps)},
                 {"gym_aloha_median_episodes_per_s", Median(peer_eps)},
                 {"peer", peer_report.is_object() ? peer_report.value("versions", json()) : json()},
                 {"mujoco_gl", peer_report.is_object() ? peer_report.value("mujoco_gl", "") : ""},

@@ -33,10 +33,14 @@ OnnxComparison CompareOnnx(const Workspace& ws, const std::string& peer_python_f
 // LeRobot-style loop (scripts/peers/gym_aloha_episodes.py), both holding the first observed
 // joint positions so that neither times a network. rsim runs as `rsim run --skill act-aloha`
 // observes (the top camera at the 128x96 its model takes) and again with gym-aloha's camera (top
-// at 640x480). Both run plan.peer_steps control steps per episode, the reset included.
+// at 640x480), both on rsim's own scene; and on gym-aloha's own scene (task
+// transfer_cube_gym_aloha, held equal to gym-aloha's episodes by the parity test) with its camera
+// and its render settings (top at 640x480, 4x MSAA, shadows: what dm_control renders it with). All
+// run plan.peer_steps control steps per episode, the reset included.
 struct GymAlohaComparison {
   nlohmann::json ratio = nullptr;  // rsim as users run it over gym-aloha; null: not measured
   nlohmann::json equal_cameras_ratio = nullptr;  // rsim rendering gym-aloha's camera over gym-aloha
+  nlohmann::json same_scene_ratio = nullptr;     // gym-aloha's scene, camera and render settings
   std::string note;
   nlohmann::json raw = nlohmann::json::object();
 };

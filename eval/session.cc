@@ -451,8 +451,17 @@ CameraFrames::CameraFrames(const mjModel& model, sim::RendererChoice choice,
   }
 }
 
+CameraFrames::~CameraFrames() {
+  try {
+    if (!context_->IsCurrent()) context_->MakeCurrent();
+  } catch (const std::exception&) {
+    // Nothing to free into: the context is gone with the display.
+  }
+}
+
 bool CameraFrames::Render(const mjData& data, std::string* error) {
   try {
+    if (!context_->IsCurrent()) context_->MakeCurrent();
     for (std::size_t i = 0; i < cameras_.size(); ++i) {
       renderer_.Render(data, cameras_[i].id, buffers_[i]);
       if (sim::AnalyzeFrame(buffers_[i]).constant) {

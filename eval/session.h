@@ -157,6 +157,10 @@ class CameraFrames : public FrameSource {
   // Throws sim::RenderError.
   CameraFrames(const mjModel& model, sim::RendererChoice choice, const sim::RenderOptions& options,
                std::vector<Camera> cameras);
+  // Frees the renderer's GL objects in its own context, whichever is current on the thread.
+  ~CameraFrames() override;
+  // Makes the worker's context current first: workers that take turns on one thread (rsim
+  // bench's sides) each draw into their own framebuffers.
   bool Render(const mjData& data, std::string* error) override;
   std::span<const policies::ImageView> images() const override { return views_; }
   sim::Renderer& renderer() { return renderer_; }

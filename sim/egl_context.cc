@@ -453,4 +453,6 @@ void EglContext::MakeCurrent() {
   }
 }
 
+bool EglContext::IsCurrent() const { return eglGetCurrentContext() == context_; }
+
 }  // namespace rsim::sim

@@ -59,6 +59,9 @@ class EglContext {
   // Makes this context current on the calling thread (it must not be current on another one).
   // Throws RenderError with the EGL error code if eglMakeCurrent fails.
   void MakeCurrent();
+  // True if this context is the one current on the calling thread (several contexts may take
+  // turns on one thread: each renderer makes its own current before it draws).
+  bool IsCurrent() const;
 
   // glGetString(GL_RENDERER / GL_VENDOR / GL_VERSION), read at creation, e.g.
   // "llvmpipe (LLVM 15.0.6, 256 bits)", "Mesa", "4.5 (Compatibility Profile) Mesa 22.3.6".
