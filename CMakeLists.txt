@@ -44,7 +44,8 @@ add_subdirectory(eval)
 # share/rsim links the source folders, `cmake --install` copies them (cmake/RsimInstall.cmake).
 set(RSIM_BUILD_DATA ${CMAKE_BINARY_DIR}/share/rsim)
 file(MAKE_DIRECTORY ${RSIM_BUILD_DATA}/eval ${RSIM_BUILD_DATA}/nn)
-foreach(_data embodiments rskills results eval/suites nn/conformance_skips.txt)
+# .deps: the reference tasks' scenes (gym-aloha's), named from task.yaml at ../../../.deps/.
+foreach(_data embodiments rskills results eval/suites nn/conformance_skips.txt .deps)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${_data} ${RSIM_BUILD_DATA}/${_data} SYMBOLIC)
 endforeach()
 include(RsimInstall)

@@ -16,7 +16,13 @@ set(_share ${CMAKE_INSTALL_DATADIR}/rsim)
 # Embodiments: their data, not their C++ (compiled into the binary).
 install(DIRECTORY embodiments/ DESTINATION ${_share}/embodiments
         FILES_MATCHING PATTERN "*.xml" PATTERN "*.yaml" PATTERN "*.md" PATTERN "*.png"
-                       PATTERN "*.stl" PATTERN "*.obj")
+                       PATTERN "*.stl" PATTERN "*.obj" PATTERN "*.sha256")
+# gym-aloha's scenes as its wheel ships them (scripts/fetch_gym_aloha.sh): the reference tasks
+# name them at ../../../.deps/ from their task.yaml, so they go to share/rsim/.deps/ as they are.
+file(STRINGS ${PROJECT_SOURCE_DIR}/scripts/gym-aloha-version.txt _gym_aloha_pin LIMIT_COUNT 1)
+string(REGEX MATCH "^[^ ]+" _gym_aloha_version "${_gym_aloha_pin}")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/.deps/gym_aloha-${_gym_aloha_version}/
+        DESTINATION ${_share}/.deps/gym_aloha-${_gym_aloha_version} OPTIONAL)
 install(DIRECTORY rskills/ DESTINATION ${_share}/rskills)
 install(DIRECTORY eval/suites/ DESTINATION ${_share}/eval/suites)
 install(FILES nn/conformance_skips.txt DESTINATION ${_share}/nn)

@@ -21,14 +21,21 @@ run_log=$scratch/run.log
   { cat "$run_log"; fail "rsim run --skill act-aloha failed from the moved install"; }
 grep -q "episode   1/1" "$run_log" || { cat "$run_log"; fail "no episode reported"; }
 
-# Every suite is found from the install (one per task of every embodiment).
+# Every suite is found from the install (rsim's own, and the reference suites).
 suites=$(cd / && env -i "$rsim" list suites)
 expected=$(find "$source/eval/suites" -name '*.yaml' | wc -l)
-listed=$(grep -c "^rsim_" <<<"$suites" || true)
+listed=$(grep -cE "^[a-z][a-z0-9_]* +[a-z]" <<<"$suites" || true)
 [ "$listed" -eq "$expected" ] || { echo "$suites"; fail "listed $listed suites, expected $expected"; }
+
+# A reference task runs on the scenes installed with it, checked against their hashes.
+reference_log=$scratch/reference.log
+(cd / && env -i "$rsim" run --embodiment aloha --task transfer_cube_gym_aloha --policy scripted \
+  --episodes 1) >"$reference_log" 2>&1 ||
+  { cat "$reference_log"; fail "the gym-aloha task failed from the moved install"; }
+grep -q "success 1/1" "$reference_log" || { cat "$reference_log"; fail "its episode did not succeed"; }
 
 # No source or build path compiled in.
 if strings "$rsim" | grep -F -e "$source" -e "$build_abs"; then
   fail "the installed binary names the source or build tree (above)"
 fi
-echo "relocatable install: ran act-aloha from /, listed $listed suites, no source path in the binary"
+echo "relocatable install: ran act-aloha and the gym-aloha task from /, listed $listed suites, no source path in the binary"

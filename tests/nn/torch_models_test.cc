@@ -96,7 +96,8 @@ TEST(TorchModelTest, NoAllocationAfterWarmUpAndLatency) {
 class ShippedActTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedActTest, MatchesPyTorch) {
-  const std::filesystem::path skill = std::filesystem::path(RSIM_SOURCE_DIR) / "rskills" / GetParam();
+  const std::filesystem::path skill =
+      std::filesystem::path(RSIM_SOURCE_DIR) / "rskills" / GetParam();
   const Model model = Model::Load(skill / "act.onnx");
   EXPECT_EQ(model.metadata().at("rsim.policy"), "act");
   EXPECT_EQ(model.metadata().at("rsim.chunk_size"), "50");
