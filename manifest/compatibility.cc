@@ -1,6 +1,7 @@
 #include "manifest/compatibility.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -96,7 +97,8 @@ nlohmann::json CompatibilityReport::ToJson() const {
                                       {"group", b.group},
                                       {"n_dof", b.n_dof},
                                       {"vla_action_key", b.vla_action_key},
-                                      {"offset", b.offset}});
+                                      {"offset", b.offset},
+                                      {"controller", b.controller}});
   }
   j["sensor_bindings"] = nlohmann::json::array();
   for (const auto& b : sensors) {
@@ -198,10 +200,25 @@ std::vector<Check> VerifyRobotAgainstScene(const RobotDescription& robot,
               (joint && !mirror ? ", driving " + joint->mjcf_name() : ""),
           found);
   };
+  auto exists = [](const std::vector<std::string>& names, const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+  };
   for (const auto& group : robot.action_groups) {
     for (const auto& dof : group.dofs) {
       check_actuator(group, dof, dof.actuator, false);
       if (dof.mirrored_by) check_actuator(group, dof, *dof.mirrored_by, true);
+    }
+    if (!group.controller) continue;
+    const CartesianController& ctl = *group.controller;
+    const std::string what =
+        "group " + std::to_string(group.group) + " (" + group.control_mode + ") controller ";
+    const bool site_found = exists(scene.sites, ctl.site);
+    c.Add(subject, what + "site " + ctl.site + " exists in the scene", site_found,
+          "MJCF site '" + ctl.site + "'", site_found ? "" : "no such site in " + scene.source);
+    if (ctl.frame_body) {
+      const bool found = exists(scene.bodies, *ctl.frame_body);
+      c.Add(subject, what + "base body " + *ctl.frame_body + " exists in the scene", found,
+            "MJCF body '" + *ctl.frame_body + "'", found ? "" : "no such body in " + scene.source);
     }
   }
   for (int i = 0; i < static_cast<int>(scene.actuators.size()); ++i) {
@@ -291,8 +308,13 @@ CompatibilityReport CheckCompatibility(const Manifest& m, const RobotDescription
   // Actuators onto action groups.
   std::set<std::int64_t> bound;
   std::int64_t offset = 0;
-  std::vector<std::string> offered;
-  for (const auto& g : robot.action_groups) offered.push_back(GroupSummary(g));
+  std::vector<std::string> offered, modes;
+  for (const auto& g : robot.action_groups) {
+    offered.push_back(GroupSummary(g));
+    if (std::find(modes.begin(), modes.end(), g.control_mode) == modes.end())
+      modes.push_back(g.control_mode);
+  }
+  std::map<std::string, std::int64_t> joint_owner;  // joint -> the bound group that moves it
   for (std::size_t i = 0; i < m.actuators_required.size(); ++i) {
     const ActuatorRequirement& a = m.actuators_required[i];
     const std::string subject = "actuators_required[" + std::to_string(i) + "] " + a.kind;
@@ -305,7 +327,10 @@ CompatibilityReport CheckCompatibility(const Manifest& m, const RobotDescription
                     [&](const ActionGroup* g) { return g->vla_action_key != *a.vla_action_key; });
     }
     if (!c.Add(subject, "the robot advertises a group of this kind", !candidates.empty(),
-               "a " + a.kind + " action group", "robot groups: " + Join(offered))) {
+               "a " + a.kind + " action group",
+               candidates.empty()
+                   ? "the robot offers modes " + Join(modes) + "; groups: " + Join(offered)
+                   : "")) {
       continue;
     }
     if (!c.Add(subject, "exactly one group matches", candidates.size() == 1,
@@ -325,9 +350,38 @@ CompatibilityReport CheckCompatibility(const Manifest& m, const RobotDescription
       ok &= c.Add(subject, "vla_action_key", *a.vla_action_key == g.vla_action_key,
                   *a.vla_action_key, g.vla_action_key);
     }
-    ok &= c.Add(subject, "control mode semantics", a.control_mode_semantics.mode == "absolute",
+    const std::string takes = g.control_mode == "cartesian_delta" ? "delta" : "absolute";
+    ok &= c.Add(subject, "control mode semantics", a.control_mode_semantics.mode == takes,
                 a.control_mode_semantics.mode,
-                "group " + std::to_string(g.group) + " takes absolute targets");
+                "group " + std::to_string(g.group) + " takes " + takes +
+                    (takes == "delta" ? " commands" : " targets"));
+    if (g.controller) {
+      const CartesianController& ctl = *g.controller;
+      const std::string& frame = a.control_mode_semantics.reference_frame.value_or("");
+      const bool frame_ok = frame == ctl.frame || (ctl.frame_body && frame == *ctl.frame_body);
+      ok &= c.Add(subject, "reference frame", frame_ok, frame.empty() ? "none" : frame,
+                  "group " + std::to_string(g.group) + " commands in frame " + ctl.frame +
+                      (ctl.frame_body ? " (body " + *ctl.frame_body + ")" : ""));
+      c.Add(subject, "controller", true, "", DescribeController(g, robot));
+    }
+    // Two groups over the same joints (a multi-mode arm's joint and cartesian groups) would
+    // fight over the servos: one mode per joint.
+    std::vector<std::string> shared_joints;
+    std::int64_t other = -1;
+    for (const std::string& joint : robot.MovedJoints(g)) {
+      const auto owner = joint_owner.find(joint);
+      if (owner != joint_owner.end()) {
+        shared_joints.push_back(joint);
+        other = owner->second;
+      }
+    }
+    ok &=
+        c.Add(subject, "drives joints no other bound group drives", shared_joints.empty(),
+              "one bound group per joint",
+              shared_joints.empty() ? ""
+                                    : "group " + std::to_string(g.group) + " (" + g.control_mode +
+                                          ") and group " + std::to_string(other) + " both drive " +
+                                          Join(shared_joints) + "; bind one mode per joint");
     if (a.control_mode_semantics.joint_order) {
       ok &= c.Add(subject, "joint order", *a.control_mode_semantics.joint_order == g.joint_order(),
                   "[" + Join(*a.control_mode_semantics.joint_order) + "]",
@@ -346,8 +400,10 @@ CompatibilityReport CheckCompatibility(const Manifest& m, const RobotDescription
                   conventions.empty() ? "no gripper dof in the group" : Join(conventions));
     }
     bound.insert(g.group);
+    for (const std::string& joint : robot.MovedJoints(g)) joint_owner.emplace(joint, g.group);
     if (ok) {
-      report.actuators.push_back({i, g.group, g.n_dof, g.vla_action_key, offset});
+      report.actuators.push_back(
+          {i, g.group, g.n_dof, g.vla_action_key, offset, DescribeController(g, robot)});
       offset += g.n_dof;
     }
   }

@@ -44,7 +44,10 @@ struct SceneSurface {
   std::vector<SceneActuator> actuators;
   std::vector<SceneCamera> cameras;
   std::vector<std::string> sensors;
-  int offscreen_width = 0;  // the model's offscreen buffer: the largest renderable image
+  std::vector<std::string> sites;      // a cartesian controller's site
+  std::vector<std::string> bodies;     // its base frame
+  std::vector<std::string> keyframes;  // its posture
+  int offscreen_width = 0;             // the model's offscreen buffer: the largest renderable image
   int offscreen_height = 0;
 };
 
@@ -68,6 +71,7 @@ struct ActuatorBinding {
   std::int64_t n_dof = 0;
   std::string vla_action_key;
   std::int64_t offset = 0;  // first index of this group's slice of the full action
+  std::string controller;   // a cartesian group's controller (DescribeController), or ""
 };
 
 struct SensorBinding {
@@ -112,7 +116,7 @@ std::string DescribeSceneActuator(const SceneSurface& scene, int index);
 // Verifies that `robot` describes `scene`: its joints, cameras and actuators exist, every actuator
 // of each group (and each mirror) has a type that serves the group's control mode and drives the
 // dof's joint, sits in that MJCF group unless the robot file assigns the groups, and every scene
-// actuator belongs to a declared group.
+// actuator belongs to a declared group; a cartesian group's site and base body exist.
 std::vector<Check> VerifyRobotAgainstScene(const RobotDescription& robot,
                                            const SceneSurface& scene);
 

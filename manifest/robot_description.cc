@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <regex>
 #include <set>
+#include <sstream>
 
 #include "manifest/field_reader.h"
 #include "manifest/patterns.h"
@@ -91,13 +92,59 @@ void ParseDof(ObjectReader& r, ActionDof& d) {
              "a second actuator driven with the negated ctrl (a finger pair driven +g and -g)");
 }
 
+const EnumSet& ControllerFrames() {
+  static const EnumSet kSet{"controller frame", {"base", "world", "ee"}};
+  return kSet;
+}
+const EnumSet& RotationForms() {
+  static const EnumSet kSet{"rotation form", {"axis_angle", "rpy", "quaternion", "rot6d", "none"}};
+  return kSet;
+}
+
+void ParseController(ObjectReader& r, CartesianController& c) {
+  r.Default("type", c.type, Enum(EnumSet{"controller type", {"differential_ik"}}),
+            "damped-least-squares differential IK onto a joint_position group's servos");
+  r.Required("drives_group", c.drives_group, Integer({.minimum = 0, .maximum = 5}),
+             "the joint_position group whose actuators the controller drives");
+  r.Required("site", c.site, Name(), "the MJCF site whose pose is commanded");
+  r.Required("frame", c.frame, Enum(ControllerFrames()),
+             "base (frame_body), world, or ee (the site; deltas only)");
+  r.Optional("frame_body", c.frame_body, Name(), "the MJCF body of frame base");
+  r.Required("rotation", c.rotation, Enum(RotationForms()),
+             "deltas: axis_angle, rpy or none; poses: quaternion, axis_angle, rot6d or none");
+  r.Default("position_scale", c.position_scale, Number({.exclusive_minimum = 0.0}),
+            "metres per action unit");
+  r.Default("rotation_scale", c.rotation_scale, Number({.exclusive_minimum = 0.0}),
+            "radians per action unit");
+  r.Optional("action_clip", c.action_clip, Number({.exclusive_minimum = 0.0}),
+             "each action value is clipped to +-this before scaling");
+  r.Default("damping", c.damping, Number({.exclusive_minimum = 0.0}), "DLS lambda");
+  r.Default("rotation_weight", c.rotation_weight, Number({.exclusive_minimum = 0.0}),
+            "metres per radian where position and rotation errors mix");
+  r.Default("iterations", c.iterations, Integer({.minimum = 1, .maximum = 50}),
+            "DLS iterations per control step");
+  r.Default("max_joint_step", c.max_joint_step, Number({.exclusive_minimum = 0.0}),
+            "rad (or m) per joint per control step");
+  r.Default("nullspace_gain", c.nullspace_gain, Number({.minimum = 0.0, .maximum = 1.0}),
+            "pull toward the posture in the Jacobian's null space, per iteration");
+  r.Optional("posture", c.posture, ListOf(Number(), {.min_items = 1}),
+             "the null-space pull's joint values, one per driven joint; default qpos0");
+  r.Default("gravity_feedforward", c.gravity_feedforward, Boolean(),
+            "add qfrc_bias / kp to each target (a position servo's droop under gravity)");
+  r.Default("convention", c.convention, String({.max_length = 300}),
+            "the convention the group follows, and its source");
+}
+
 void ParseGroup(ObjectReader& r, ActionGroup& g) {
   r.Required("group", g.group, Integer({.minimum = 0, .maximum = 5}), "the MJCF actuator group");
   r.Required("control_mode", g.control_mode, Enum(ControlModes()));
   r.Required("vla_action_key", g.vla_action_key, String({.min_length = 1}));
   r.Required("n_dof", g.n_dof, Integer({.minimum = 1}));
-  r.Required("dofs", g.dofs, ListOf(ObjectOf<ActionDof>("ActionDof", ParseDof), {.min_items = 1}),
-             "one entry per action dimension, in action order");
+  r.Default("dofs", g.dofs, ListOf(ObjectOf<ActionDof>("ActionDof", ParseDof)),
+            "one entry per action dimension, in action order; none on a cartesian group");
+  r.Optional("controller", g.controller,
+             ObjectOf<CartesianController>("CartesianController", ParseController),
+             "cartesian groups only: the controller that turns their commands into joint targets");
   r.Default("arithmetic", g.arithmetic, Enum(EnumSet{"arithmetic", {"float64", "float32"}}),
             "float32: the action rounded to float32 and mapped in float32, as NumPy 2 maps a "
             "float32 action");
@@ -153,6 +200,42 @@ std::string ActuatorRef::Describe() const {
   return "actuator " + name;
 }
 
+std::int64_t CartesianController::ActionDim() const {
+  std::int64_t rotation_dim = 3;
+  if (rotation == "none") rotation_dim = 0;
+  if (rotation == "quaternion") rotation_dim = 4;
+  if (rotation == "rot6d") rotation_dim = 6;
+  return 3 + rotation_dim;
+}
+
+std::string DescribeController(const ActionGroup& g, const RobotDescription& robot) {
+  if (!g.controller) return "";
+  const CartesianController& c = *g.controller;
+  std::ostringstream out;
+  out << "differential IK (damped least squares, lambda " << c.damping << ", " << c.iterations
+      << " iterations) at site " << c.site << " onto group " << c.drives_group << "'s "
+      << robot.MovedJoints(g).size() << " joints; frame " << c.frame;
+  if (c.frame_body) out << " (" << *c.frame_body << ")";
+  out << "; rotation " << c.rotation << "; " << c.position_scale << " m";
+  if (c.rotation != "none") out << " and " << c.rotation_scale << " rad";
+  out << " per unit";
+  if (c.action_clip) out << ", actions clipped to +-" << *c.action_clip;
+  out << "; <= " << c.max_joint_step << " rad per joint per step, clamped to joint ranges";
+  if (c.nullspace_gain > 0) {
+    out << "; null-space pull to " << (c.posture ? "its posture" : "qpos0") << ", gain "
+        << c.nullspace_gain;
+  }
+  if (c.gravity_feedforward) out << "; gravity feed-forward";
+  return out.str();
+}
+
+std::vector<std::string> RobotDescription::MovedJoints(const ActionGroup& g) const {
+  if (!g.controller) return g.joint_order();
+  const ActionGroup* driven = FindGroup(g.controller->drives_group);
+  return driven != nullptr && !driven->controller ? driven->joint_order()
+                                                  : std::vector<std::string>{};
+}
+
 std::vector<std::string> ActionGroup::joint_order() const {
   std::vector<std::string> order;
   for (const ActionDof& d : dofs) order.push_back(d.joint);
@@ -198,6 +281,72 @@ LoadedRobot ParseRobot(const YamlDocument& document) {
   for (std::size_t gi = 0; gi < robot.action_groups.size(); ++gi) {
     const ActionGroup& g = robot.action_groups[gi];
     const std::string gp = "action_groups[" + std::to_string(gi) + "]";
+    const bool cartesian = IsCartesianMode(g.control_mode);
+    if (cartesian != g.controller.has_value()) {
+      ctx.ErrorAtPath(gp + (cartesian ? ".control_mode" : ".controller"),
+                      cartesian ? "a cartesian group needs a controller"
+                                : "only cartesian groups have a controller",
+                      g.control_mode,
+                      cartesian ? "controller: {drives_group, site, frame, ...}"
+                                : "cartesian_delta or cartesian_pose");
+    }
+    if (g.controller) {
+      const CartesianController& c = *g.controller;
+      const std::string cp = gp + ".controller";
+      if (g.control_mode != "cartesian_delta" && g.control_mode != "cartesian_pose") {
+        ctx.ErrorAtPath(gp + ".control_mode", "no controller realises this cartesian mode",
+                        g.control_mode, "cartesian_delta or cartesian_pose");
+      }
+      if (!g.dofs.empty()) {
+        ctx.ErrorAtPath(gp + ".dofs",
+                        "a cartesian group lists no dofs: its controller drives "
+                        "group " +
+                            std::to_string(c.drives_group) + "'s",
+                        std::to_string(g.dofs.size()) + " dofs", "no dofs");
+      }
+      if (g.n_dof != c.ActionDim()) {
+        ctx.ErrorAtPath(
+            gp + ".n_dof", "n_dof differs from the controller's action", std::to_string(g.n_dof),
+            std::to_string(c.ActionDim()) + " (3 position + rotation '" + c.rotation + "')");
+      }
+      const ActionGroup* driven = robot.FindGroup(c.drives_group);
+      if (driven == nullptr || driven->control_mode != "joint_position" || driven->controller) {
+        ctx.ErrorAtPath(
+            cp + ".drives_group", "the controller must drive a joint_position group",
+            std::to_string(c.drives_group),
+            driven ? "group " + std::to_string(c.drives_group) + " is " + driven->control_mode
+                   : "one of the action_groups' group numbers");
+      }
+      if (driven != nullptr && c.posture &&
+          static_cast<std::int64_t>(c.posture->size()) != driven->n_dof) {
+        ctx.ErrorAtPath(cp + ".posture", "one posture value per driven joint",
+                        std::to_string(c.posture->size()) + " values",
+                        std::to_string(driven->n_dof) + " (group " +
+                            std::to_string(c.drives_group) + "'s joints)");
+      }
+      if (c.frame == "base" && !c.frame_body) {
+        ctx.ErrorAtPath(cp + ".frame_body", "frame base needs the base body", "nothing",
+                        "frame_body: the MJCF body of the robot's base");
+      }
+      const bool delta = g.control_mode == "cartesian_delta";
+      const std::set<std::string> forms =
+          delta ? std::set<std::string>{"axis_angle", "rpy", "none"}
+                : std::set<std::string>{"quaternion", "axis_angle", "rot6d", "none"};
+      if (forms.count(c.rotation) == 0) {
+        ctx.ErrorAtPath(
+            cp + ".rotation", "rotation form not offered for " + g.control_mode, c.rotation,
+            delta ? "axis_angle, rpy or none" : "quaternion, axis_angle, rot6d or none");
+      }
+      if (!delta && c.frame == "ee") {
+        ctx.ErrorAtPath(cp + ".frame", "an absolute pose cannot be in the moving ee frame", "ee",
+                        "base or world");
+      }
+      continue;
+    }
+    if (g.dofs.empty()) {
+      ctx.ErrorAtPath(gp + ".dofs", "a group without a controller lists its dofs", "none",
+                      "one dof per action dimension");
+    }
     if (static_cast<std::int64_t>(g.dofs.size()) != g.n_dof) {
       ctx.ErrorAtPath(gp + ".n_dof", "n_dof differs from the number of dofs",
                       std::to_string(g.n_dof), std::to_string(g.dofs.size()) + " (dofs listed)");

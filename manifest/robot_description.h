@@ -64,18 +64,58 @@ struct ActionDof {
   std::optional<ActuatorRef> mirrored_by;
 };
 
+// How a cartesian group (cartesian_delta, cartesian_pose) reaches the actuators: rsim's arms have
+// position servos, so a controller between the policy and the servos turns each end-effector
+// command into joint targets of a joint_position group. It is part of the group's declared
+// semantics; `rsim check` prints it (DescribeController).
+struct CartesianController {
+  // "differential_ik": damped least squares on the site's Jacobian, iterated from the measured
+  // joints towards the commanded pose, with a null-space pull to a posture, each joint's step
+  // bounded per control step and its target clamped to the joint's range.
+  std::string type = "differential_ik";
+  std::int64_t drives_group = 0;  // the joint_position group whose actuators it drives
+  std::string site;               // the MJCF site whose pose is commanded
+  // Frame of positions and rotations: "base" (the MJCF body `frame_body`), "world", or "ee" (the
+  // site itself; deltas only).
+  std::string frame;
+  std::optional<std::string> frame_body;
+  // The rotation part of an action. Deltas: "axis_angle" or "rpy" (3 numbers) or "none"
+  // (position only). Poses: "quaternion" (w x y z), "axis_angle", "rot6d" (the first two columns
+  // of the rotation matrix) or "none".
+  std::string rotation;
+  double position_scale = 1.0;        // metres per action unit
+  double rotation_scale = 1.0;        // radians per action unit
+  std::optional<double> action_clip;  // each action value is clipped to +-this first
+  double damping = 0.05;              // lambda in J^T (J J^T + lambda^2 I)^-1
+  double rotation_weight = 0.3;       // metres per radian where position and rotation mix
+  std::int64_t iterations = 5;        // DLS iterations per control step
+  double max_joint_step = 0.2;        // rad (or m) per joint per control step
+  double nullspace_gain = 0.0;        // pull toward the posture, per iteration
+  // The posture the null-space pull aims at, one value per driven joint; default the model's
+  // qpos0.
+  std::optional<std::vector<double>> posture;
+  // ctrl = target + qfrc_bias / kp: cancels a position servo's steady droop under gravity.
+  bool gravity_feedforward = false;
+  std::string convention;  // where the convention comes from, in words ("LIBERO's OSC_POSE ...")
+
+  // Action numbers this controller reads: 3 for position plus the rotation's.
+  std::int64_t ActionDim() const;
+};
+
 struct ActionGroup {
   std::int64_t group = 0;  // MJCF actuator group, 0-5
   std::string control_mode;
   std::string vla_action_key;
   std::int64_t n_dof = 0;
-  std::vector<ActionDof> dofs;  // in action order
+  std::vector<ActionDof> dofs;  // in action order; empty for a cartesian group
+  // Set exactly on cartesian groups: they have no actuators of their own.
+  std::optional<CartesianController> controller;
   // "float64": ctrl = scale * action + offset in double. "float32": the action rounded to float32
   // and the affine map computed in float32, as NumPy 2 computes it for a float32 action
   // (gym-aloha's gripper unnormalisation).
   std::string arithmetic = "float64";
 
-  std::vector<std::string> joint_order() const;
+  std::vector<std::string> joint_order() const;  // the dofs' joints (none for a cartesian group)
 };
 
 struct StateDescription {
@@ -103,7 +143,13 @@ struct RobotDescription {
   const JointDescription* FindJoint(std::string_view name) const;
   const CameraDescription* FindCamera(std::string_view name) const;
   const ActionGroup* FindGroup(std::int64_t group) const;
+  // The joints `group` moves: its own dofs', or its controller's driven group's.
+  std::vector<std::string> MovedJoints(const ActionGroup& group) const;
 };
+
+// A cartesian group's controller in words, for the checker's report ("differential IK at site
+// grip_site onto group 1's 7 joints, frame base (link0), ..."); "" for other groups.
+std::string DescribeController(const ActionGroup& group, const RobotDescription& robot);
 
 struct LoadedRobot {
   RobotDescription robot;

@@ -181,5 +181,123 @@ TEST(CompatibilityTest, TagsMustMeetUnlessAny) {
   EXPECT_TRUE(CheckCompatibility(m, TwoDofRobot(), TwoDofScene()).ok());
 }
 
+// A two-mode arm: group 2's joints as positions, or group 3's end-effector delta over them.
+RobotDescription TwoModeRobot() {
+  RobotDescription robot = TwoDofRobot();
+  ActionGroup cartesian{
+      .group = 3, .control_mode = "cartesian_delta", .vla_action_key = "action", .n_dof = 6};
+  cartesian.controller = CartesianController{.drives_group = 2,
+                                             .site = "tool",
+                                             .frame = "base",
+                                             .frame_body = "base_link",
+                                             .rotation = "axis_angle"};
+  robot.action_groups.push_back(cartesian);
+  return robot;
+}
+
+SceneSurface TwoModeScene() {
+  SceneSurface s = TwoDofScene();
+  s.sites = {"tool"};
+  s.bodies = {"world", "base_link"};
+  return s;
+}
+
+Manifest TwoModeSkill(std::vector<ActuatorRequirement> actuators) {
+  Manifest m;
+  m.name = "me/two-mode-skill";
+  m.embodiment_tags = {"custom"};
+  m.actuators_required = std::move(actuators);
+  return m;
+}
+
+ActuatorRequirement Delta(std::string frame = "base") {
+  ActuatorRequirement a{.kind = "cartesian_delta"};
+  a.control_mode_semantics.mode = "delta";
+  a.control_mode_semantics.reference_frame = std::move(frame);
+  return a;
+}
+
+ActuatorRequirement Joints() {
+  ActuatorRequirement a{.kind = "joint_position"};
+  a.control_mode_semantics.mode = "absolute";
+  return a;
+}
+
+TEST(CompatibilityTest, AMultiModeRobotBindsTheDeclaredKind) {
+  const auto cartesian =
+      CheckCompatibility(TwoModeSkill({Delta()}), TwoModeRobot(), TwoModeScene());
+  ASSERT_TRUE(cartesian.ok()) << cartesian.Format();
+  ASSERT_EQ(cartesian.actuators.size(), 1u);
+  EXPECT_EQ(cartesian.actuators[0].group, 3);
+  EXPECT_EQ(cartesian.actuators[0].n_dof, 6);  // filled from the group
+  EXPECT_THAT(cartesian.Format(),
+              HasSubstr("PASS actuators_required[0] cartesian_delta: controller; expected ; found "
+                        "differential IK (damped least squares, lambda 0.05, 5 iterations) at "
+                        "site tool onto group 2's 2 joints; frame base (base_link)"));
+  // The frame may be named by the keyword or by the base body.
+  EXPECT_TRUE(
+      CheckCompatibility(TwoModeSkill({Delta("base_link")}), TwoModeRobot(), TwoModeScene()).ok());
+
+  const auto joints = CheckCompatibility(TwoModeSkill({Joints()}), TwoModeRobot(), TwoModeScene());
+  ASSERT_TRUE(joints.ok()) << joints.Format();
+  EXPECT_EQ(joints.actuators[0].group, 2);
+  EXPECT_EQ(joints.actuators[0].controller, "");
+}
+
+TEST(CompatibilityTest, AKindTheRobotLacksListsTheModesItOffers) {
+  ActuatorRequirement torque{.kind = "joint_torque"};
+  torque.control_mode_semantics.mode = "absolute";
+  EXPECT_THAT(CheckCompatibility(TwoModeSkill({torque}), TwoModeRobot(), TwoModeScene()).Format(),
+              HasSubstr("FAIL actuators_required[0] joint_torque: the robot advertises a group of "
+                        "this kind; expected a joint_torque action group; found the robot offers "
+                        "modes joint_position, cartesian_delta; groups: joint_position (group 2, "
+                        "2 dof, key action), cartesian_delta (group 3, 6 dof, key action)"));
+  // A cartesian skill on a joint-only robot, and the other way round on a cartesian-only one.
+  EXPECT_THAT(CheckCompatibility(TwoModeSkill({Delta()}), TwoDofRobot(), TwoDofScene()).Format(),
+              HasSubstr("FAIL actuators_required[0] cartesian_delta: the robot advertises a group "
+                        "of this kind; expected a cartesian_delta action group; found the robot "
+                        "offers modes joint_position;"));
+  ActuatorRequirement pose{.kind = "cartesian_pose"};
+  pose.control_mode_semantics.mode = "absolute";
+  pose.control_mode_semantics.reference_frame = "base";
+  EXPECT_THAT(CheckCompatibility(TwoModeSkill({pose}), TwoModeRobot(), TwoModeScene()).Format(),
+              HasSubstr("found the robot offers modes joint_position, cartesian_delta;"));
+}
+
+TEST(CompatibilityTest, TwoGroupsOverTheSameJointsAreRefused) {
+  const auto both =
+      CheckCompatibility(TwoModeSkill({Joints(), Delta()}), TwoModeRobot(), TwoModeScene());
+  EXPECT_FALSE(both.ok());
+  EXPECT_THAT(
+      both.Format(),
+      HasSubstr("FAIL actuators_required[1] cartesian_delta: drives joints no other bound "
+                "group drives; expected one bound group per joint; found group 3 "
+                "(cartesian_delta) and group 2 both drive j1, j2; bind one mode per joint"));
+}
+
+TEST(CompatibilityTest, ACartesianGroupTakesDeltasInItsFrame) {
+  ActuatorRequirement absolute = Delta();
+  absolute.control_mode_semantics.mode = "absolute";
+  EXPECT_THAT(
+      CheckCompatibility(TwoModeSkill({absolute}), TwoModeRobot(), TwoModeScene()).Format(),
+      HasSubstr("FAIL actuators_required[0] cartesian_delta: control mode semantics; expected "
+                "absolute; found group 3 takes delta commands"));
+  EXPECT_THAT(
+      CheckCompatibility(TwoModeSkill({Delta("world")}), TwoModeRobot(), TwoModeScene()).Format(),
+      HasSubstr("FAIL actuators_required[0] cartesian_delta: reference frame; expected world; "
+                "found group 3 commands in frame base (body base_link)"));
+}
+
+TEST(CompatibilityTest, ACartesianGroupsSiteAndBaseMustExist) {
+  SceneSurface scene = TwoModeScene();
+  scene.sites.clear();
+  scene.bodies = {"world"};
+  EXPECT_THAT(Failures(VerifyRobotAgainstScene(TwoModeRobot(), scene)),
+              AllOf(HasSubstr("group 3 (cartesian_delta) controller site tool exists in the "
+                              "scene; expected MJCF site 'tool'; found no such site in twodof.xml"),
+                    HasSubstr("group 3 (cartesian_delta) controller base body base_link exists in "
+                              "the scene; expected MJCF body 'base_link'")));
+}
+
 }  // namespace
 }  // namespace rsim::manifest

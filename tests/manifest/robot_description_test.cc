@@ -136,5 +136,70 @@ TEST_F(RobotDescriptionTest, CrossFieldRules) {
               HasSubstr("mjcf: MJCF file not found"));
 }
 
+// A second mode over group 1's joints: a cartesian_delta group with its controller.
+constexpr char kJointGroup[] =
+    "{group: 1, control_mode: joint_position, vla_action_key: action, n_dof: 2, dofs: [{joint: "
+    "j1, actuator: a1}, {joint: j2, actuator: a2}]}";
+
+std::string WithCartesian(const std::string& cartesian) {
+  return WithKey(kRobot, "action_groups",
+                 "action_groups: [" + std::string(kJointGroup) + ", " + cartesian + "]");
+}
+
+TEST_F(RobotDescriptionTest, ACartesianGroupDeclaresItsController) {
+  const LoadedRobot loaded = Parse(WithCartesian(
+      "{group: 3, control_mode: cartesian_delta, vla_action_key: action, n_dof: 6, controller: "
+      "{drives_group: 1, site: tool, frame: base, frame_body: base, rotation: axis_angle, "
+      "position_scale: 0.05, rotation_scale: 0.5, action_clip: 1, posture: [0, 0.5], "
+      "nullspace_gain: 0.1, convention: \"robosuite OSC_POSE\"}}"));
+  const ActionGroup& g = loaded.robot.action_groups[1];
+  ASSERT_TRUE(g.controller.has_value());
+  EXPECT_EQ(g.controller->drives_group, 1);
+  EXPECT_EQ(g.controller->ActionDim(), 6);
+  EXPECT_EQ(*g.controller->action_clip, 1.0);
+  EXPECT_EQ(loaded.robot.MovedJoints(g), (std::vector<std::string>{"j1", "j2"}));
+  EXPECT_THAT(DescribeController(g, loaded.robot),
+              AllOf(HasSubstr("at site tool onto group 1's 2 joints; frame base (base)"),
+                    HasSubstr("0.05 m and 0.5 rad per unit, actions clipped to +-1"),
+                    HasSubstr("null-space pull to its posture, gain 0.1")));
+}
+
+TEST_F(RobotDescriptionTest, CartesianGroupRules) {
+  EXPECT_THAT(ErrorOf(WithCartesian(
+                  "{group: 3, control_mode: cartesian_delta, vla_action_key: action, n_dof: 6}")),
+              HasSubstr("action_groups[1].control_mode: a cartesian group needs a controller; got "
+                        "cartesian_delta"));
+  const std::string error = ErrorOf(WithCartesian(
+      "{group: 3, control_mode: cartesian_delta, vla_action_key: action, n_dof: 6, controller: "
+      "{drives_group: 2, site: tool, frame: base, rotation: quaternion}}"));
+  EXPECT_THAT(error,
+              AllOf(HasSubstr("action_groups[1].n_dof: n_dof differs from the controller's "
+                              "action; got 6; expected 7 (3 position + rotation 'quaternion')"),
+                    HasSubstr("action_groups[1].controller.drives_group: the controller must "
+                              "drive a joint_position group; got 2"),
+                    HasSubstr("action_groups[1].controller.frame_body: frame base needs the "
+                              "base body"),
+                    HasSubstr("action_groups[1].controller.rotation: rotation form not offered "
+                              "for cartesian_delta; got quaternion; expected axis_angle, rpy or "
+                              "none")));
+  EXPECT_THAT(ErrorOf(WithCartesian(
+                  "{group: 3, control_mode: cartesian_delta, vla_action_key: action, n_dof: 6, "
+                  "controller: {drives_group: 1, site: tool, frame: world, rotation: rpy, "
+                  "posture: [0, 0, 0]}}")),
+              HasSubstr("action_groups[1].controller.posture: one posture value per driven "
+                        "joint; got 3 values; expected 2 (group 1's joints)"));
+  EXPECT_THAT(ErrorOf(WithKey(kRobot, "action_groups",
+                              "action_groups: [{group: 1, control_mode: joint_position, "
+                              "vla_action_key: action, n_dof: 1, dofs: [{joint: j1, actuator: "
+                              "a1}], controller: {drives_group: 1, site: tool, frame: world, "
+                              "rotation: none}}]")),
+              HasSubstr("action_groups[0].controller: only cartesian groups have a controller"));
+  EXPECT_THAT(ErrorOf(WithCartesian(
+                  "{group: 3, control_mode: cartesian_pose, vla_action_key: action, n_dof: 6, "
+                  "controller: {drives_group: 1, site: tool, frame: ee, rotation: axis_angle}}")),
+              HasSubstr("action_groups[1].controller.frame: an absolute pose cannot be in the "
+                        "moving ee frame"));
+}
+
 }  // namespace
 }  // namespace rsim::manifest
