@@ -23,7 +23,22 @@ int Resolve(const manifest::SceneSurface& surface, const manifest::ActionGroup& 
 
 void AddGroup(const mjModel& model, const manifest::SceneSurface& surface,
               const manifest::RobotDescription& robot, const manifest::ActionGroup& group,
-              std::vector<DofMap>& dofs) {
+              std::vector<DofMap>& dofs, std::vector<CartesianSegment>& cartesian) {
+  if (group.controller) {
+    CartesianSegment segment{dofs.size(), CartesianController(model, robot, group, surface)};
+    static constexpr const char* kAxes[] = {"x", "y", "z"};
+    for (std::size_t i = 0; i < segment.controller.dim(); ++i) {
+      DofMap map;
+      map.joint = group.controller->site + "." +
+                  (i < 3 ? kAxes[i] : group.controller->rotation + std::to_string(i - 3));
+      map.actuator = "controller of group " + std::to_string(group.group);
+      map.cartesian = static_cast<int>(cartesian.size());
+      map.cartesian_delta = segment.controller.is_delta();
+      dofs.push_back(std::move(map));
+    }
+    cartesian.push_back(std::move(segment));
+    return;
+  }
   for (const manifest::ActionDof& dof : group.dofs) {
     DofMap map;
     map.joint = dof.joint;
@@ -64,7 +79,7 @@ ActionMap ActionMap::Build(const mjModel& model, const manifest::RobotDescriptio
   for (const auto& binding : bindings) {
     const manifest::ActionGroup* group = robot.FindGroup(binding.group);
     if (group == nullptr) throw Error("no action group " + std::to_string(binding.group));
-    AddGroup(model, surface, robot, *group, map.dofs_);
+    AddGroup(model, surface, robot, *group, map.dofs_, map.cartesian_);
   }
   return map;
 }
@@ -72,7 +87,9 @@ ActionMap ActionMap::Build(const mjModel& model, const manifest::RobotDescriptio
 ActionMap ActionMap::BuildAll(const mjModel& model, const manifest::RobotDescription& robot) {
   ActionMap map;
   const manifest::SceneSurface surface = ExtractSurface(model, "the compiled scene");
-  for (const auto& group : robot.action_groups) AddGroup(model, surface, robot, group, map.dofs_);
+  for (const auto& group : robot.action_groups) {
+    if (!group.controller) AddGroup(model, surface, robot, group, map.dofs_, map.cartesian_);
+  }
   return map;
 }
 
@@ -80,6 +97,7 @@ int ActionMap::Apply(std::span<const double> action, mjData& data) const {
   int clamped = 0;
   for (std::size_t i = 0; i < dofs_.size(); ++i) {
     const DofMap& dof = dofs_[i];
+    if (dof.cartesian >= 0) continue;
     double ctrl = 0;
     if (dof.float32) {
       const float product = static_cast<float>(action[i]) * static_cast<float>(dof.scale);
@@ -102,12 +120,20 @@ int ActionMap::Apply(std::span<const double> action, mjData& data) const {
     }
     data.ctrl[dof.actuator_id] = ctrl;
   }
+  for (const CartesianSegment& segment : cartesian_) {
+    clamped +=
+        segment.controller.Apply(action.subspan(segment.offset, segment.controller.dim()), data);
+  }
   return clamped;
 }
 
 void ActionMap::ReadState(const mjData& data, std::span<double> state) const {
   for (std::size_t i = 0; i < dofs_.size(); ++i) {
+    if (dofs_[i].cartesian >= 0) continue;
     state[i] = (data.qpos[dofs_[i].qpos_address] - dofs_[i].offset) / dofs_[i].scale;
+  }
+  for (const CartesianSegment& segment : cartesian_) {
+    segment.controller.ReadPose(data, state.subspan(segment.offset, segment.controller.dim()));
   }
 }
 

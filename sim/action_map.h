@@ -14,6 +14,7 @@
 
 #include "manifest/compatibility.h"
 #include "manifest/robot_description.h"
+#include "sim/cartesian_controller.h"
 
 namespace rsim::sim {
 
@@ -32,6 +33,16 @@ struct DofMap {
   bool ctrl_limited = false;
   double ctrl_min = 0, ctrl_max = 0;
   bool is_gripper = false;
+  // Set on a cartesian group's rows: the index into ActionMap::cartesian(). Such a row drives
+  // no actuator of its own (actuator_id -1); its controller writes the driven group's ctrl.
+  int cartesian = -1;
+  bool cartesian_delta = false;  // a delta row: "hold" is 0, not the state
+};
+
+// A bound cartesian group: its rows [offset, offset + controller.dim()) of the action.
+struct CartesianSegment {
+  std::size_t offset = 0;
+  CartesianController controller;
 };
 
 class ActionMap {
@@ -40,17 +51,21 @@ class ActionMap {
   // actuator or joint is missing from the model (the checker rules this out first).
   static ActionMap Build(const mjModel& model, const manifest::RobotDescription& robot,
                          const std::vector<manifest::ActuatorBinding>& bindings);
-  // All groups of the robot, in file order (runs without a skill, e.g. `--embodiment`).
+  // The robot's default mode, every group without a controller in file order (runs without a
+  // skill, e.g. `--embodiment`): a cartesian group is an alternative to the joints it drives.
   static ActionMap BuildAll(const mjModel& model, const manifest::RobotDescription& robot);
 
   std::size_t dim() const { return dofs_.size(); }
   const std::vector<DofMap>& dofs() const { return dofs_; }
+  const std::vector<CartesianSegment>& cartesian() const { return cartesian_; }
 
   // Writes ctrl = scale * action + offset for each DoF (in float32 for a float32 group), and
-  // -ctrl on its mirror, each clamped to its ctrlrange. Returns how many values were clamped.
+  // -ctrl on its mirror, each clamped to its ctrlrange; then each cartesian group's controller
+  // writes its driven joints' targets. Returns how many values were clamped or clipped.
   // `action.size()` must equal dim().
   int Apply(std::span<const double> action, mjData& data) const;
-  // The state vector: each DoF's joint position in action units, (qpos - offset) / scale.
+  // The state vector: each DoF's joint position in action units, (qpos - offset) / scale; a
+  // cartesian group's rows read its site's pose (CartesianController::ReadPose).
   void ReadState(const mjData& data, std::span<double> state) const;
   // Action units for a desired ctrl value of DoF `i` (experts plan in ctrl space).
   double ToAction(std::size_t i, double ctrl) const {
@@ -59,6 +74,7 @@ class ActionMap {
 
  private:
   std::vector<DofMap> dofs_;
+  std::vector<CartesianSegment> cartesian_;
 };
 
 }  // namespace rsim::sim

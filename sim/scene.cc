@@ -167,6 +167,9 @@ manifest::SceneSurface ExtractSurface(const mjModel& m, const std::string& sourc
     s.cameras.push_back({Name(m, mjOBJ_CAMERA, c), m.cam_fovy[c]});
   }
   for (int k = 0; k < m.nsensor; ++k) s.sensors.push_back(Name(m, mjOBJ_SENSOR, k));
+  for (int k = 0; k < m.nsite; ++k) s.sites.push_back(Name(m, mjOBJ_SITE, k));
+  for (int k = 0; k < m.nbody; ++k) s.bodies.push_back(Name(m, mjOBJ_BODY, k));
+  for (int k = 0; k < m.nkey; ++k) s.keyframes.push_back(Name(m, mjOBJ_KEY, k));
   s.offscreen_width = m.vis.global.offwidth;
   s.offscreen_height = m.vis.global.offheight;
   return s;
