@@ -89,7 +89,11 @@ int CheckAllCommand(const Workspace& ws, const fs::path& expected, std::ostream&
       embodiments.push_back(c.embodiment);
     }
   }
-  out << std::left << std::setw(30) << "skill \\ embodiment";
+  // The first column fits the longest skill name (the *-cartesian skills are longer than 30).
+  std::size_t name_width = 30;
+  for (const auto& c : cells) name_width = std::max(name_width, c.skill.size() + 2);
+  const int first = static_cast<int>(name_width);
+  out << std::left << std::setw(first) << "skill \\ embodiment";
   for (const auto& e : embodiments) out << std::setw(16) << e;
   out << '\n';
   std::string row_skill;
@@ -97,7 +101,7 @@ int CheckAllCommand(const Workspace& ws, const fs::path& expected, std::ostream&
   for (const auto& c : cells) {
     if (c.skill != row_skill) {
       if (!row_skill.empty()) out << '\n';
-      out << std::setw(30) << c.skill;
+      out << std::setw(first) << c.skill;
       row_skill = c.skill;
     }
     std::string mark = c.compatible ? "ok" : "-";

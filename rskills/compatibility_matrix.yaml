@@ -32,25 +32,30 @@ smolvla-base:
     franka_panda: [action_contract]                                  # 7 arm DoF, not 6
     pusht: [sensor observation.images.camera1, action_contract]
     widowx: [sensor observation.images.camera2]                      # one third-person camera
+# The LIBERO skills bind franka_panda's cartesian_delta group and its gripper group (7-D). Arms
+# with a cartesian group but no gripper group fail on the gripper; arms with neither on both.
 smolvla-libero:
   compatible: [franka_panda]
   default_reasons: [embodiment]
-  reasons:
-    aloha: [sensor observation.images.camera1, action_contract]
-    so100_follower: [action_contract]                                # 6 DoF, not 7
-    pusht: [sensor observation.images.camera1, action_contract]
+  reasons: &libero_reasons
+    aloha: [sensor observation.images.camera1, "actuators_required[0] cartesian_delta",
+            "actuators_required[1] gripper_position", action_contract]
+    so100_follower: ["actuators_required[0] cartesian_delta",      # joints only
+                     "actuators_required[1] gripper_position", action_contract]
+    pusht: [sensor observation.images.camera1, "actuators_required[0] cartesian_delta",
+            "actuators_required[1] gripper_position", action_contract]
+    sawyer: ["actuators_required[1] gripper_position", action_contract]  # cartesian, no gripper
+    ur5e: ["actuators_required[1] gripper_position", action_contract]
+    ur10e: ["actuators_required[1] gripper_position", action_contract]
+    widowx: [sensor observation.images.camera2]  # cartesian and gripper, one third-person camera
 pi05-libero-nf4:
   compatible: [franka_panda]
   default_reasons: [embodiment]
-  reasons:
-    aloha: [sensor observation.images.camera1, action_contract]
-    so100_follower: [action_contract]
+  reasons: *libero_reasons
 xvla-libero:
   compatible: [franka_panda]
   default_reasons: [embodiment]
-  reasons:
-    aloha: [sensor observation.images.camera1, action_contract]
-    so100_follower: [action_contract]
+  reasons: *libero_reasons
 smolvla-metaworld:
   compatible: [sawyer]
   default_reasons: [embodiment]  # no action contract (see its manifest); camera1 exists widely
@@ -89,3 +94,39 @@ scripted-ur5e-push-to-target:
 scripted-ur10e-push-to-target:
   compatible: [ur10e]
   default_reasons: [embodiment]
+# The same experts through each arm's cartesian_delta group (and its gripper group where the
+# task grips): robots without a cartesian group fail on it, arms without a gripper group on that.
+scripted-franka-panda-pick-place-cartesian:
+  compatible: [franka_panda]
+  default_reasons: [embodiment]
+  reasons: &cartesian_and_gripper
+    aloha: ["actuators_required[0] cartesian_delta", "actuators_required[1] gripper_position"]
+    pusht: ["actuators_required[0] cartesian_delta", "actuators_required[1] gripper_position"]
+    so100_follower: ["actuators_required[0] cartesian_delta",
+                     "actuators_required[1] gripper_position"]
+    sawyer: ["actuators_required[1] gripper_position"]
+    ur10e: ["actuators_required[1] gripper_position"]
+    ur5e: ["actuators_required[1] gripper_position"]
+scripted-google-robot-pick-can-cartesian:
+  compatible: [google_robot]
+  default_reasons: [embodiment]
+  reasons: *cartesian_and_gripper
+scripted-widowx-put-on-towel-cartesian:
+  compatible: [widowx]
+  default_reasons: [embodiment]
+  reasons: *cartesian_and_gripper
+scripted-sawyer-push-cartesian:
+  compatible: [sawyer]
+  default_reasons: [embodiment]
+  reasons: &cartesian_only
+    aloha: ["actuators_required[0] cartesian_delta"]
+    pusht: ["actuators_required[0] cartesian_delta"]
+    so100_follower: ["actuators_required[0] cartesian_delta"]
+scripted-ur5e-push-to-target-cartesian:
+  compatible: [ur5e]
+  default_reasons: [embodiment]
+  reasons: *cartesian_only
+scripted-ur10e-push-to-target-cartesian:
+  compatible: [ur10e]
+  default_reasons: [embodiment]
+  reasons: *cartesian_only

@@ -2,6 +2,9 @@
 # one-DoF gripper group (group 2). The gripper DoF is normalised (0 closed, 1 open) and maps
 # affinely onto the driven finger's travel, 0 ... 0.04 m; the second finger follows through an
 # MJCF equality. See NOTES.md for the model's choices.
+# Group 3 is a second mode: cartesian_delta 6 (LIBERO's convention) over the same 7 joints as
+# group 1, through a differential-IK controller (NOTES.md, "Action modes"). A skill binds one of
+# the two; binding both is refused.
 schema_version: "0.1"
 name: franka_panda
 description: Franka Emika Panda (7-DoF arm with a two-finger parallel gripper), rsim's own MJCF.
@@ -39,6 +42,23 @@ action_groups:
     n_dof: 1
     dofs:
       - {joint: gripper, actuator: gripper, scale: 0.04, offset: 0.0, gripper_convention: normalized_open_unit}
+  - group: 3
+    control_mode: cartesian_delta
+    vla_action_key: action
+    n_dof: 6
+    controller:
+      drives_group: 1
+      site: grip_site
+      frame: base
+      frame_body: link0
+      rotation: axis_angle
+      position_scale: 0.05
+      rotation_scale: 0.5
+      action_clip: 1.0
+      max_joint_step: 0.2
+      nullspace_gain: 0.05
+      posture: [0, 0, 0, -1.57079, 0, 1.57079, -0.7853]
+      convention: "LIBERO's 7-D end-effector delta (robosuite OSC_POSE): actions in [-1, 1], 0.05 m and 0.5 rad per unit, axis-angle, base frame"
 state:
   vla_feature_key: observation.state
   group: 1

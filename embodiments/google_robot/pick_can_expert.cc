@@ -1,6 +1,7 @@
 // The Google Robot's pick_can expert: phases reach above the can, descend to the grasp height,
 // close, lift, with the commanded TCP moving at a bounded speed; IK over the 7 arm joints with an
-// integral bias that takes up the joints' friction dead band once the command settles.
+// integral bias that takes up the joints' friction dead band once the command settles. Through
+// the cartesian_delta group (when a skill binds it) the same bias acts on the TCP's position.
 
 #include <algorithm>
 #include <cmath>
@@ -26,6 +27,7 @@ constexpr int kDescendMaxSteps = 10;
 // targets (gain per control step, clamped); the bias restarts at every phase change.
 constexpr double kBiasGain = 0.6;
 constexpr double kBiasLimit = 0.3;
+constexpr double kTcpBiasLimit = 0.05;  // m, through the cartesian group
 
 double Distance(const Vec3& a, const Vec3& b) {
   using policies::scripted::operator-;
@@ -55,6 +57,7 @@ class PickCanExpert : public policies::scripted::ScriptedExpert {
       phase_ = Phase::kReach;
       phase_steps_ = 0;
       bias_.assign(arm_.q.size(), 0.0);
+      tcp_bias_ = {};
       started_ = true;
     }
     Vec3 desired = command_;
@@ -98,6 +101,18 @@ class PickCanExpert : public policies::scripted::ScriptedExpert {
     target.pos = command_;
     mju_mat2Quat(target.quat.data(), mat);
     target.use_orientation = true;
+    if (arm_.cartesian != nullptr) {
+      // Through the cartesian group the dead band is taken up the same way, in TCP position.
+      for (std::size_t k = 0; k < 3; ++k) {
+        if (settled) tcp_bias_[k] += kBiasGain * (command_[k] - tcp[k]);
+        tcp_bias_[k] = std::clamp(tcp_bias_[k], -kTcpBiasLimit, kTcpBiasLimit);
+        target.pos[k] = command_[k] + tcp_bias_[k];
+      }
+      const std::span<double> row = StartRow(observation, chunk);
+      DriveArm(arm_, data, target, row);
+      row[*arm_.gripper] = gripper;
+      return;
+    }
     arm_.Solve(data, target);
     for (std::size_t j = 0; j < arm_.q.size(); ++j) {
       if (settled) bias_[j] += kBiasGain * (arm_.q[j] - data.qpos[arm_.qpos[j]]);
@@ -116,6 +131,7 @@ class PickCanExpert : public policies::scripted::ScriptedExpert {
     phase_ = phase;
     phase_steps_ = 0;
     std::fill(bias_.begin(), bias_.end(), 0.0);
+    tcp_bias_ = {};
   }
 
   policies::scripted::ExpertArm arm_;
@@ -126,7 +142,7 @@ class PickCanExpert : public policies::scripted::ScriptedExpert {
   bool started_ = false;
   Phase phase_ = Phase::kReach;
   int phase_steps_ = 0;
-  Vec3 command_{}, hold_{};
+  Vec3 command_{}, hold_{}, tcp_bias_{};
 };
 
 }  // namespace

@@ -2,6 +2,9 @@
 # (group 2, gripper_position, one normalised DoF: 0 closed (finger 1.3 rad) .. 1 open (finger 0.01 rad), mapped
 # onto the right finger's servo; the left finger mirrors it through an MJCF equality). Fixed base.
 # See NOTES.md for the model's choices.
+# Group 3 is a second mode: cartesian_delta 6 (SimplerEnv's RT-1 convention) over the same 7
+# joints, through a differential-IK controller (NOTES.md, "Action modes"). A skill binds one of
+# the two; binding both is refused.
 schema_version: "0.1"
 name: google_robot
 description: Everyday Robots / RT-1 class mobile manipulator (fixed base), 7-DoF arm and two revolute fingers, rsim's own MJCF.
@@ -39,6 +42,22 @@ action_groups:
     n_dof: 1
     dofs:
       - {joint: gripper, actuator: gripper, scale: -1.29, offset: 1.3, gripper_convention: normalized_open_unit}
+  - group: 3
+    control_mode: cartesian_delta
+    vla_action_key: action
+    n_dof: 6
+    controller:
+      drives_group: 1
+      site: tcp
+      frame: base
+      frame_body: base_link
+      rotation: axis_angle
+      position_scale: 1.0
+      rotation_scale: 1.0
+      max_joint_step: 0.5
+      nullspace_gain: 0.05
+      posture: [-0.4, 0.2, 0, 1.4, 0, 1.5, 0]
+      convention: "SimplerEnv's RT-1 end-effector delta (arm_pd_ee_delta_pose): metres and radians unscaled, axis-angle, base frame"
 state:
   vla_feature_key: observation.state
   group: 1

@@ -4,7 +4,8 @@
 // step it re-reads the puck, aims the tip a little into the puck's back along the current
 // puck-to-goal line (so a puck drifting sideways is steered back), moves that target at a
 // bounded speed and stops once the puck is on the goal. Joint targets come from IK over the
-// seven arm joints; it acts only through the 7-D joint-position action.
+// seven arm joints through the 7-D joint-position action, or the tip's pose through the
+// cartesian_delta group when a skill binds that instead.
 
 #include <algorithm>
 #include <cmath>
@@ -85,9 +86,7 @@ class PushExpert : public policies::scripted::ScriptedExpert {
       goal_pos = push_target_;
     }
     target_.pos = goal_pos;
-    arm_.Solve(data, target_);
-    const std::span<double> row = StartRow(observation, chunk);
-    WriteArm(arm_, arm_.q, row);
+    DriveArm(arm_, data, target_, StartRow(observation, chunk));
   }
 
  private:

@@ -1,6 +1,9 @@
 # rsim's Rethink Sawyer: one 7-DoF joint-position group (group 1, key `action`). The hand is a
 # fixed pusher (no gripper, as in Menagerie's Sawyer), so there is no gripper group. See
 # NOTES.md for the model's choices.
+# Group 3 is a second mode: cartesian_delta 6 (robosuite's OSC_POSE convention) over the same 7
+# joints, through a differential-IK controller (NOTES.md, "Action modes"). A skill binds one of
+# the two; binding both is refused.
 schema_version: "0.1"
 name: sawyer
 description: Rethink Sawyer (7-DoF arm with a fixed pusher hand), rsim's own MJCF.
@@ -31,6 +34,23 @@ action_groups:
       - {joint: right_j4, actuator: a4}
       - {joint: right_j5, actuator: a5}
       - {joint: right_j6, actuator: a6}
+  - group: 3
+    control_mode: cartesian_delta
+    vla_action_key: action
+    n_dof: 6
+    controller:
+      drives_group: 1
+      site: tcp
+      frame: base
+      frame_body: base
+      rotation: axis_angle
+      position_scale: 0.05
+      rotation_scale: 0.5
+      action_clip: 1.0
+      max_joint_step: 0.2
+      nullspace_gain: 0.05
+      posture: [0, -1.18, 0, 2.18, 0, 0.57, 3.3161]
+      convention: "robosuite's OSC_POSE delta: actions in [-1, 1], 0.05 m and 0.5 rad per unit, axis-angle, base frame (Meta-World's mocap hand is its own scene)"
 state:
   vla_feature_key: observation.state
   group: 1

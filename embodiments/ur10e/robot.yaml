@@ -1,5 +1,8 @@
 # rsim's UR10e: a 6-DoF arm with a flat pusher on its flange (no gripper), one 6-D joint-position action
 # group (Menagerie's joint and actuator names; radians, scale 1). See NOTES.md for the model's choices.
+# Group 3 is a second mode: cartesian_delta 6 (robosuite's OSC_POSE convention) over the same 6
+# joints, through a differential-IK controller (NOTES.md, "Action modes"). A skill binds one of
+# the two; binding both is refused.
 schema_version: "0.1"
 name: ur10e
 description: Universal Robots UR10e 6-DoF arm with a fixed flat pusher tool, rsim's own MJCF.
@@ -28,6 +31,22 @@ action_groups:
       - {joint: wrist_1_joint, actuator: wrist_1}
       - {joint: wrist_2_joint, actuator: wrist_2}
       - {joint: wrist_3_joint, actuator: wrist_3}
+  - group: 3
+    control_mode: cartesian_delta
+    vla_action_key: action
+    n_dof: 6
+    controller:
+      drives_group: 1
+      site: pusher
+      frame: base
+      frame_body: base
+      rotation: axis_angle
+      position_scale: 0.05
+      rotation_scale: 0.5
+      action_clip: 1.0
+      max_joint_step: 0.2
+      gravity_feedforward: true
+      convention: "robosuite's OSC_POSE delta: actions in [-1, 1], 0.05 m and 0.5 rad per unit, axis-angle, base frame"
 state:
   vla_feature_key: observation.state
   group: 1

@@ -1,7 +1,9 @@
 // The UR arms' push_to_target expert: approach behind the block on the block-goal line at hover
 // height, descend, push closed-loop along the line (re-approaching when the block slips off it),
 // with the paddle face along the push line, joint targets from IK plus gravity feed-forward, and
-// the commanded point moving at a bounded speed. It acts through the 6-D joint-position action.
+// the commanded point moving at a bounded speed. It acts through the 6-D joint-position action,
+// or through the cartesian_delta group (whose controller feeds gravity forward) when a skill binds
+// it.
 
 #include <algorithm>
 #include <cmath>
@@ -36,7 +38,7 @@ class PushExpert : public policies::scripted::ScriptedExpert {
       throw Error(name() + ": expected one 6-DoF arm action group; got " +
                   std::to_string(actions().dim()) + " action DoFs");
     }
-    for (std::size_t j = 0; j < arm_.dofs.size(); ++j) {
+    for (std::size_t j = 0; j < arm_.action_index.size(); ++j) {
       const int actuator = actions().dofs()[arm_.action_index[j]].actuator_id;
       const double kp = model().actuator_gainprm[actuator * mjNGAIN];
       kp_.push_back(kp > 0 ? kp : 1.0);
@@ -118,6 +120,10 @@ class PushExpert : public policies::scripted::ScriptedExpert {
     target.pos = command_;
     mju_mat2Quat(target.quat.data(), mat);
     target.use_orientation = true;
+    if (arm_.cartesian != nullptr) {  // the cartesian group's controller feeds gravity forward
+      DriveArm(arm_, data, target, StartRow(observation, chunk));
+      return;
+    }
     arm_.Solve(data, target);
 
     // Gravity (and Coriolis) feed-forward: the servo's steady offset is qfrc_bias / kp.

@@ -3,6 +3,9 @@
 # finger's travel 0.015 .. 0.037 m (the second finger follows through an MJCF equality). Cameras:
 # `third_view_camera` (SimplerEnv's 3rd_view_camera: rsim names must start with a letter), 640 x 480 at fovy
 # 42.1 deg, key camera1; `overview` (rsim's own view from across the table). See NOTES.md for the model's choices.
+# Group 3 is a second mode: cartesian_delta 6 (Bridge / SimplerEnv's convention) over the same 6
+# joints, through a differential-IK controller (NOTES.md, "Action modes"). A skill binds one of
+# the two; binding both is refused.
 schema_version: "0.1"
 name: widowx
 description: WidowX 250 s 6-DoF arm with a parallel gripper (Trossen wx250s), rsim's own MJCF.
@@ -38,6 +41,20 @@ action_groups:
     n_dof: 1
     dofs:
       - {joint: gripper, actuator: gripper, scale: 0.022, offset: 0.015, gripper_convention: normalized_open_unit}
+  - group: 3
+    control_mode: cartesian_delta
+    vla_action_key: action
+    n_dof: 6
+    controller:
+      drives_group: 1
+      site: gripper_site
+      frame: base
+      frame_body: wx250s/base_link
+      rotation: rpy
+      position_scale: 1.0
+      rotation_scale: 1.0
+      max_joint_step: 0.5
+      convention: "Bridge / SimplerEnv's WidowX end-effector delta (arm_pd_ee_target_delta_pose_align2): metres and radians unscaled, roll-pitch-yaw, base frame"
 state:
   vla_feature_key: observation.state
   group: 1

@@ -1,6 +1,7 @@
 #include "policies/scripted/expert.h"
 
 #include <algorithm>
+#include <array>
 
 #include "core/error.h"
 
@@ -62,17 +63,42 @@ ExpertArm ScriptedExpert::BindArm(const std::string& site, const ArmJoints& join
     arm.dofs.push_back(dofs[i].dof_address);
   };
   std::size_t grippers = 0;
+  // A skill that binds a cartesian group moves this arm through it (the group's site must be
+  // the expert's); the gripper stays a DoF of its own.
+  const sim::CartesianSegment* cartesian = nullptr;
+  for (const sim::CartesianSegment& segment : actions_.cartesian()) {
+    if (segment.controller.site_id() == arm.site) cartesian = &segment;
+  }
+  if (cartesian == nullptr && !actions_.cartesian().empty()) {
+    throw Error(name_ + ": the bound cartesian group commands site '" +
+                actions_.cartesian().front().controller.spec().site +
+                "'; this expert moves site '" + site + "' and needs " + needs);
+  }
+  if (cartesian != nullptr) {
+    if (cartesian->controller.spec().rotation == "none") {
+      throw Error(name_ +
+                  ": the bound cartesian group commands position only; this expert "
+                  "orients its hand and needs " +
+                  needs);
+    }
+    arm.cartesian = &cartesian->controller;
+    arm.cartesian_row = cartesian->offset;
+    arm.qpos = cartesian->controller.qpos_addresses();
+    arm.dofs = cartesian->controller.dof_addresses();
+  }
   if (!joints.names.empty()) {
-    for (const std::string& joint : joints.names) add(DofOf(joint, needs));
+    if (cartesian == nullptr) {
+      for (const std::string& joint : joints.names) add(DofOf(joint, needs));
+    }
     if (joints.gripper) {
       arm.gripper = DofOf(joints.gripper_joint, needs);
       grippers = 1;
     }
   } else {
     for (std::size_t i = 0; i < dofs.size(); ++i) {
-      if (!dofs[i].joint.starts_with(joints.prefix)) continue;
+      if (dofs[i].cartesian >= 0 || !dofs[i].joint.starts_with(joints.prefix)) continue;
       if (!dofs[i].is_gripper) {
-        add(i);
+        if (cartesian == nullptr) add(i);
       } else if (joints.gripper) {
         arm.gripper = i;
         ++grippers;
@@ -97,7 +123,9 @@ std::span<double> ScriptedExpert::StartRow(const Observation& observation,
   chunk.Resize(1, static_cast<int>(actions_.dim()));
   std::span<double> row = chunk.Row(0);
   for (std::size_t i = 0; i < row.size(); ++i) {
-    row[i] = i < observation.state.size() ? observation.state[i] : 0.0;
+    row[i] = i < observation.state.size() && !actions_.dofs()[i].cartesian_delta
+                 ? observation.state[i]
+                 : 0.0;  // a delta row holds at 0
   }
   return row;
 }
@@ -107,6 +135,19 @@ void ScriptedExpert::WriteArm(const ExpertArm& arm, std::span<const double> q,
   for (std::size_t j = 0; j < arm.action_index.size(); ++j) {
     row[arm.action_index[j]] = actions_.ToAction(arm.action_index[j], q[j]);
   }
+}
+
+void ScriptedExpert::DriveArm(ExpertArm& arm, const mjData& data, const IkTarget& target,
+                              std::span<double> row) const {
+  if (arm.cartesian != nullptr) {
+    std::array<double, 4> quat = target.quat;
+    if (!target.use_orientation) mju_mat2Quat(quat.data(), data.site_xmat + 9 * arm.site);
+    arm.cartesian->CommandFor(data, target.pos, quat,
+                              row.subspan(arm.cartesian_row, arm.cartesian->dim()));
+    return;
+  }
+  arm.Solve(data, target);
+  WriteArm(arm, arm.q, row);
 }
 
 double ScriptedExpert::NormalisedOpening(const mjData& data, std::size_t row) const {
@@ -144,9 +185,8 @@ void WaypointExpert::Act(const Observation& observation, ActionChunk& chunk) {
   ik_target.pos = target.pos;
   ik_target.quat = target.quat;
   ik_target.use_orientation = true;
-  arm_.Solve(data, ik_target);
   const std::span<double> row = StartRow(observation, chunk);
-  WriteArm(arm_, arm_.q, row);
+  DriveArm(arm_, data, ik_target, row);
   row[*arm_.gripper] = GripperAction(target.gripper);
 }
 

@@ -56,6 +56,11 @@ struct ExpertArm {
   std::optional<std::size_t> gripper;     // action row of the gripper DoF
   std::unique_ptr<SiteIk> ik;
   std::vector<double> q;  // IK solution, warm start of the next solve
+  // Set when the arm is bound through a cartesian group (a skill that binds cartesian_delta or
+  // cartesian_pose): the expert then sends the group's command for its target pose instead of
+  // IK joint targets, and `action_index` is empty. qpos and dofs are the driven joints'.
+  const sim::CartesianController* cartesian = nullptr;
+  std::size_t cartesian_row = 0;  // the group's first action row
 
   // Sets q from the state (the warm start at an episode's first action).
   void LoadJoints(const mjData& data);
@@ -83,8 +88,10 @@ class ScriptedExpert : public Policy {
   // The action row of the DoF of joint `joint`; throws naming the expert and `needs`.
   std::size_t DofOf(const std::string& joint, const std::string& needs) const;
 
-  // An arm over `joints` with IK at site `site`. Throws rsim::Error naming the expert, what it
-  // found and `needs` (the action it was written for) when the action does not fit.
+  // An arm over `joints` with IK at site `site`, or, when the action has no joint DoFs for it and
+  // binds one cartesian group at `site`, through that group. Throws rsim::Error naming the
+  // expert, what it found and `needs` (the action it was written for) when the action does not
+  // fit (a cartesian group at another site included).
   ExpertArm BindArm(const std::string& site, const ArmJoints& joints,
                     const std::string& needs) const;
 
@@ -92,6 +99,10 @@ class ScriptedExpert : public Policy {
   std::span<double> StartRow(const Observation& observation, ActionChunk& chunk) const;
   // Writes joint values `q` (joint units) of `arm` into `row` through the action map.
   void WriteArm(const ExpertArm& arm, std::span<const double> q, std::span<double> row) const;
+  // Moves `arm`'s site toward `target`: IK and the joints into `row`, or, for an arm bound
+  // through a cartesian group, that group's command for the target pose.
+  void DriveArm(ExpertArm& arm, const mjData& data, const IkTarget& target,
+                std::span<double> row) const;
 
   // The gripper opening of the DoF at `row` in normalised units (kOpen .. kClosed), read from
   // the state.

@@ -18,12 +18,21 @@ sensors_required:
     vla_feature_key: observation.images.camera2
     min_width: 224
     min_height: 224
-# joint_position per ADR-0013's table, even though action_contract emits end-effector deltas plus
-# gripper; the mismatch is the known ADR-0036 follow-up.
+# LIBERO's action: a 6-D end-effector delta (robosuite OSC_POSE, base frame) and a gripper
+# command, as action_contract says; franka_panda's cartesian_delta group and its gripper group.
+# LIBERO's own gripper runs -1 open .. +1 closed; the schema's gripper conventions have no such
+# value, so the manifest names the group's normalized_open_unit (an affine map apart).
 actuators_required:
-  - kind: joint_position
+  - kind: cartesian_delta
+    n_dof: 6
+    control_mode_semantics:
+      mode: delta
+      reference_frame: base
+  - kind: gripper_position
+    n_dof: 1
     control_mode_semantics:
       mode: absolute
+      gripper_convention: normalized_open_unit
 runtime: pytorch
 # NF4 has no dtype of its own in the schema; int4 is the nearest.
 quantization:

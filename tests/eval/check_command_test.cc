@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -65,6 +67,50 @@ TEST_F(CheckTest, InTreeActAlohaPasses) {
   EXPECT_THAT(out.str(), AllOf(HasSubstr("compatible: OpenRAL/rskill-act-aloha on aloha"),
                                HasSubstr("n_dof filled from the robot; expected ; found 14"),
                                HasSubstr("action dim 14")));
+}
+
+// The Panda offers two modes over its arm joints. smolvla-libero declares LIBERO's end-effector
+// delta and binds the cartesian group, naming its controller; the joint-position expert binds the
+// joint group; a skill asking for both is refused naming the joints they share.
+TEST_F(CheckTest, ThePandaBindsTheModeEachSkillDeclares) {
+  std::ostringstream out;
+  CheckOptions options;
+  options.skill = "smolvla-libero";
+  options.embodiment = "franka_panda";
+  EXPECT_EQ(CheckCommand(Workspace::Discover(), options, out), kExitOk) << out.str();
+  EXPECT_THAT(out.str(),
+              AllOf(HasSubstr("PASS actuators_required[0] cartesian_delta: n_dof; expected 6; "
+                              "found 6 in group 3"),
+                    HasSubstr("PASS actuators_required[0] cartesian_delta: controller; expected ; "
+                              "found differential IK (damped least squares, lambda 0.05, 5 "
+                              "iterations) at site grip_site onto group 1's 7 joints; frame base "
+                              "(link0); rotation axis_angle; 0.05 m and 0.5 rad per unit, actions "
+                              "clipped to +-1"),
+                    HasSubstr("action dim 7")));
+
+  std::ostringstream joints;
+  options.skill = "scripted-franka-panda-pick-place";
+  options.json = true;
+  EXPECT_EQ(CheckCommand(Workspace::Discover(), options, joints), kExitOk);
+  const nlohmann::json report = nlohmann::json::parse(joints.str());
+  EXPECT_EQ(report["actuator_bindings"][0]["group"], 1);
+  EXPECT_EQ(report["actuator_bindings"][0]["n_dof"], 7);
+
+  std::string both(kAloha);
+  both = WithKey(both, "embodiment_tags", "embodiment_tags: [franka_panda]");
+  both =
+      WithKey(both, "sensors_required",
+              "sensors_required: [{modality: rgb, vla_feature_key: observation.images.camera1}]");
+  both = WithKey(both, "actuators_required",
+                 "actuators_required: [{kind: joint_position, control_mode_semantics: {mode: "
+                 "absolute}}, {kind: cartesian_delta, control_mode_semantics: {mode: delta, "
+                 "reference_frame: base}}]");
+  const auto [code, text] = Check(both);
+  EXPECT_EQ(code, kExitMismatch);
+  EXPECT_THAT(text, HasSubstr("FAIL actuators_required[1] cartesian_delta: drives joints no other "
+                              "bound group drives; expected one bound group per joint; found "
+                              "group 3 (cartesian_delta) and group 1 both drive joint1, joint2, "
+                              "joint3, joint4, joint5, joint6, joint7; bind one mode per joint"));
 }
 
 // gym-aloha's own scene, as its wheel ships it (scripts/fetch_gym_aloha.sh unpacks it at set-up),
@@ -131,7 +177,8 @@ TEST_F(CheckTest, EachFaultExitsThreeNamingTheMismatch) {
   EXPECT_THAT(report, AllOf(HasSubstr("FAIL actuators_required[0] cartesian_delta: the robot "
                                       "advertises a group of this kind; expected a cartesian_delta "
                                       "action group"),
-                            HasSubstr("found robot groups: joint_position (group 1, 14 dof")));
+                            HasSubstr("found the robot offers modes joint_position; groups: "
+                                      "joint_position (group 1, 14 dof")));
 
   std::tie(code, report) = Check(WithKey(
       kAloha, "actuators_required",
