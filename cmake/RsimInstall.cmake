@@ -16,13 +16,20 @@ set(_share ${CMAKE_INSTALL_DATADIR}/rsim)
 # Embodiments: their data, not their C++ (compiled into the binary).
 install(DIRECTORY embodiments/ DESTINATION ${_share}/embodiments
         FILES_MATCHING PATTERN "*.xml" PATTERN "*.yaml" PATTERN "*.md" PATTERN "*.png"
-                       PATTERN "*.stl" PATTERN "*.obj" PATTERN "*.sha256")
-# gym-aloha's scenes as its wheel ships them (scripts/fetch_gym_aloha.sh): the reference tasks
-# name them at ../../../.deps/ from their task.yaml, so they go to share/rsim/.deps/ as they are.
-file(STRINGS ${PROJECT_SOURCE_DIR}/scripts/gym-aloha-version.txt _gym_aloha_pin LIMIT_COUNT 1)
-string(REGEX MATCH "^[^ ]+" _gym_aloha_version "${_gym_aloha_pin}")
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/.deps/gym_aloha-${_gym_aloha_version}/
-        DESTINATION ${_share}/.deps/gym_aloha-${_gym_aloha_version} OPTIONAL)
+                       PATTERN "*.stl" PATTERN "*.obj" PATTERN "*.sha256"
+                       REGEX "metaworld_ledger/[^/]*[.]json$")
+# gym-aloha's and Meta-World's scenes as their wheels ship them (scripts/fetch_gym_aloha.sh,
+# scripts/fetch_metaworld.sh): the reference tasks name them at ../../../.deps/ from their
+# task.yaml, so they go to share/rsim/.deps/ as they are.
+foreach(_reference gym_aloha:gym-aloha metaworld:metaworld)
+  string(REPLACE ":" ";" _parts ${_reference})
+  list(GET _parts 0 _folder)
+  list(GET _parts 1 _pin_file)
+  file(STRINGS ${PROJECT_SOURCE_DIR}/scripts/${_pin_file}-version.txt _pin LIMIT_COUNT 1)
+  string(REGEX MATCH "^[^ ]+" _version "${_pin}")
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/.deps/${_folder}-${_version}/
+          DESTINATION ${_share}/.deps/${_folder}-${_version} OPTIONAL)
+endforeach()
 install(DIRECTORY rskills/ DESTINATION ${_share}/rskills)
 install(DIRECTORY eval/suites/ DESTINATION ${_share}/eval/suites)
 install(FILES nn/conformance_skips.txt DESTINATION ${_share}/nn)

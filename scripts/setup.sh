@@ -39,8 +39,10 @@ if [ -f tools/schema-check/package-lock.json ] && [ ! -d tools/schema-check/node
 fi
 
 bash scripts/fetch_mujoco.sh
-# gym-aloha's own scenes (the reference ALOHA benchmark), unpacked from its pinned wheel
+# gym-aloha's and Meta-World's own scenes (the reference benchmarks), unpacked from their pinned
+# wheels and hash-checked
 bash scripts/fetch_gym_aloha.sh
+bash scripts/fetch_metaworld.sh
 
 build_dir=${RSIM_BUILD_DIR:-build}
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRSIM_WERROR=ON >/dev/null
