@@ -8,6 +8,7 @@
 #include "eval/matrix.h"
 #include "manifest/suite.h"
 #include "sim/scene.h"
+#include "sim/task.h"
 
 namespace rsim::eval {
 namespace {
@@ -42,15 +43,30 @@ manifest::CompatibilityReport RunCheck(const Workspace& ws, const CheckOptions& 
     }
     robot_file = options.robot;
     scene_file = options.scene;
-  } else {
+  }
+  std::filesystem::path scene_root = std::filesystem::path(options.scene).parent_path();
+  std::optional<sim::TaskSpec> task;
+  if (options.scene.empty()) {
     const std::string embodiment = ChooseEmbodiment(ws, skill.manifest, options.embodiment);
     robot_file = ws.EmbodimentDir(embodiment) / "robot.yaml";
+    if (!options.task.empty()) {
+      ws.embodiments().FindTask(embodiment, options.task);  // throws, listing the tasks
+      task = sim::LoadTaskSpec(ws.EmbodimentDir(embodiment) / options.task / "task.yaml");
+      robot_file = task->robot_file;
+      scene_file = task->scene_xml;
+      scene_root =
+          task->reference_scene ? task->reference_scene->root : ws.EmbodimentDir(embodiment);
+    }
+  } else if (!options.task.empty()) {
+    ThrowInputError("--task", "a task brings its own scene", "--task or --scene/--robot, not both");
   }
   const manifest::LoadedRobot robot = manifest::LoadRobot(robot_file);
-  if (scene_file.empty()) scene_file = robot.mjcf_path;
-  const sim::ModelPtr model = sim::LoadModel(
-      scene_file, options.scene.empty() ? robot.file.parent_path()
-                                        : std::filesystem::path(options.scene).parent_path());
+  if (scene_file.empty()) {
+    scene_file = robot.mjcf_path;
+    scene_root = robot.file.parent_path();
+  }
+  sim::ModelPtr model = sim::LoadModel(scene_file, scene_root);
+  if (task) sim::ApplyModelWrites(*task, *model);
   const manifest::SceneSurface surface = sim::ExtractSurface(*model, scene_file.string());
   manifest::RenderRequest render{options.width, options.height};
   return manifest::CheckCompatibility(skill.manifest, robot.robot, surface, render);
@@ -75,6 +91,8 @@ void AddCheckFlags(CLI::App& c, CheckCliOptions& o) {
                "The expected matrix for --all (default: rskills/compatibility_matrix.yaml)");
   c.add_option("--embodiment", o.check.embodiment,
                "Embodiment to check against (default: the skill's first with a scene)");
+  c.add_option("--task", o.check.task,
+               "A task of --embodiment: check against its own scene and robot file");
   c.add_option("--scene", o.check.scene, "A custom rig's MJCF (with --robot)");
   c.add_option("--robot", o.check.robot, "The robot file describing --scene");
   c.add_option("--width", o.check.width, "Render width (default: each camera's own)");

@@ -14,8 +14,11 @@ namespace rsim::eval {
 struct CheckOptions {
   std::string skill;
   std::string embodiment;  // default: the skill's first embodiment tag with an rsim scene
-  std::string scene;       // custom: the user's MJCF
-  std::string robot;       // custom: the user's robot file describing that scene
+  // A task of the embodiment: check against its scene and robot file (a reference task's own,
+  // e.g. Meta-World's Sawyer) instead of the embodiment's robot.yaml and robot.xml.
+  std::string task;
+  std::string scene;                          // custom: the user's MJCF
+  std::string robot;                          // custom: the user's robot file describing that scene
   std::optional<std::int64_t> width, height;  // render size (default: each camera's own)
   bool json = false;
 };

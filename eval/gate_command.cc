@@ -16,6 +16,7 @@
 #include "manifest/suite.h"
 #include "manifest/vocabulary.h"
 #include "sim/mujoco_errors.h"
+#include "sim/task.h"
 
 namespace rsim::eval {
 namespace {
@@ -81,11 +82,31 @@ void StaticCases(const Workspace& ws, const GateOptions& options, const fs::path
     return;
   }
   cases.push_back({skill, "static: embodiment resolved", true, false, JoinChoices(embodiments)});
+  // Where the skill is checked on each embodiment: its robot file, or, when the tasks the skill is
+  // evaluated on bring their own (a reference task's robot, Meta-World's Sawyer), one of those
+  // tasks per robot file they bring.
+  std::vector<std::pair<std::string, std::string>> targets;  // {embodiment, task or ""}
   for (const auto& e : embodiments) {
+    std::vector<fs::path> robots;
+    for (const std::string& task : loaded.manifest.evaluated_tasks) {
+      const fs::path spec_file = ws.EmbodimentDir(e) / task / "task.yaml";
+      if (!fs::is_regular_file(spec_file)) continue;
+      const fs::path robot = sim::LoadTaskSpec(spec_file).robot_file;
+      if (robot == (ws.EmbodimentDir(e) / "robot.yaml").lexically_normal()) continue;
+      if (std::find(robots.begin(), robots.end(), robot) != robots.end()) continue;
+      robots.push_back(robot);
+      targets.emplace_back(e, task);
+    }
+    if (robots.empty()) targets.emplace_back(e, "");
+  }
+  for (const auto& [e, task] : targets) {
     CheckOptions check;
     check.skill = file.string();
     check.embodiment = e;
-    GateCase c{skill, "static: compatibility on " + e, true, false, ""};
+    check.task = task;
+    GateCase c{skill,
+               "static: compatibility on " + e + (task.empty() ? "" : " (task " + task + ")"), true,
+               false, ""};
     try {
       const manifest::CompatibilityReport report = RunCheck(ws, check);
       c.passed = report.ok();

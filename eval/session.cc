@@ -178,6 +178,7 @@ std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions
   } else {
     s->model_ = sim::LoadModel(s->spec_.scene_xml, s->embodiment_dir_);
   }
+  sim::ApplyModelWrites(s->spec_, *s->model_);  // before any task or mjData reads the model
   // A skill whose own policy is an ONNX export: the model is loaded first because its image
   // inputs decide the render size (unless --width/--height say otherwise).
   const bool onnx_policy = m != nullptr && m->runtime == "onnx" &&
@@ -425,6 +426,8 @@ std::vector<fs::path> Session::scene_files() const {
   std::vector<fs::path> files = {spec_.file, spec_.scene_xml, robot_.file, robot_.mjcf_path};
   // A reference scene's includes and meshes are covered by its package's verified hash list.
   if (spec_.reference_scene) files.push_back(spec_.reference_scene->hashes);
+  // A ledger is the episodes' initial states: part of what a result was measured on.
+  if (spec_.ledger) files.push_back(*spec_.ledger);
   std::erase_if(files, [](const fs::path& f) { return f.empty(); });  // a robot without mjcf
   std::sort(files.begin(), files.end());
   files.erase(std::unique(files.begin(), files.end()), files.end());

@@ -215,6 +215,11 @@ std::vector<Check> VerifyRobotAgainstScene(const RobotDescription& robot,
     const bool site_found = exists(scene.sites, ctl.site);
     c.Add(subject, what + "site " + ctl.site + " exists in the scene", site_found,
           "MJCF site '" + ctl.site + "'", site_found ? "" : "no such site in " + scene.source);
+    if (ctl.mocap_body) {
+      const bool found = exists(scene.bodies, *ctl.mocap_body);
+      c.Add(subject, what + "mocap body " + *ctl.mocap_body + " exists in the scene", found,
+            "MJCF body '" + *ctl.mocap_body + "'", found ? "" : "no such body in " + scene.source);
+    }
     if (ctl.frame_body) {
       const bool found = exists(scene.bodies, *ctl.frame_body);
       c.Add(subject, what + "base body " + *ctl.frame_body + " exists in the scene", found,

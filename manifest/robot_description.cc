@@ -102,10 +102,14 @@ const EnumSet& RotationForms() {
 }
 
 void ParseController(ObjectReader& r, CartesianController& c) {
-  r.Default("type", c.type, Enum(EnumSet{"controller type", {"differential_ik"}}),
-            "damped-least-squares differential IK onto a joint_position group's servos");
-  r.Required("drives_group", c.drives_group, Integer({.minimum = 0, .maximum = 5}),
-             "the joint_position group whose actuators the controller drives");
+  r.Default("type", c.type, Enum(EnumSet{"controller type", {"differential_ik", "mocap_weld"}}),
+            "differential_ik: damped least squares onto a joint_position group's servos; "
+            "mocap_weld: moves a mocap body welded to the hand (Meta-World)");
+  r.Default("drives_group", c.drives_group, Integer({.minimum = 0, .maximum = 5}),
+            "differential_ik: the joint_position group whose actuators it drives");
+  r.Optional("mocap_body", c.mocap_body, Name(), "mocap_weld: the mocap body it moves");
+  r.Optional("mocap_quat", c.mocap_quat, ListOf(Number(), {.min_items = 4}),
+             "mocap_weld: the mocap body's orientation, written every step (w x y z)");
   r.Required("site", c.site, Name(), "the MJCF site whose pose is commanded");
   r.Required("frame", c.frame, Enum(ControllerFrames()),
              "base (frame_body), world, or ee (the site; deltas only)");
@@ -212,6 +216,14 @@ std::string DescribeController(const ActionGroup& g, const RobotDescription& rob
   if (!g.controller) return "";
   const CartesianController& c = *g.controller;
   std::ostringstream out;
+  if (c.type == "mocap_weld") {
+    out << "mocap weld: mocap body " << c.mocap_body.value_or("?") << " moves by "
+        << c.position_scale << " m per unit";
+    if (c.action_clip) out << ", actions clipped to +-" << *c.action_clip;
+    if (g.arithmetic == "float32") out << ", in float32";
+    out << "; site " << c.site << " reports the pose";
+    return out.str();
+  }
   out << "differential IK (damped least squares, lambda " << c.damping << ", " << c.iterations
       << " iterations) at site " << c.site << " onto group " << c.drives_group << "'s "
       << robot.MovedJoints(g).size() << " joints; frame " << c.frame;
@@ -231,6 +243,7 @@ std::string DescribeController(const ActionGroup& g, const RobotDescription& rob
 
 std::vector<std::string> RobotDescription::MovedJoints(const ActionGroup& g) const {
   if (!g.controller) return g.joint_order();
+  if (g.controller->type == "mocap_weld") return {};  // it moves a mocap body, no joint
   const ActionGroup* driven = FindGroup(g.controller->drives_group);
   return driven != nullptr && !driven->controller ? driven->joint_order()
                                                   : std::vector<std::string>{};
@@ -308,6 +321,26 @@ LoadedRobot ParseRobot(const YamlDocument& document) {
         ctx.ErrorAtPath(
             gp + ".n_dof", "n_dof differs from the controller's action", std::to_string(g.n_dof),
             std::to_string(c.ActionDim()) + " (3 position + rotation '" + c.rotation + "')");
+      }
+      if (c.type == "mocap_weld") {
+        if (!c.mocap_body) {
+          ctx.ErrorAtPath(cp + ".mocap_body", "a mocap_weld controller names its mocap body",
+                          "nothing", "mocap_body: the MJCF mocap body welded to the hand");
+        }
+        if (c.mocap_quat && c.mocap_quat->size() != 4) {
+          ctx.ErrorAtPath(cp + ".mocap_quat", "a quaternion has four values",
+                          std::to_string(c.mocap_quat->size()) + " values", "[w, x, y, z]");
+        }
+        if (g.control_mode != "cartesian_delta" || c.rotation != "none" || c.frame != "world") {
+          ctx.ErrorAtPath(cp, "a mocap_weld controller takes a position delta in the world",
+                          g.control_mode + ", rotation " + c.rotation + ", frame " + c.frame,
+                          "cartesian_delta, rotation none, frame world");
+        }
+        if (g.n_dof != c.ActionDim()) {
+          ctx.ErrorAtPath(gp + ".n_dof", "n_dof differs from the controller's action",
+                          std::to_string(g.n_dof), std::to_string(c.ActionDim()));
+        }
+        continue;
       }
       const ActionGroup* driven = robot.FindGroup(c.drives_group);
       if (driven == nullptr || driven->control_mode != "joint_position" || driven->controller) {

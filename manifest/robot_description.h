@@ -72,9 +72,14 @@ struct CartesianController {
   // "differential_ik": damped least squares on the site's Jacobian, iterated from the measured
   // joints towards the commanded pose, with a null-space pull to a posture, each joint's step
   // bounded per control step and its target clamped to the joint's range.
+  // "mocap_weld": the command moves a mocap body that a weld equality ties to the hand, as
+  // Meta-World drives its Sawyer: mocap_pos += clip(action) * position_scale (in float32 for a
+  // float32 group), mocap_quat = `mocap_quat` every step; no joints, position only.
   std::string type = "differential_ik";
-  std::int64_t drives_group = 0;  // the joint_position group whose actuators it drives
-  std::string site;               // the MJCF site whose pose is commanded
+  std::int64_t drives_group = 0;          // differential_ik: the joint_position group it drives
+  std::optional<std::string> mocap_body;  // mocap_weld: the mocap body
+  std::optional<std::vector<double>> mocap_quat;  // mocap_weld: written every step (w x y z)
+  std::string site;                               // the MJCF site whose pose is commanded
   // Frame of positions and rotations: "base" (the MJCF body `frame_body`), "world", or "ee" (the
   // site itself; deltas only).
   std::string frame;

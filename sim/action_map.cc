@@ -88,7 +88,10 @@ ActionMap ActionMap::BuildAll(const mjModel& model, const manifest::RobotDescrip
   ActionMap map;
   const manifest::SceneSurface surface = ExtractSurface(model, "the compiled scene");
   for (const auto& group : robot.action_groups) {
-    if (!group.controller) AddGroup(model, surface, robot, group, map.dofs_, map.cartesian_);
+    // A differential-IK group is an alternative to the joint group it drives; a mocap group
+    // (Meta-World's hand) is the robot's only way to move its arm.
+    const bool alternative = group.controller && group.controller->type == "differential_ik";
+    if (!alternative) AddGroup(model, surface, robot, group, map.dofs_, map.cartesian_);
   }
   return map;
 }

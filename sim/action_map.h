@@ -51,8 +51,8 @@ class ActionMap {
   // actuator or joint is missing from the model (the checker rules this out first).
   static ActionMap Build(const mjModel& model, const manifest::RobotDescription& robot,
                          const std::vector<manifest::ActuatorBinding>& bindings);
-  // The robot's default mode, every group without a controller in file order (runs without a
-  // skill, e.g. `--embodiment`): a cartesian group is an alternative to the joints it drives.
+  // The robot's default mode, in file order (runs without a skill, e.g. `--embodiment`): every
+  // group but the differential-IK ones, which are alternatives to the joints they drive.
   static ActionMap BuildAll(const mjModel& model, const manifest::RobotDescription& robot);
 
   std::size_t dim() const { return dofs_.size(); }

@@ -91,6 +91,20 @@ CartesianController::CartesianController(const mjModel& model,
                   "' in the compiled scene");
     }
   }
+  float32_ = group.arithmetic == "float32";
+  if (spec_.type == "mocap_weld") {
+    const int body = mj_name2id(&model, mjOBJ_BODY, spec_.mocap_body.value_or("").c_str());
+    if (body < 0 || model.body_mocapid[body] < 0) {
+      throw Error(who + ": '" + spec_.mocap_body.value_or("") +
+                  (body < 0 ? "' is not a body" : "' is not a mocap body") + " in the scene");
+    }
+    mocap_ = model.body_mocapid[body];
+    if (spec_.mocap_quat) {
+      std::copy(spec_.mocap_quat->begin(), spec_.mocap_quat->end(), mocap_quat_.begin());
+    }
+    pool_.push_back(MakeScratch());
+    return;
+  }
   const manifest::ActionGroup* driven = robot.FindGroup(spec_.drives_group);
   if (driven == nullptr) {
     throw Error(who + ": no action group " + std::to_string(spec_.drives_group) + " to drive");
@@ -133,6 +147,9 @@ CartesianController::CartesianController(const CartesianController& other)
       rotation_dim_(other.rotation_dim_),
       site_(other.site_),
       frame_body_(other.frame_body_),
+      mocap_(other.mocap_),
+      float32_(other.float32_),
+      mocap_quat_(other.mocap_quat_),
       qpos_(other.qpos_),
       dofs_(other.dofs_),
       actuators_(other.actuators_),
@@ -200,6 +217,27 @@ void CartesianController::Frame(const Scratch& scratch, mjtNum rotation[9],
   }
 }
 
+int CartesianController::ApplyMocap(std::span<const double> command, mjData& data) const {
+  // Meta-World's set_xyz_action: the clipped action times the scale, in float32 for a float32
+  // action (NumPy 2 keeps a float32 array float32 against a Python float), onto mocap_pos.
+  const double clip = spec_.action_clip.value_or(1e30);
+  for (int k = 0; k < 3; ++k) {
+    const double value = command[static_cast<std::size_t>(k)];
+    double step = 0;
+    if (float32_) {
+      const float clipped = std::clamp(static_cast<float>(value), -static_cast<float>(clip),
+                                       static_cast<float>(clip));
+      step = static_cast<double>(clipped * static_cast<float>(spec_.position_scale));
+    } else {
+      step = std::clamp(value, -clip, clip) * spec_.position_scale;
+    }
+    data.mocap_pos[3 * mocap_ + k] += step;
+  }
+  for (int k = 0; k < 4; ++k)
+    data.mocap_quat[4 * mocap_ + k] = mocap_quat_[static_cast<std::size_t>(k)];
+  return 0;  // Apply counted the clips
+}
+
 int CartesianController::Apply(std::span<const double> command, mjData& data) const {
   int clipped = 0;
   double a[9] = {};
@@ -210,6 +248,7 @@ int CartesianController::Apply(std::span<const double> command, mjData& data) co
       ++clipped;
     }
   }
+  if (mocap_ >= 0) return clipped + ApplyMocap(command, data);
   const Lease lease(*this);
   Scratch& scratch = *lease;
   Load(scratch, data.qpos);

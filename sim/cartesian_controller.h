@@ -14,10 +14,13 @@
 // thread-safe and a call's result depends only on its arguments. A scratch is allocated only
 // when more calls run at once than ever before.
 //
+// A mocap_weld controller (Meta-World's Sawyer) instead moves a mocap body welded to the hand:
+// mocap_pos += clip(command) * scale, in float32 where the group says so, and sets mocap_quat.
+//
 // Failure modes: the constructor throws rsim::Error naming the group when the site, the base
-// body, a driven joint or a driven actuator is missing from the model, or
-// a driven DoF is not a hinge or slide (the checker reports these first). Apply never throws:
-// an unreachable command ends at the joint limits or the step bound.
+// body, the mocap body (or a body that is not mocap), a driven joint or a driven actuator is
+// missing from the model, or a driven DoF is not a hinge or slide (the checker reports these
+// first). Apply never throws: an unreachable command ends at the joint limits or the step bound.
 
 #include <array>
 #include <cstdint>
@@ -46,6 +49,7 @@ class CartesianController {
 
   std::size_t dim() const { return static_cast<std::size_t>(dim_); }
   bool is_delta() const { return delta_; }
+  bool is_mocap() const { return mocap_ >= 0; }
   int site_id() const { return site_; }
   const manifest::CartesianController& spec() const { return spec_; }
   // The driven joints' qpos and dof addresses, in the driven group's order.
@@ -88,6 +92,8 @@ class CartesianController {
   };
 
   std::unique_ptr<Scratch> MakeScratch() const;
+  // mocap_weld: Meta-World's set_xyz_action onto the mocap body. Returns 0 (Apply counts clips).
+  int ApplyMocap(std::span<const double> command, mjData& data) const;
   // Scratch kinematics at `qpos` (nq values).
   void Load(Scratch& s, const mjtNum* qpos) const;
   // The frame's rotation (world from frame, row-major) and origin in the scratch state.
@@ -99,7 +105,10 @@ class CartesianController {
   int dim_ = 0;
   int rotation_dim_ = 0;
   int site_ = -1;
-  int frame_body_ = -1;  // -1: world or ee
+  int frame_body_ = -1;   // -1: world or ee
+  int mocap_ = -1;        // mocap_weld: the mocap index (model.body_mocapid)
+  bool float32_ = false;  // the group's arithmetic is float32
+  std::array<double, 4> mocap_quat_{1, 0, 0, 0};
   std::vector<int> qpos_, dofs_, actuators_;
   std::vector<double> lo_, hi_, kp_, posture_;
   std::vector<bool> limited_;

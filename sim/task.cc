@@ -36,6 +36,7 @@ void ParseReferenceScene(ObjectReader& r, ReferenceSceneFields& s) {
 struct TaskFields {
   std::string scene = "scene.xml";
   std::string robot = "../robot.yaml";
+  std::optional<std::string> ledger;
   std::optional<ReferenceSceneFields> reference_scene;
 };
 
@@ -59,9 +60,40 @@ void ParseTaskFields(ObjectReader& r, TaskSpec& t, TaskFields& f) {
   r.Optional("reference_scene", f.reference_scene,
              manifest::ObjectOf<ReferenceSceneFields>("ReferenceScene", ParseReferenceScene),
              "the scene is another project's, as its package ships it");
+  r.Optional("ledger", f.ledger, manifest::String({.min_length = 1}),
+             "the reference's initial state per episode, relative to task.yaml");
+  r.Default("model_writes", t.model_writes, manifest::AnyMapping(),
+            "model values the reference writes before any episode: {eq_data: {INDEX: [...]}}");
 }
 
 }  // namespace
+
+void ApplyModelWrites(const TaskSpec& spec, mjModel& model) {
+  if (!spec.model_writes.contains("eq_data")) return;
+  for (const auto& [key, values] : spec.model_writes["eq_data"].items()) {
+    const std::string where = spec.file.string() + ": error: model_writes.eq_data." + key;
+    int index = -1;
+    try {
+      index = std::stoi(key);
+    } catch (const std::exception&) {
+      throw Error(where + ": not an equality index; expected 0 ... " +
+                  std::to_string(model.neq - 1));
+    }
+    if (index < 0 || index >= model.neq) {
+      throw Error(where + ": equality " + key + " is past the scene's " +
+                  std::to_string(model.neq) + " equalities");
+    }
+    // The reference may write fewer fields than this MuJoCo has (3.3.0 had 11); the rest keep
+    // their compiled values.
+    if (!values.is_array() || values.empty() || values.size() > mjNEQDATA) {
+      throw Error(where + ": expected 1 ... " + std::to_string(mjNEQDATA) + " numbers; got " +
+                  values.dump());
+    }
+    for (int k = 0; k < static_cast<int>(values.size()); ++k) {
+      model.eq_data[index * mjNEQDATA + k] = values[static_cast<std::size_t>(k)].get<double>();
+    }
+  }
+}
 
 int TaskSpec::Substeps(const mjModel& model) const {
   const double steps = 1.0 / (control_hz * model.opt.timestep);
@@ -126,6 +158,18 @@ TaskSpec LoadTaskSpec(const std::filesystem::path& task_yaml) {
                               spec.reference_scene->fetch
                         : std::string("scene file not found"),
                     spec.scene_xml.string(), "an MJCF file");
+  }
+  if (fields.ledger) {
+    spec.ledger = (folder / *fields.ledger).lexically_normal();
+    if (!std::filesystem::is_regular_file(*spec.ledger)) {
+      ctx.ErrorAtPath("ledger", "ledger not found", spec.ledger->string(), "a JSON file");
+    }
+  }
+  for (const auto& [key, value] : spec.model_writes.items()) {
+    if (key != "eq_data" || !value.is_object()) {
+      ctx.ErrorAtPath("model_writes." + key, "unknown model write", key,
+                      "eq_data: {INDEX: [numbers]}");
+    }
   }
   if (!std::filesystem::is_regular_file(spec.robot_file)) {
     ctx.ErrorAtPath("robot", "robot file not found", spec.robot_file.string(), "a robot.yaml");

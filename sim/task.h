@@ -43,6 +43,12 @@ struct TaskSpec {
   nlohmann::json randomize;  // ranges, e.g. {"cube_x": [0, 0.2], ...}
   // Set when the scene is another project's, loaded as its package ships it (gym-aloha's).
   std::optional<ReferenceScene> reference_scene;
+  // An initial-state ledger (resolved): the reference's own state after each episode's reset,
+  // written by a script that runs the reference (Meta-World's), which the task's reset loads.
+  std::optional<std::filesystem::path> ledger;
+  // Model values the reference writes before any episode, applied once when the model is loaded
+  // (ApplyModelWrites): {"eq_data": {"0": [11 numbers]}} (Meta-World's reset_mocap_welds).
+  nlohmann::json model_writes;
 
   // Physics steps per control step: round(1 / (control_hz * timestep)). Throws rsim::Error if
   // the control period is not a whole number of physics steps.
@@ -56,6 +62,10 @@ struct TaskSpec {
 
 // Parses task.yaml. Throws rsim::InputError (file:line:col) on bad input.
 TaskSpec LoadTaskSpec(const std::filesystem::path& task_yaml);
+
+// Writes spec.model_writes into `model` (once, right after loading, before any mjData is made).
+// Throws rsim::Error naming task.yaml for an equality index past the model's or a wrong length.
+void ApplyModelWrites(const TaskSpec& spec, mjModel& model);
 
 class Task {
  public:

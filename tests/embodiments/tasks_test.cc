@@ -59,6 +59,16 @@ std::string BuildError(const sim::TaskSpec& spec, const mjModel& model, const Ta
   return "";
 }
 
+// A task's model as the session loads it: a reference scene confined to its package, and the
+// model values the reference writes before any episode (Meta-World's welds).
+sim::ModelPtr LoadTaskModel(const sim::TaskSpec& spec) {
+  sim::ModelPtr model = sim::LoadModel(
+      spec.scene_xml, spec.reference_scene ? spec.reference_scene->root : fs::path());
+  sim::ApplyModelWrites(spec, *model);
+  return model;
+}
+
+// Seeds every task takes: a ledger task (Meta-World's) knows only its suite's, 1000 + i.
 class TaskTest : public ::testing::TestWithParam<TaskName> {};
 
 TEST_P(TaskTest, ItsFolderNamesItAndItsExpert) {
@@ -73,7 +83,7 @@ TEST_P(TaskTest, ItsFolderNamesItAndItsExpert) {
 
 TEST_P(TaskTest, SceneLoadsHoldsStillAndRendersEveryCamera) {
   const sim::TaskSpec spec = sim::LoadTaskSpec(TaskFile(GetParam()));
-  const sim::ModelPtr model = sim::LoadModel(spec.scene_xml);
+  const sim::ModelPtr model = LoadTaskModel(spec);
   const manifest::LoadedRobot robot = manifest::LoadRobot(spec.robot_file);
   for (const auto& check : manifest::VerifyRobotAgainstScene(
            robot.robot, sim::ExtractSurface(*model, spec.scene_xml.string()))) {
@@ -82,7 +92,7 @@ TEST_P(TaskTest, SceneLoadsHoldsStillAndRendersEveryCamera) {
   }
   const auto task = Registration(GetParam()).create(spec, *model);
   sim::DataPtr data(mj_makeData(model.get()));
-  task->Reset(*model, *data, /*seed=*/0);
+  task->Reset(*model, *data, /*seed=*/1000);
   const int steps = static_cast<int>(std::round(1.0 / model->opt.timestep));
   for (int i = 0; i < steps; ++i) mj_step(model.get(), data.get());
   for (int w = 0; w < mjNWARNING; ++w) {
@@ -105,7 +115,7 @@ TEST_P(TaskTest, SceneLoadsHoldsStillAndRendersEveryCamera) {
 
 TEST_P(TaskTest, ChecksItsKeyframeWhenBuilt) {
   sim::TaskSpec spec = sim::LoadTaskSpec(TaskFile(GetParam()));
-  const sim::ModelPtr model = sim::LoadModel(spec.scene_xml);
+  const sim::ModelPtr model = LoadTaskModel(spec);
   EXPECT_EQ(BuildError(spec, *model, GetParam()), "");
   if (spec.keyframe.empty()) {
     // Only a reference task resets without one: it writes the whole state as its reference does.
@@ -118,7 +128,7 @@ TEST_P(TaskTest, ChecksItsKeyframeWhenBuilt) {
 
 TEST_P(TaskTest, ResetDependsOnTheSeedAlone) {
   const sim::TaskSpec spec = sim::LoadTaskSpec(TaskFile(GetParam()));
-  const sim::ModelPtr model = sim::LoadModel(spec.scene_xml);
+  const sim::ModelPtr model = LoadTaskModel(spec);
   const auto task = Registration(GetParam()).create(spec, *model);
   sim::DataPtr a(mj_makeData(model.get())), b(mj_makeData(model.get()));
   auto state = [&](mjData& d) {
@@ -127,12 +137,12 @@ TEST_P(TaskTest, ResetDependsOnTheSeedAlone) {
     s.insert(s.end(), d.ctrl, d.ctrl + model->nu);
     return s;
   };
-  task->Reset(*model, *a, 1234);
+  task->Reset(*model, *a, 1000);
   for (int i = 0; i < 50; ++i) mj_step(model.get(), a.get());  // whatever came before is gone
-  task->Reset(*model, *a, 1234);
-  task->Reset(*model, *b, 1234);
+  task->Reset(*model, *a, 1000);
+  task->Reset(*model, *b, 1000);
   EXPECT_EQ(state(*a), state(*b));
-  task->Reset(*model, *b, 1235);
+  task->Reset(*model, *b, 1001);
   EXPECT_NE(state(*a), state(*b));
 }
 

@@ -113,6 +113,27 @@ TEST_F(CheckTest, ThePandaBindsTheModeEachSkillDeclares) {
                               "joint3, joint4, joint5, joint6, joint7; bind one mode per joint"));
 }
 
+// A reference task brings its own scene and robot file: Meta-World's Sawyer, whose 4-D action
+// (mocap delta and grip) smolvla-metaworld declares; rsim's own Sawyer has no such group.
+TEST_F(CheckTest, ATaskChecksAgainstItsOwnSceneAndRobot) {
+  std::ostringstream out;
+  CheckOptions options;
+  options.skill = "smolvla-metaworld";
+  options.embodiment = "sawyer";
+  options.task = "reach_metaworld";
+  EXPECT_EQ(CheckCommand(Workspace::Discover(), options, out), kExitOk) << out.str();
+  EXPECT_THAT(out.str(),
+              AllOf(HasSubstr("compatible: OpenRAL/rskill-smolvla-metaworld on sawyer_metaworld"),
+                    HasSubstr("found mocap weld: mocap body mocap moves by 0.01 m per unit, "
+                              "actions clipped to +-1, in float32"),
+                    HasSubstr("action dim 4")));
+  std::ostringstream own;
+  options.task.clear();
+  EXPECT_EQ(CheckCommand(Workspace::Discover(), options, own), kExitMismatch);
+  EXPECT_THAT(own.str(), HasSubstr("FAIL actuators_required[0] cartesian_delta: n_dof; expected 3; "
+                                   "found 6 in group 3"));
+}
+
 // gym-aloha's own scene, as its wheel ships it (scripts/fetch_gym_aloha.sh unpacks it at set-up),
 // checked as a new user would: `rsim check --scene ... --robot ...`. Its actuators have no names
 // or groups, and each gripper is two fingers; the robot file binds them by joint.

@@ -201,5 +201,28 @@ TEST_F(RobotDescriptionTest, CartesianGroupRules) {
                         "moving ee frame"));
 }
 
+TEST_F(RobotDescriptionTest, AMocapWeldControllerTakesAWorldPositionDelta) {
+  const std::string mocap =
+      "action_groups: [{group: 1, control_mode: cartesian_delta, vla_action_key: action, n_dof: "
+      "3, arithmetic: float32, controller: {type: mocap_weld, mocap_body: mocap, mocap_quat: [1, "
+      "0, 1, 0], site: tool, frame: world, rotation: none, position_scale: 0.01, action_clip: "
+      "1}}]";
+  const LoadedRobot loaded = Parse(WithKey(kRobot, "action_groups", mocap));
+  const ActionGroup& g = loaded.robot.action_groups[0];
+  EXPECT_TRUE(loaded.robot.MovedJoints(g).empty());  // it moves a body, no joint
+  EXPECT_EQ(DescribeController(g, loaded.robot),
+            "mocap weld: mocap body mocap moves by 0.01 m per unit, actions clipped to +-1, in "
+            "float32; site tool reports the pose");
+  EXPECT_THAT(ErrorOf(WithKey(kRobot, "action_groups",
+                              "action_groups: [{group: 1, control_mode: cartesian_delta, "
+                              "vla_action_key: action, n_dof: 6, controller: {type: mocap_weld, "
+                              "site: tool, frame: base, frame_body: b, rotation: axis_angle}}]")),
+              AllOf(HasSubstr("action_groups[0].controller.mocap_body: a mocap_weld controller "
+                              "names its mocap body"),
+                    HasSubstr("action_groups[0].controller: a mocap_weld controller takes a "
+                              "position delta in the world; got cartesian_delta, rotation "
+                              "axis_angle, frame base")));
+}
+
 }  // namespace
 }  // namespace rsim::manifest
