@@ -56,12 +56,23 @@ xvla-libero:
   compatible: [franka_panda]
   default_reasons: [embodiment]
   reasons: *libero_reasons
+# Meta-World's 4-D action binds the Sawyer of Meta-World's own scenes
+# (embodiments/sawyer/metaworld_robot.yaml, `rsim check --embodiment sawyer --task
+# reach_metaworld`), not rsim's joint-position Sawyer, whose cartesian group is 6-D in the base
+# frame and whose gripper group does not exist: compatible with no embodiment's own robot file.
 smolvla-metaworld:
-  compatible: [sawyer]
-  default_reasons: [embodiment]  # no action contract (see its manifest); camera1 exists widely
+  compatible: []
+  # Every embodiment's own robot lacks a 3-D world-frame delta; the tag rules out all but sawyer.
+  default_reasons: ["actuators_required[0] cartesian_delta"]
   reasons:
-    aloha: [sensor observation.images.camera1]
-    pusht: [sensor observation.images.camera1]
+    aloha: [embodiment, sensor observation.images.camera1, "actuators_required[1] gripper_position"]
+    pusht: [embodiment, sensor observation.images.camera1]
+    sawyer: ["actuators_required[1] gripper_position", action_contract]
+scripted-sawyer-metaworld:
+  compatible: []
+  default_reasons: ["actuators_required[0] cartesian_delta"]
+  reasons:
+    sawyer: ["actuators_required[1] gripper_position"]
 # rsim's scripted experts as skills, one per task: the tag alone rules out the other embodiments,
 # and a skill that binds a gripper_position group also fails where the robot offers none.
 scripted-franka-panda-pick-place:

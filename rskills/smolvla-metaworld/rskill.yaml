@@ -13,12 +13,21 @@ sensors_required:
     vla_feature_key: observation.images.camera1
     min_width: 224
     min_height: 224
-# ADR-0013's table: joint_position, width and key from the sawyer robot file. The action_contract
-# below is an end-effector xyz delta plus gripper; reconciling the two is the ADR-0036 follow-up.
+# Meta-World's action, which the checkpoint emits: an xyz delta of the hand through the mocap
+# weld (float32, times 1/100 m) and a grip effort, -1 open .. +1 closed (4-D). It binds
+# embodiments/sawyer/metaworld_robot.yaml, the Sawyer of Meta-World's own scenes; rsim's own
+# joint-position Sawyer has no such group.
 actuators_required:
-  - kind: joint_position
+  - kind: cartesian_delta
+    n_dof: 3
+    control_mode_semantics:
+      mode: delta
+      reference_frame: world
+  - kind: gripper_position
+    n_dof: 1
     control_mode_semantics:
       mode: absolute
+      gripper_convention: normalized_open_symmetric
 runtime: pytorch
 quantization:
   dtype: fp32
@@ -40,7 +49,10 @@ description: >-
   and does not run them in-process.
 actions: [pick_and_place, push, open, close, generalist]
 scenes: [tabletop]
-# No action_contract: the upstream checkpoint emits Meta-World's 4-D action (end-effector xyz
-# delta via mocap, plus gripper), which rsim's joint-position Sawyer does not execute. The ADR's
-# joint_position declaration above stands (7 DoF, auto-filled from the sawyer robot file); the
-# former `action_contract: {dim: 4, representation: delta_ee_3d_plus_gripper}` contradicted it.
+# The Meta-World tasks rsim runs on Meta-World's own scenes (its other MT10 tasks are not in rsim
+# yet); the gate checks the skill against their robot file.
+evaluated_tasks: [reach_metaworld, push_metaworld, pick_place_metaworld]
+# The checkpoint's 4-D action, as actuators_required above binds it (3 + 1).
+action_contract:
+  dim: 4
+  representation: delta_ee_3d_plus_gripper

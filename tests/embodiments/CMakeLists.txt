@@ -13,6 +13,8 @@ rsim_add_test(ur_test SRCS ur_test.cc LIBS rsim::eval)
 rsim_add_test(widowx_test SRCS widowx_test.cc LIBS rsim::eval)
 # gym-aloha's own episodes, replayed step for step on its own scene (issue 23).
 rsim_add_test(gym_aloha_parity_test SRCS gym_aloha_parity_test.cc LIBS rsim::eval)
+# Meta-World's own episodes, replayed on its own scene from its ledger (issue 25).
+rsim_add_test(metaworld_parity_test SRCS metaworld_parity_test.cc LIBS rsim::embodiments)
 
 # The recipe of docs/adding-an-embodiment.md, proven: a throw-away embodiment that is nothing but
 # its folder under tests/testdata/embodiments/ goes through the same folder scan and generated

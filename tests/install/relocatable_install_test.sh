@@ -33,9 +33,14 @@ reference_log=$scratch/reference.log
   --episodes 1) >"$reference_log" 2>&1 ||
   { cat "$reference_log"; fail "the gym-aloha task failed from the moved install"; }
 grep -q "success 1/1" "$reference_log" || { cat "$reference_log"; fail "its episode did not succeed"; }
+# And a Meta-World task: its scenes, hash list and ledger installed with it.
+(cd / && env -i "$rsim" run --embodiment sawyer --task reach_metaworld --policy scripted \
+  --episodes 1) >"$reference_log" 2>&1 ||
+  { cat "$reference_log"; fail "the Meta-World task failed from the moved install"; }
+grep -q "success 1/1" "$reference_log" || { cat "$reference_log"; fail "its episode did not succeed"; }
 
 # No source or build path compiled in.
 if strings "$rsim" | grep -F -e "$source" -e "$build_abs"; then
   fail "the installed binary names the source or build tree (above)"
 fi
-echo "relocatable install: ran act-aloha and the gym-aloha task from /, listed $listed suites, no source path in the binary"
+echo "relocatable install: ran act-aloha, the gym-aloha and a Meta-World task from /, listed $listed suites, no source path in the binary"
