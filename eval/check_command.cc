@@ -44,29 +44,29 @@ manifest::CompatibilityReport RunCheck(const Workspace& ws, const CheckOptions& 
     robot_file = options.robot;
     scene_file = options.scene;
   }
-  std::filesystem::path scene_root = std::filesystem::path(options.scene).parent_path();
   std::optional<sim::TaskSpec> task;
+  std::filesystem::path embodiment_dir;
   if (options.scene.empty()) {
     const std::string embodiment = ChooseEmbodiment(ws, skill.manifest, options.embodiment);
-    robot_file = ws.EmbodimentDir(embodiment) / "robot.yaml";
+    embodiment_dir = ws.EmbodimentDir(embodiment);
+    robot_file = embodiment_dir / "robot.yaml";
     if (!options.task.empty()) {
       ws.embodiments().FindTask(embodiment, options.task);  // throws, listing the tasks
-      task = sim::LoadTaskSpec(ws.EmbodimentDir(embodiment) / options.task / "task.yaml");
+      task = sim::LoadTaskSpec(embodiment_dir / options.task / "task.yaml");
       robot_file = task->robot_file;
       scene_file = task->scene_xml;
-      scene_root =
-          task->reference_scene ? task->reference_scene->root : ws.EmbodimentDir(embodiment);
     }
   } else if (!options.task.empty()) {
     ThrowInputError("--task", "a task brings its own scene", "--task or --scene/--robot, not both");
   }
   const manifest::LoadedRobot robot = manifest::LoadRobot(robot_file);
-  if (scene_file.empty()) {
-    scene_file = robot.mjcf_path;
-    scene_root = robot.file.parent_path();
-  }
-  sim::ModelPtr model = sim::LoadModel(scene_file, scene_root);
-  if (task) sim::ApplyModelWrites(*task, *model);
+  if (scene_file.empty()) scene_file = robot.mjcf_path;
+  // A task's scene loads as the session loads it; a robot's or a custom rig's from its folder.
+  const sim::ModelPtr model =
+      task ? sim::LoadTaskModel(*task, embodiment_dir)
+           : sim::LoadModel(scene_file, options.scene.empty()
+                                            ? robot.file.parent_path()
+                                            : std::filesystem::path(options.scene).parent_path());
   const manifest::SceneSurface surface = sim::ExtractSurface(*model, scene_file.string());
   manifest::RenderRequest render{options.width, options.height};
   return manifest::CheckCompatibility(skill.manifest, robot.robot, surface, render);

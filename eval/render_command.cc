@@ -24,8 +24,7 @@ int RenderStillCommand(const Workspace& ws, const RenderStillOptions& options, s
   const std::filesystem::path folder = ws.EmbodimentDir(options.embodiment);
   const sim::TaskSpec spec = sim::LoadTaskSpec(folder / task_name / "task.yaml");
   const manifest::LoadedRobot robot = manifest::LoadRobot(spec.robot_file);
-  sim::ModelPtr model = sim::LoadModel(spec.scene_xml, folder);
-  sim::ApplyModelWrites(spec, *model);
+  const sim::ModelPtr model = sim::LoadTaskModel(spec, folder);
   if (robot.robot.cameras.empty()) throw Error("robot '" + robot.robot.name + "' has no camera");
   const manifest::CameraDescription* camera = options.camera.empty()
                                                   ? &robot.robot.cameras.front()

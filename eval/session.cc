@@ -172,13 +172,8 @@ std::unique_ptr<Session> Session::Open(const Workspace& ws, const SessionOptions
   s->LoadSkillAndTask(ws, options);
   const manifest::Manifest* m = s->skill_ ? &s->skill_->manifest : nullptr;
   // The scene, checked against the skill before any control is applied.
-  if (s->spec_.reference_scene) {
-    VerifyReferenceScene(*s->spec_.reference_scene);
-    s->model_ = sim::LoadModel(s->spec_.scene_xml, s->spec_.reference_scene->root);
-  } else {
-    s->model_ = sim::LoadModel(s->spec_.scene_xml, s->embodiment_dir_);
-  }
-  sim::ApplyModelWrites(s->spec_, *s->model_);  // before any task or mjData reads the model
+  if (s->spec_.reference_scene) VerifyReferenceScene(*s->spec_.reference_scene);
+  s->model_ = sim::LoadTaskModel(s->spec_, s->embodiment_dir_);
   // A skill whose own policy is an ONNX export: the model is loaded first because its image
   // inputs decide the render size (unless --width/--height say otherwise).
   const bool onnx_policy = m != nullptr && m->runtime == "onnx" &&

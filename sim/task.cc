@@ -1,5 +1,7 @@
 #include "sim/task.h"
 
+#include "sim/scene.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -93,6 +95,13 @@ void ApplyModelWrites(const TaskSpec& spec, mjModel& model) {
       model.eq_data[index * mjNEQDATA + k] = values[static_cast<std::size_t>(k)].get<double>();
     }
   }
+}
+
+ModelPtr LoadTaskModel(const TaskSpec& spec, const std::filesystem::path& own_root) {
+  ModelPtr model =
+      LoadModel(spec.scene_xml, spec.reference_scene ? spec.reference_scene->root : own_root);
+  ApplyModelWrites(spec, *model);
+  return model;
 }
 
 int TaskSpec::Substeps(const mjModel& model) const {

@@ -14,6 +14,8 @@
 #include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
 
+#include "sim/mujoco_ptr.h"
+
 namespace rsim::sim {
 
 // A scene that is not rsim's: the package it comes from, where a set-up script unpacked it, and
@@ -66,6 +68,11 @@ TaskSpec LoadTaskSpec(const std::filesystem::path& task_yaml);
 // Writes spec.model_writes into `model` (once, right after loading, before any mjData is made).
 // Throws rsim::Error naming task.yaml for an equality index past the model's or a wrong length.
 void ApplyModelWrites(const TaskSpec& spec, mjModel& model);
+
+// A task's model as every caller needs it: its scene confined to the reference package's root
+// (a reference scene) or to `own_root` (rsim's scenes; empty: unconfined), then ApplyModelWrites.
+// Throws as LoadModel and ApplyModelWrites.
+ModelPtr LoadTaskModel(const TaskSpec& spec, const std::filesystem::path& own_root);
 
 class Task {
  public:

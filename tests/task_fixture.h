@@ -25,17 +25,11 @@ struct TaskFixture {
       : registration(embodiments::Builtin().FindTask(embodiment, task_name)),
         spec(sim::LoadTaskSpec(std::filesystem::path(RSIM_SOURCE_DIR) / "embodiments" /
                                std::string(embodiment) / std::string(task_name) / "task.yaml")),
-        model(LoadPrepared(spec)),
+        model(sim::LoadTaskModel(spec, {})),
         robot(manifest::LoadRobot(spec.robot_file)),
         actions(sim::ActionMap::BuildAll(*model, robot.robot)),
         task(registration.create(spec, *model)),
         substeps(spec.Substeps(*model)) {}
-
-  static sim::ModelPtr LoadPrepared(const sim::TaskSpec& spec) {
-    sim::ModelPtr m = sim::LoadModel(spec.scene_xml);
-    sim::ApplyModelWrites(spec, *m);
-    return m;
-  }
 
   policies::PolicyContext context() const {
     return {*model, spec, actions, nullptr, nullptr, nullptr, registration.expert.create};

@@ -72,10 +72,15 @@ Ledger ReadLedger(const nlohmann::json& j, const std::filesystem::path& file);
 
 }  // namespace
 
-const LedgerEntry& Ledger::ForSeed(std::uint64_t seed) const {
+const LedgerEntry* Ledger::Find(std::uint64_t seed) const {
   for (const LedgerEntry& e : entries) {
-    if (e.seed == seed) return e;
+    if (e.seed == seed) return &e;
   }
+  return nullptr;
+}
+
+const LedgerEntry& Ledger::ForSeed(std::uint64_t seed) const {
+  if (const LedgerEntry* e = Find(seed)) return *e;
   const std::string range = entries.empty() ? "none"
                                             : std::to_string(entries.front().seed) + " ... " +
                                                   std::to_string(entries.back().seed);

@@ -51,6 +51,8 @@ struct Ledger {
   // The entry of the episode with `seed`. Throws rsim::Error naming the ledger and the seeds it
   // holds.
   const LedgerEntry& ForSeed(std::uint64_t seed) const;
+  // The same, or null.
+  const LedgerEntry* Find(std::uint64_t seed) const;
 };
 
 // Reads a ledger. Throws rsim::Error naming the file and the field on a malformed one.

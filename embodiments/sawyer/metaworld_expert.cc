@@ -45,13 +45,16 @@ class Expert : public policies::scripted::ScriptedExpert {
     }
   }
 
-  void Reset(std::uint64_t seed) override { seed_ = seed; }
+  void Reset(std::uint64_t seed) override {
+    seed_ = seed;
+    entry_ = ledger_.Find(seed);
+  }
 
   void Act(const policies::Observation& observation, policies::ActionChunk& chunk) override {
     const mjData& data = Privileged(observation);
     // The goal is in Meta-World's observation (obs[-3:]); here it is the episode's ledger entry.
     // A seed the ledger lacks throws here, and the runner records a policy error.
-    const std::array<double, 3> goal = ledger_.ForSeed(seed_).goal;
+    const std::array<double, 3> goal = (entry_ ? *entry_ : ledger_.ForSeed(seed_)).goal;
     Observed o;
     for (std::size_t k = 0; k < 3; ++k) {
       o.hand[k] = std::clamp(data.xpos[3 * hand_ + static_cast<int>(k)], kHandLow[k], kHandHigh[k]);
@@ -76,6 +79,7 @@ class Expert : public policies::scripted::ScriptedExpert {
   int hand_, object_, right_claw_, left_claw_;
   Ledger ledger_;
   std::uint64_t seed_ = 0;
+  const LedgerEntry* entry_ = nullptr;  // the episode's, looked up at Reset
 };
 
 }  // namespace

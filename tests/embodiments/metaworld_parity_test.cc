@@ -60,9 +60,8 @@ GapBounds GapBoundsOf(const std::string& task) {
 struct Loaded {
   explicit Loaded(const std::string& task_name)
       : spec(sim::LoadTaskSpec(kRoot / "embodiments/sawyer" / task_name / "task.yaml")),
-        model(sim::LoadModel(spec.scene_xml, spec.reference_scene->root)),
+        model(sim::LoadTaskModel(spec, {})),
         robot(manifest::LoadRobot(spec.robot_file).robot) {
-    sim::ApplyModelWrites(spec, *model);
     actions = std::make_unique<sim::ActionMap>(sim::ActionMap::BuildAll(*model, robot));
     task = Builtin().FindTask("sawyer", task_name).create(spec, *model);
     data.reset(mj_makeData(model.get()));

@@ -59,15 +59,6 @@ std::string BuildError(const sim::TaskSpec& spec, const mjModel& model, const Ta
   return "";
 }
 
-// A task's model as the session loads it: a reference scene confined to its package, and the
-// model values the reference writes before any episode (Meta-World's welds).
-sim::ModelPtr LoadTaskModel(const sim::TaskSpec& spec) {
-  sim::ModelPtr model = sim::LoadModel(
-      spec.scene_xml, spec.reference_scene ? spec.reference_scene->root : fs::path());
-  sim::ApplyModelWrites(spec, *model);
-  return model;
-}
-
 // Seeds every task takes: a ledger task (Meta-World's) knows only its suite's, 1000 + i.
 class TaskTest : public ::testing::TestWithParam<TaskName> {};
 
@@ -83,7 +74,7 @@ TEST_P(TaskTest, ItsFolderNamesItAndItsExpert) {
 
 TEST_P(TaskTest, SceneLoadsHoldsStillAndRendersEveryCamera) {
   const sim::TaskSpec spec = sim::LoadTaskSpec(TaskFile(GetParam()));
-  const sim::ModelPtr model = LoadTaskModel(spec);
+  const sim::ModelPtr model = sim::LoadTaskModel(spec, {});
   const manifest::LoadedRobot robot = manifest::LoadRobot(spec.robot_file);
   for (const auto& check : manifest::VerifyRobotAgainstScene(
            robot.robot, sim::ExtractSurface(*model, spec.scene_xml.string()))) {
@@ -115,7 +106,7 @@ TEST_P(TaskTest, SceneLoadsHoldsStillAndRendersEveryCamera) {
 
 TEST_P(TaskTest, ChecksItsKeyframeWhenBuilt) {
   sim::TaskSpec spec = sim::LoadTaskSpec(TaskFile(GetParam()));
-  const sim::ModelPtr model = LoadTaskModel(spec);
+  const sim::ModelPtr model = sim::LoadTaskModel(spec, {});
   EXPECT_EQ(BuildError(spec, *model, GetParam()), "");
   if (spec.keyframe.empty()) {
     // Only a reference task resets without one: it writes the whole state as its reference does.
@@ -128,7 +119,7 @@ TEST_P(TaskTest, ChecksItsKeyframeWhenBuilt) {
 
 TEST_P(TaskTest, ResetDependsOnTheSeedAlone) {
   const sim::TaskSpec spec = sim::LoadTaskSpec(TaskFile(GetParam()));
-  const sim::ModelPtr model = LoadTaskModel(spec);
+  const sim::ModelPtr model = sim::LoadTaskModel(spec, {});
   const auto task = Registration(GetParam()).create(spec, *model);
   sim::DataPtr a(mj_makeData(model.get())), b(mj_makeData(model.get()));
   auto state = [&](mjData& d) {
