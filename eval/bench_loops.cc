@@ -21,8 +21,9 @@ namespace {
 class BareStepper {
  public:
   BareStepper(const Session& session)
-      : model_(session.model()),
-        task_(session.task().create(session.spec(), session.model())),
+      : task_(session.task().create(session.spec(), session.model())),
+        own_model_(task_->WritesModelAtReset() ? sim::CopyModel(session.model()) : nullptr),
+        model_(own_model_ ? *own_model_ : session.model()),
         data_(mj_makeData(&model_)),
         steps_(session.rollout().max_steps),
         substeps_(session.rollout().substeps) {}
@@ -30,6 +31,7 @@ class BareStepper {
   // Returns the physics steps taken.
   std::int64_t Run(std::uint64_t seed) {
     mjData* d = data_.get();
+    if (own_model_) task_->ResetModel(*own_model_, seed);
     task_->Reset(model_, *d, seed);
     for (int step = 0; step < steps_; ++step) {
       for (int s = 0; s < substeps_; ++s) mj_step(&model_, d);
@@ -38,8 +40,9 @@ class BareStepper {
   }
 
  private:
-  const mjModel& model_;
   std::unique_ptr<sim::Task> task_;
+  sim::ModelPtr own_model_;  // for a task that writes its model at reset
+  const mjModel& model_;
   sim::DataPtr data_;
   int steps_;
   int substeps_;

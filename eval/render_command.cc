@@ -37,6 +37,7 @@ int RenderStillCommand(const Workspace& ws, const RenderStillOptions& options, s
   }
   const auto task = registered.create(spec, *model);
   sim::DataPtr data(mj_makeData(model.get()));
+  task->ResetModel(*model, options.seed);  // the model is this command's own
   task->Reset(*model, *data, options.seed);
 
   const sim::RendererChoice choice = options.renderer == "gpu"   ? sim::RendererChoice::kGpu

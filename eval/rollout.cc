@@ -74,13 +74,14 @@ Interval WilsonInterval(int successes, int trials, double z) {
 EpisodeRunner::EpisodeRunner(const mjModel& model, const sim::Task& task,
                              const sim::ActionMap& actions, policies::Policy& policy,
                              FrameSource* frames, RolloutConfig config)
-    : model_(model),
+    : own_model_(task.WritesModelAtReset() ? sim::CopyModel(model) : nullptr),
+      model_(own_model_ ? *own_model_ : model),
       task_(task),
       actions_(actions),
       policy_(policy),
       frames_(frames),
       config_(config),
-      data_(mj_makeData(&model)),
+      data_(mj_makeData(&model_)),
       state_(actions.dim()),
       action_(actions.dim()),
       schedule_(config.chunks) {}
@@ -160,6 +161,7 @@ bool EpisodeRunner::ResetTask(std::uint64_t seed, EpisodeResult& result) {
   // Task code is C++ and may throw: it runs outside any jump region and wraps its own MuJoCo
   // calls (sim::Forward), whose errors arrive here as sim::MujocoError.
   try {
+    if (own_model_) task_.ResetModel(*own_model_, seed);
     task_.Reset(model_, *data_, seed);
     result.reset_draws = task_.ResetDraws(seed);
     return true;

@@ -133,7 +133,9 @@ struct RolloutConfig {
 class EpisodeRunner {
  public:
   // `model`, `task`, `actions`, `policy` and `frames` must outlive the runner. `frames` may be
-  // null (physics-only episodes).
+  // null (physics-only episodes). A task that writes its model at reset gets the runner's own
+  // copy of `model` (Task::WritesModelAtReset); `frames` may still draw with `model`, because
+  // the renderer takes every pose from the mjData. Throws rsim::Error when the copy fails.
   EpisodeRunner(const mjModel& model, const sim::Task& task, const sim::ActionMap& actions,
                 policies::Policy& policy, FrameSource* frames, RolloutConfig config);
 
@@ -154,7 +156,8 @@ class EpisodeRunner {
   bool CallPolicy(int step, std::span<const policies::ImageView> images, EpisodeResult& result);
   bool StepPhysics(int step, EpisodeResult& result);
 
-  const mjModel& model_;
+  sim::ModelPtr own_model_;  // set for a task that writes its model at reset
+  const mjModel& model_;     // *own_model_ when set, else the caller's
   const sim::Task& task_;
   const sim::ActionMap& actions_;
   policies::Policy& policy_;

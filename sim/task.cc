@@ -104,6 +104,12 @@ ModelPtr LoadTaskModel(const TaskSpec& spec, const std::filesystem::path& own_ro
   return model;
 }
 
+ModelPtr CopyModel(const mjModel& model) {
+  ModelPtr copy(mj_copyModel(nullptr, &model));
+  if (!copy) throw Error("MuJoCo could not copy the model (out of memory?)");
+  return copy;
+}
+
 int TaskSpec::Substeps(const mjModel& model) const {
   const double steps = 1.0 / (control_hz * model.opt.timestep);
   const double rounded = std::round(steps);

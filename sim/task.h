@@ -74,12 +74,24 @@ void ApplyModelWrites(const TaskSpec& spec, mjModel& model);
 // Throws as LoadModel and ApplyModelWrites.
 ModelPtr LoadTaskModel(const TaskSpec& spec, const std::filesystem::path& own_root);
 
+// A copy of `model` that its holder may write (Task::ResetModel). Throws rsim::Error when MuJoCo
+// cannot allocate it.
+ModelPtr CopyModel(const mjModel& model);
+
 class Task {
  public:
   virtual ~Task() = default;
   // Puts `data` in the initial state of the episode with `seed`: the keyframe, object poses
   // drawn from the seed (and nothing else), ctrl at the keyframe's, then mj_forward.
   virtual void Reset(const mjModel& model, mjData& data, std::uint64_t seed) const = 0;
+  // Whether the episode's model differs from the loaded one: the reference writes model fields
+  // at reset (Meta-World moves its drawer, door, window and goal marker by body_pos and
+  // site_pos). Callers of such a task keep a model of their own per mjData (CopyModel) and call
+  // ResetModel on it before Reset; EpisodeRunner does.
+  virtual bool WritesModelAtReset() const { return false; }
+  // Writes the model fields of the episode with `seed` into `model`, the caller's own copy.
+  // Throws rsim::Error as Reset does for a seed it cannot reset to.
+  virtual void ResetModel(mjModel& /*model*/, std::uint64_t /*seed*/) const {}
   // The reward of the current state, in [0, max_reward()].
   virtual double Reward(const mjModel& model, const mjData& data) const = 0;
   virtual double max_reward() const = 0;

@@ -83,6 +83,7 @@ TEST_P(TaskTest, SceneLoadsHoldsStillAndRendersEveryCamera) {
   }
   const auto task = Registration(GetParam()).create(spec, *model);
   sim::DataPtr data(mj_makeData(model.get()));
+  task->ResetModel(*model, /*seed=*/1000);  // this test's own model
   task->Reset(*model, *data, /*seed=*/1000);
   const int steps = static_cast<int>(std::round(1.0 / model->opt.timestep));
   for (int i = 0; i < steps; ++i) mj_step(model.get(), data.get());
@@ -126,14 +127,20 @@ TEST_P(TaskTest, ResetDependsOnTheSeedAlone) {
     std::vector<double> s(d.qpos, d.qpos + model->nq);
     s.insert(s.end(), d.mocap_pos, d.mocap_pos + 3 * model->nmocap);
     s.insert(s.end(), d.ctrl, d.ctrl + model->nu);
+    // Where every body is: a reset may move a body's frame (Meta-World's drawer) and no qpos.
+    s.insert(s.end(), d.xpos, d.xpos + 3 * model->nbody);
     return s;
   };
-  task->Reset(*model, *a, 1000);
+  auto reset = [&](mjData& d, std::uint64_t seed) {
+    task->ResetModel(*model, seed);  // this test's own model
+    task->Reset(*model, d, seed);
+  };
+  reset(*a, 1000);
   for (int i = 0; i < 50; ++i) mj_step(model.get(), a.get());  // whatever came before is gone
-  task->Reset(*model, *a, 1000);
-  task->Reset(*model, *b, 1000);
+  reset(*a, 1000);
+  reset(*b, 1000);
   EXPECT_EQ(state(*a), state(*b));
-  task->Reset(*model, *b, 1001);
+  reset(*b, 1001);
   EXPECT_NE(state(*a), state(*b));
 }
 
