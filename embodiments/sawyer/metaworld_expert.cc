@@ -8,10 +8,6 @@
 namespace rsim::embodiments::sawyer::metaworld {
 namespace {
 
-// SawyerXYZEnv._HAND_SPACE: the observation clips the hand position to it.
-constexpr std::array<double, 3> kHandLow = {-0.525, 0.348, -0.0525};
-constexpr std::array<double, 3> kHandHigh = {0.525, 1.025, 0.7};
-
 // metaworld.policies.policy.move: p * (to - from), unclipped (the step clips).
 std::array<double, 3> Move(const std::array<double, 3>& from, const std::array<double, 3>& to,
                            double p) {
@@ -22,16 +18,16 @@ double PlanarDistance(const std::array<double, 3>& a, const std::array<double, 3
   return std::hypot(a[0] - b[0], a[1] - b[1]);
 }
 
+std::array<double, 3> Plus(const std::array<double, 3>& a, double x, double y, double z) {
+  return {a[0] + x, a[1] + y, a[2] + z};
+}
+
 class Expert : public policies::scripted::ScriptedExpert {
  public:
-  Expert(const policies::PolicyContext& context, std::string name, Strategy strategy,
-         bool has_object)
+  Expert(const policies::PolicyContext& context, std::string name, Strategy strategy, Env env)
       : ScriptedExpert(context, std::move(name)),
         strategy_(strategy),
-        hand_(Require(mjOBJ_BODY, "hand")),
-        object_(has_object ? Require(mjOBJ_BODY, "obj") : -1),
-        right_claw_(Require(mjOBJ_BODY, "rightclaw")),
-        left_claw_(Require(mjOBJ_BODY, "leftclaw")) {
+        observer_(context.model, env) {
     if (!context.task.ledger) {
       throw Error(this->name() + ": the task has no ledger, so the episodes' goals are unknown");
     }
@@ -48,26 +44,17 @@ class Expert : public policies::scripted::ScriptedExpert {
   void Reset(std::uint64_t seed) override {
     seed_ = seed;
     entry_ = ledger_.Find(seed);
+    first_ = true;
   }
 
   void Act(const policies::Observation& observation, policies::ActionChunk& chunk) override {
     const mjData& data = Privileged(observation);
-    // The goal is in Meta-World's observation (obs[-3:]); here it is the episode's ledger entry.
-    // A seed the ledger lacks throws here, and the runner records a policy error.
-    const std::array<double, 3> goal = (entry_ ? *entry_ : ledger_.ForSeed(seed_)).goal;
-    Observed o;
-    for (std::size_t k = 0; k < 3; ++k) {
-      o.hand[k] = std::clamp(data.xpos[3 * hand_ + static_cast<int>(k)], kHandLow[k], kHandHigh[k]);
-      o.object[k] = object_ >= 0 ? data.xpos[3 * object_ + static_cast<int>(k)] : 0.0;
-    }
-    o.goal = goal;
-    double apart = 0;
-    for (int k = 0; k < 3; ++k) {
-      const double d = data.xpos[3 * right_claw_ + k] - data.xpos[3 * left_claw_ + k];
-      apart += d * d;
-    }
-    o.gripper = std::clamp(std::sqrt(apart) / 0.1, 0.0, 1.0);
-    const Action a = strategy_(o);
+    // The goal is in Meta-World's observation (obs[-3:]): the episode's ledger entry's. A seed
+    // the ledger lacks throws here, and the runner records a policy error.
+    const LedgerEntry& entry = entry_ ? *entry_ : ledger_.ForSeed(seed_);
+    const Observation obs = first_ ? observer_.Begin(entry) : observer_.Next(data, entry.goal);
+    first_ = false;
+    const Action a = strategy_(Parse(obs));
     chunk.Resize(1, 4);
     const std::span<double> row = chunk.Row(0);
     for (std::size_t k = 0; k < 3; ++k) row[k] = a.delta[k];
@@ -76,13 +63,25 @@ class Expert : public policies::scripted::ScriptedExpert {
 
  private:
   Strategy strategy_;
-  int hand_, object_, right_claw_, left_claw_;
+  Observer observer_;
   Ledger ledger_;
   std::uint64_t seed_ = 0;
   const LedgerEntry* entry_ = nullptr;  // the episode's, looked up at Reset
+  bool first_ = true;                   // the next call sees the reset's observation
 };
 
 }  // namespace
+
+Observed Parse(const Observation& obs) {
+  Observed o;
+  for (std::size_t k = 0; k < 3; ++k) {
+    o.hand[k] = obs[k];
+    o.object[k] = obs[4 + k];
+    o.goal[k] = obs[kObservationSize - 3 + k];
+  }
+  o.gripper = obs[3];
+  return o;
+}
 
 // SawyerReachV3Policy: toward the goal with gain 5, the gripper relaxed.
 Action ReachStrategy(const Observed& o) { return {Move(o.hand, o.goal, 5.0), 0.0}; }
@@ -122,9 +121,96 @@ Action PickPlaceStrategy(const Observed& o) {
   return {Move(o.hand, desired, 10.0), near ? 1.0 : 0.0};
 }
 
+// SawyerDoorOpenV3Policy: to 5 cm short of the handle along x, first 20 cm above and 6 cm
+// aside, then down beside it, then onto it (which swings the door); gain 25, gripper closed.
+Action DoorOpenStrategy(const Observed& o) {
+  const std::array<double, 3> door = Plus(o.object, -0.05, 0, 0);
+  std::array<double, 3> desired = door;
+  if (PlanarDistance(o.hand, door) > 0.12) {
+    desired = Plus(door, 0.06, 0.02, 0.2);
+  } else if (std::abs(o.hand[2] - door[2]) > 0.04) {
+    desired = Plus(door, 0.06, 0.02, 0);
+  }
+  return {Move(o.hand, desired, 25.0), 1.0};
+}
+
+// SawyerDrawerOpenV3Policy: 30 cm above the handle point (2 cm under it), down to it, gain 4;
+// then pull 6 cm toward the robot with gain 50; the gripper open.
+Action DrawerOpenStrategy(const Observed& o) {
+  const std::array<double, 3> drawer = Plus(o.object, 0, 0, -0.02);
+  if (PlanarDistance(o.hand, drawer) > 0.06) {
+    return {Move(o.hand, Plus(drawer, 0, 0, 0.3), 4.0), -1.0};
+  }
+  if (std::abs(o.hand[2] - drawer[2]) > 0.04) return {Move(o.hand, drawer, 4.0), -1.0};
+  return {Move(o.hand, Plus(drawer, 0, -0.06, 0), 50.0), -1.0};
+}
+
+// SawyerDrawerCloseV3Policy: from the robot's side of the drawer, up (to 50 cm above the handle
+// point) and over to 7.5 cm in front of it at 23 cm, down, then push it shut; gain 25, gripper
+// closed.
+Action DrawerCloseStrategy(const Observed& o) {
+  const std::array<double, 3> drawer = Plus(o.object, 0, 0, -0.02);
+  std::array<double, 3> desired = drawer;
+  if (o.hand[1] > drawer[1]) {
+    desired = o.hand[2] < drawer[2] + 0.23
+                  ? std::array<double, 3>{o.hand[0], o.hand[1], drawer[2] + 0.5}
+                  : Plus(drawer, 0, -0.075, 0.23);
+  } else if (std::abs(o.hand[2] - drawer[2]) > 0.04) {
+    desired = Plus(drawer, 0, -0.075, 0);
+  }
+  return {Move(o.hand, desired, 25.0), 1.0};
+}
+
+// SawyerButtonPressTopdownV3Policy: 10 cm above the button, then down onto it; gain 25, gripper
+// closed.
+Action ButtonPressTopdownStrategy(const Observed& o) {
+  const std::array<double, 3> desired =
+      PlanarDistance(o.hand, o.object) > 0.04 ? Plus(o.object, 0, 0, 0.1) : o.object;
+  return {Move(o.hand, desired, 25.0), 1.0};
+}
+
+// SawyerPegInsertionSideV3Policy: 30 cm above the peg, down to it, then (gripping, 0.6) to
+// 40 cm in front of the hole (x -0.35, the goal's y, z 0.16), then into it; gain 25. The
+// gripper is open (-1) until the hand is over the peg and within 15 cm of its height.
+Action PegInsertSideStrategy(const Observed& o) {
+  const std::array<double, 3> hole = {-0.35, o.goal[1], 0.16};
+  std::array<double, 3> desired = hole;
+  if (PlanarDistance(o.hand, o.object) > 0.04) {
+    desired = Plus(o.object, 0, 0, 0.3);
+  } else if (std::abs(o.hand[2] - o.object[2]) > 0.025) {
+    desired = o.object;
+  } else if (std::hypot(o.object[1] - hole[1], o.object[2] - hole[2]) > 0.03) {
+    desired = Plus(hole, 0.4, 0, 0);
+  }
+  const bool apart =
+      PlanarDistance(o.hand, o.object) > 0.04 || std::abs(o.hand[2] - o.object[2]) > 0.15;
+  return {Move(o.hand, desired, 25.0), apart ? -1.0 : 0.6};
+}
+
+namespace {
+// The window policies: from `above` over a point offset from the handle (`aside` along x, 3 cm
+// behind, 8 cm under), down to it, then `slide` along x; gain 25, gripper closed.
+Action SlideWindow(const Observed& o, double aside, double above, double slide) {
+  const std::array<double, 3> window = Plus(o.object, aside, -0.03, -0.08);
+  std::array<double, 3> desired = Plus(window, slide, 0, 0);
+  if (PlanarDistance(o.hand, window) > 0.04) {
+    desired = Plus(window, 0, 0, above);
+  } else if (std::abs(o.hand[2] - window[2]) > 0.02) {
+    desired = window;
+  }
+  return {Move(o.hand, desired, 25.0), 1.0};
+}
+}  // namespace
+
+// SawyerWindowOpenV3Policy: 3 cm to -x of the handle, from 30 cm above; then 10 cm along +x.
+Action WindowOpenStrategy(const Observed& o) { return SlideWindow(o, -0.03, 0.3, 0.1); }
+
+// SawyerWindowCloseV3Policy: 3 cm to +x of the handle, from 25 cm above; then 10 cm along -x.
+Action WindowCloseStrategy(const Observed& o) { return SlideWindow(o, 0.03, 0.25, -0.1); }
+
 std::unique_ptr<policies::Policy> MakeExpert(const policies::PolicyContext& context,
-                                             std::string name, Strategy strategy, bool has_object) {
-  return std::make_unique<Expert>(context, std::move(name), strategy, has_object);
+                                             std::string name, Strategy strategy, Env env) {
+  return std::make_unique<Expert>(context, std::move(name), strategy, env);
 }
 
 }  // namespace rsim::embodiments::sawyer::metaworld

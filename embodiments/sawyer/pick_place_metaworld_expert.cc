@@ -6,7 +6,7 @@ namespace rsim::embodiments::sawyer::pick_place_metaworld {
 
 std::unique_ptr<policies::Policy> CreateExpert(const policies::PolicyContext& context) {
   return metaworld::MakeExpert(context, "scripted_pick_place_metaworld",
-                               metaworld::PickPlaceStrategy, true);
+                               metaworld::PickPlaceStrategy, metaworld::Env::kPickPlace);
 }
 
 }  // namespace rsim::embodiments::sawyer::pick_place_metaworld

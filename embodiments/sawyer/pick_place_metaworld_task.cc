@@ -5,7 +5,7 @@
 namespace rsim::embodiments::sawyer::pick_place_metaworld {
 
 std::unique_ptr<sim::Task> CreateTask(const sim::TaskSpec& spec, const mjModel& model) {
-  return std::make_unique<metaworld::ReferenceTask>(spec, model, metaworld::Goal::kPickPlace);
+  return std::make_unique<metaworld::ReferenceTask>(spec, model, metaworld::Env::kPickPlace);
 }
 
 }  // namespace rsim::embodiments::sawyer::pick_place_metaworld

@@ -5,7 +5,8 @@
 namespace rsim::embodiments::sawyer::push_metaworld {
 
 std::unique_ptr<policies::Policy> CreateExpert(const policies::PolicyContext& context) {
-  return metaworld::MakeExpert(context, "scripted_push_metaworld", metaworld::PushStrategy, true);
+  return metaworld::MakeExpert(context, "scripted_push_metaworld", metaworld::PushStrategy,
+                               metaworld::Env::kPush);
 }
 
 }  // namespace rsim::embodiments::sawyer::push_metaworld

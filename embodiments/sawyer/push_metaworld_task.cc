@@ -5,7 +5,7 @@
 namespace rsim::embodiments::sawyer::push_metaworld {
 
 std::unique_ptr<sim::Task> CreateTask(const sim::TaskSpec& spec, const mjModel& model) {
-  return std::make_unique<metaworld::ReferenceTask>(spec, model, metaworld::Goal::kPush);
+  return std::make_unique<metaworld::ReferenceTask>(spec, model, metaworld::Env::kPush);
 }
 
 }  // namespace rsim::embodiments::sawyer::push_metaworld

@@ -6,7 +6,7 @@ namespace rsim::embodiments::sawyer::reach_metaworld {
 
 std::unique_ptr<policies::Policy> CreateExpert(const policies::PolicyContext& context) {
   return metaworld::MakeExpert(context, "scripted_reach_metaworld", metaworld::ReachStrategy,
-                               false);
+                               metaworld::Env::kReach);
 }
 
 }  // namespace rsim::embodiments::sawyer::reach_metaworld

@@ -5,7 +5,7 @@
 namespace rsim::embodiments::sawyer::reach_metaworld {
 
 std::unique_ptr<sim::Task> CreateTask(const sim::TaskSpec& spec, const mjModel& model) {
-  return std::make_unique<metaworld::ReferenceTask>(spec, model, metaworld::Goal::kReach);
+  return std::make_unique<metaworld::ReferenceTask>(spec, model, metaworld::Env::kReach);
 }
 
 }  // namespace rsim::embodiments::sawyer::reach_metaworld

@@ -113,6 +113,8 @@ def run(ledger_dir: pathlib.Path, fixture_dir: pathlib.Path, success_file: pathl
         for i in range(EPISODES):
             env.set_task(tasks[i])
             obs, _ = env.reset()
+            # rsim's observation does not clip the goal: it must lie in the goal space.
+            assert env.goal_space.contains(env._target_pos.astype(env.goal_space.dtype)), env_name
             entry = {"episode": i, "seed": BASE_SEED + i, "variation": i,
                      "rand_vec": floats(env._last_rand_vec), "goal": floats(env._target_pos)}
             entry.update(state(env))

@@ -16,6 +16,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -80,6 +81,21 @@ const nlohmann::json& RecordedDigests() {
   return recorded;
 }
 
+// Where the reference's own scripted policy succeeds on the same MuJoCo as rsim's, from the
+// same initial states (Meta-World's, run by scripts/peers/make_metaworld_exact.py --success):
+// an expert that follows its strategy succeeds and fails on the same seeds. Null for a task
+// without a reference policy, which must succeed on every seed.
+std::optional<bool> ReferencePolicySucceeds(const Session& session, std::uint64_t seed) {
+  if (!session.spec().ledger) return std::nullopt;
+  static const nlohmann::json table = [] {
+    std::ifstream in(std::string(RSIM_TESTDATA_DIR) + "/metaworld/policy_success_mujoco_3.17.json");
+    return nlohmann::json::parse(in);
+  }();
+  const std::string name = session.spec().name;
+  const std::string task = name.substr(0, name.rfind("_metaworld"));
+  return table.at("tasks").at(task).at("per_episode").at(seed - kFirstSeed).get<bool>();
+}
+
 class ExpertTest : public ::testing::TestWithParam<TaskName> {};
 
 TEST_P(ExpertTest, SucceedsOnEverySeedOfTheReadmeAndKeepsItsRecordedTrajectories) {
@@ -90,8 +106,9 @@ TEST_P(ExpertTest, SucceedsOnEverySeedOfTheReadmeAndKeepsItsRecordedTrajectories
     const std::uint64_t seed = kFirstSeed + static_cast<std::uint64_t>(i);
     DigestObserver observer(session->model());
     const EpisodeResult r = worker.Run(seed, &observer);
-    EXPECT_TRUE(r.success) << GetParam().key() << " seed " << seed << ": " << OutcomeName(r.outcome)
-                           << ", best reward " << r.max_reward << " " << r.detail;
+    EXPECT_EQ(r.success, ReferencePolicySucceeds(*session, seed).value_or(true))
+        << GetParam().key() << " seed " << seed << ": " << OutcomeName(r.outcome)
+        << ", best reward " << r.max_reward << " " << r.detail;
     if (i >= kDigestedSeeds) continue;
     const std::string tail =
         std::string(OutcomeName(r.outcome)) + (r.success ? "+" : "-") + std::to_string(r.steps);

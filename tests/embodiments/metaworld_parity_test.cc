@@ -7,12 +7,14 @@
 
 #include "embodiments/sawyer/metaworld.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -33,27 +35,48 @@ namespace {
 
 const std::filesystem::path kRoot = RSIM_SOURCE_DIR;
 
-// Initial states: rsim's reset loads the ledger, so the kinematics of Meta-World's state must
-// read back to its observation (3.3.0's and 3.17.0's forward kinematics agree to rounding).
-constexpr double kInitialStateBound = 1e-12;
 // Meta-World's own code on mujoco 3.17.0 (tests/testdata/metaworld/exact/): the same physics on
-// both sides. Measured: 0 on every step of every episode.
+// both sides. Measured: 0 on every step of every episode (hand, object, success) and in the whole
+// 39-D observation after the last step, on all ten tasks.
 constexpr double kExactBound = 1e-12;
 
-// The version gap, 3.3.0 (Meta-World's pin) against 3.17.0 (rsim's), per task: about twice the
-// largest deviation measured over both fixture episodes. Meta-World's own code on 3.17.0 deviates
-// from its 3.3.0 run by the same amounts. Measured maxima (hand / object): reach 0.53 mm / -,
-// push 1.6 mm / 2.2 cm, pick-place 0.93 mm / 6.6 mm; first-success steps at most 1 apart. The
-// push object's centimetres are the contact between the closing gripper and the puck going
-// another way.
+// Per task, about twice the largest deviation measured (both fixture episodes, all 50 resets).
+//
+// reset_obs: the observation of the ledger's state against the one Meta-World's reset returned.
+// 0 where the reset ends in mj_forward. door-open: 1.6e-8, the handle's pose as 3.3.0 and 3.17.0
+// compile the scene. drawer-open (7.7e-5 m) and window-open (5.4e-5 m): the reset returns
+// kinematics one physics step stale (no mj_forward after its last mj_step). window-close (0.2 m):
+// it also sets the window's slide to 0.2 without mj_forward. rsim's experts start from the
+// ledger's observation, as Meta-World's policies start from the stale one.
+//
+// hand, object, success_step: the version gap, 3.3.0 (Meta-World's pin) against 3.17.0 (rsim's).
+// Meta-World's own code on 3.17.0 matches rsim exactly (the test above), so these are the
+// deviation of Meta-World from itself across the two MuJoCo versions. Measured maxima
+// (hand / object, m): reach 0.53e-3 / 0.56e-3, push 1.6e-3 / 0.022, pick-place 0.93e-3 / 6.6e-3,
+// door-open 0.063 / 0.062, drawer-open 1.1e-3 / 2.2e-3, drawer-close 1.9e-3 / 2.3e-3,
+// button-press-topdown 0.025 / 7.0e-3, peg-insert-side 0.010 / 5.1e-3, window-open 0.014 /
+// 1.7e-3, window-close 0.157 / 4.4e-3. The centimetres are Meta-World's own across the versions,
+// not rsim's (they are the same against its code on 3.17.0). First-success steps: the same on
+// every episode but one of reach's (1 apart).
 struct GapBounds {
+  double reset_obs;
   double hand, object;
   int success_step;  // first-success steps apart
 };
 GapBounds GapBoundsOf(const std::string& task) {
-  if (task == "reach_metaworld") return {1e-3, 1e-3, 1};
-  if (task == "push_metaworld") return {3e-3, 0.05, 3};
-  return {2e-3, 0.015, 1};  // pick_place_metaworld
+  static const std::map<std::string, GapBounds> kBounds = {
+      {"reach_metaworld", {1e-12, 1e-3, 1e-3, 1}},
+      {"push_metaworld", {1e-12, 3e-3, 0.05, 3}},
+      {"pick_place_metaworld", {1e-12, 2e-3, 0.015, 1}},
+      {"door_open_metaworld", {5e-8, 0.13, 0.13, 1}},
+      {"drawer_open_metaworld", {2e-4, 3e-3, 5e-3, 1}},
+      {"drawer_close_metaworld", {1e-12, 4e-3, 5e-3, 1}},
+      {"button_press_topdown_metaworld", {1e-12, 0.05, 0.015, 1}},
+      {"peg_insert_side_metaworld", {1e-12, 0.02, 0.011, 1}},
+      {"window_open_metaworld", {2e-4, 0.03, 4e-3, 1}},
+      {"window_close_metaworld", {0.2 + 1e-6, 0.32, 9e-3, 1}},
+  };
+  return kBounds.at(task);
 }
 
 // One registered Meta-World task, loaded as the session loads it.
@@ -66,6 +89,13 @@ struct Loaded {
     task = Builtin().FindTask("sawyer", task_name).create(spec, *model);
     data.reset(mj_makeData(model.get()));
   }
+  // As EpisodeRunner resets: the episode's model fields, then its state. This test's model is
+  // its own.
+  void Reset(std::uint64_t seed) {
+    task->ResetModel(*model, seed);
+    task->Reset(*model, *data, seed);
+  }
+  Env env() const { return dynamic_cast<const ReferenceTask&>(*task).env(); }
   sim::TaskSpec spec;
   sim::ModelPtr model;
   manifest::RobotDescription robot;
@@ -80,58 +110,57 @@ nlohmann::json ReadJson(const std::filesystem::path& file) {
   return nlohmann::json::parse(in);
 }
 
-// Meta-World's observation clips the hand to _HAND_SPACE.
-std::array<double, 3> ObservedHand(const mjModel& model, const mjData& data) {
-  constexpr std::array<double, 3> lo = {-0.525, 0.348, -0.0525}, hi = {0.525, 1.025, 0.7};
-  std::array<double, 3> hand = HandPos(model, data);
-  for (std::size_t k = 0; k < 3; ++k) hand[k] = std::clamp(hand[k], lo[k], hi[k]);
-  return hand;
-}
-
 class MetaWorldParity : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(MetaWorldParity, EveryResetIsMetaWorldsState) {
+// The observation compares whole: SciPy's quaternions and MuJoCo's xquat included.
+double MaxDeviation(const Observation& rsim, const nlohmann::json& reference) {
+  EXPECT_EQ(reference.size(), kObservationSize);
+  double worst = 0;
+  for (std::size_t k = 0; k < kObservationSize; ++k) {
+    worst = std::max(worst, std::abs(rsim[k] - reference[k].get<double>()));
+  }
+  return worst;
+}
+
+TEST_P(MetaWorldParity, EveryResetIsMetaWorldsStateAndObservation) {
   Loaded w(GetParam());
   const auto& ledger = dynamic_cast<const ReferenceTask&>(*w.task).ledger();
   ASSERT_EQ(ledger.entries.size(), 50u);
-  const int obj = mj_name2id(w.model.get(), mjOBJ_BODY, "obj");
+  const nlohmann::json entries = ReadJson(ledger.file)["entries"];
+  Observer observer(*w.model, w.env());
+  double worst = 0;
   for (const LedgerEntry& e : ledger.entries) {
-    w.task->Reset(*w.model, *w.data, e.seed);
-    const nlohmann::json entry =
-        ReadJson(ledger.file)["entries"][static_cast<std::size_t>(e.episode)];
-    const std::array<double, 3> hand = ObservedHand(*w.model, *w.data);
-    for (std::size_t k = 0; k < 3; ++k) {
-      EXPECT_NEAR(hand[k], entry["obs"][k].get<double>(), kInitialStateBound) << "seed " << e.seed;
-      if (obj >= 0) {
-        EXPECT_NEAR(w.data->xpos[3 * obj + static_cast<int>(k)], entry["obs"][4 + k].get<double>(),
-                    kInitialStateBound)
-            << "seed " << e.seed;
-      }
-    }
+    w.Reset(e.seed);
+    const nlohmann::json& entry = entries[static_cast<std::size_t>(e.episode)];
+    const double deviation = MaxDeviation(observer.First(*w.data, e.goal), entry["obs"]);
+    worst = std::max(worst, deviation);
+    EXPECT_LE(deviation, GapBoundsOf(GetParam()).reset_obs) << "seed " << e.seed;
+    EXPECT_EQ(MaxDeviation(observer.Begin(e), entry["obs"]), 0.0) << "the experts start from it";
   }
+  std::cout << GetParam() << ": reset observations within " << worst << " of Meta-World's\n";
 }
 
 // rsim's episode for a recorded action sequence: per step the observed hand, the object and
 // success.
 struct Replayed {
-  std::vector<std::array<double, 3>> hand, object;
+  std::vector<Observation> obs;
   std::vector<bool> success;
 };
 
 Replayed Replay(Loaded& w, const nlohmann::json& episode) {
   Replayed r;
   const int substeps = w.spec.Substeps(*w.model);
-  const int obj = mj_name2id(w.model.get(), mjOBJ_BODY, "obj");
-  w.task->Reset(*w.model, *w.data, episode["seed"].get<std::uint64_t>());
+  const std::uint64_t seed = episode["seed"].get<std::uint64_t>();
+  w.Reset(seed);
+  Observer observer(*w.model, w.env());
+  const std::array<double, 3> goal =
+      dynamic_cast<const ReferenceTask&>(*w.task).ledger().ForSeed(seed).goal;
+  observer.First(*w.data, goal);
   for (const auto& step : episode["actions"]) {
     const std::vector<double> action = step.get<std::vector<double>>();
     w.actions->Apply(action, *w.data);
     w.task->Step(*w.model, *w.data, substeps);
-    r.hand.push_back(ObservedHand(*w.model, *w.data));
-    std::array<double, 3> o{};
-    for (int k = 0; k < 3; ++k)
-      o[static_cast<std::size_t>(k)] = obj >= 0 ? w.data->xpos[3 * obj + k] : 0;
-    r.object.push_back(o);
+    r.obs.push_back(observer.Next(*w.data, goal));
     r.success.push_back(w.task->IsSuccess(w.task->Reward(*w.model, *w.data)));
   }
   return r;
@@ -140,19 +169,18 @@ Replayed Replay(Loaded& w, const nlohmann::json& episode) {
 // The largest |rsim - reference| of hand and object over an episode, and the first-success steps.
 struct Deviation {
   double hand = 0, object = 0;
+  double final_obs = 0;  // the whole 39-D observation after the last step
   int rsim_first = -1, reference_first = -1;
   bool rsim_success = false, reference_success = false;
 };
 
-Deviation Compare(const Replayed& r, const nlohmann::json& reference, bool has_object) {
+Deviation Compare(const Replayed& r, const nlohmann::json& reference) {
   Deviation d;
-  for (std::size_t t = 0; t < r.hand.size(); ++t) {
+  for (std::size_t t = 0; t < r.obs.size(); ++t) {
     for (std::size_t k = 0; k < 3; ++k) {
-      d.hand = std::max(d.hand, std::abs(r.hand[t][k] - reference["hand_pos"][t][k].get<double>()));
-      if (has_object) {
-        d.object =
-            std::max(d.object, std::abs(r.object[t][k] - reference["obj_pos"][t][k].get<double>()));
-      }
+      d.hand = std::max(d.hand, std::abs(r.obs[t][k] - reference["hand_pos"][t][k].get<double>()));
+      d.object =
+          std::max(d.object, std::abs(r.obs[t][4 + k] - reference["obj_pos"][t][k].get<double>()));
     }
     const bool ref = reference["success"][t].get<bool>();
     if (r.success[t] && d.rsim_first < 0) d.rsim_first = static_cast<int>(t);
@@ -160,6 +188,7 @@ Deviation Compare(const Replayed& r, const nlohmann::json& reference, bool has_o
     d.rsim_success = d.rsim_success || r.success[t];
     d.reference_success = d.reference_success || ref;
   }
+  d.final_obs = MaxDeviation(r.obs.back(), reference["final_obs"]);
   return d;
 }
 
@@ -176,11 +205,13 @@ TEST_P(MetaWorldParity, OnTheSameMujocoRsimIsMetaWorldStepForStep) {
   ASSERT_EQ(recorded["episodes"].size(), exact["episodes"].size());
   for (std::size_t e = 0; e < exact["episodes"].size(); ++e) {
     const Replayed r = Replay(w, recorded["episodes"][e]);
-    const Deviation d = Compare(r, exact["episodes"][e], GetParam() != "reach_metaworld");
+    const Deviation d = Compare(r, exact["episodes"][e]);
     std::cout << GetParam() << " seed " << recorded["episodes"][e]["seed"] << ": max |hand| "
-              << d.hand << " m, max |object| " << d.object << " m against Meta-World on 3.17.0\n";
+              << d.hand << " m, max |object| " << d.object << " m, final observation "
+              << d.final_obs << " against Meta-World on 3.17.0\n";
     EXPECT_LE(d.hand, kExactBound);
     EXPECT_LE(d.object, kExactBound);
+    EXPECT_LE(d.final_obs, kExactBound);
     for (std::size_t t = 0; t < r.success.size(); ++t) {
       ASSERT_EQ(r.success[t], exact["episodes"][e]["success"][t].get<bool>()) << "step " << t;
     }
@@ -196,7 +227,7 @@ TEST_P(MetaWorldParity, MetaWorldsEpisodesReplayWithinTheVersionGapAndSucceedAli
   ASSERT_EQ(recorded["versions"]["mujoco"], "3.3.0");
   const GapBounds bounds = GapBoundsOf(GetParam());
   for (const auto& episode : recorded["episodes"]) {
-    const Deviation d = Compare(Replay(w, episode), episode, GetParam() != "reach_metaworld");
+    const Deviation d = Compare(Replay(w, episode), episode);
     std::cout << GetParam() << " seed " << episode["seed"] << ": max |hand| " << d.hand
               << " m, max |object| " << d.object << " m against Meta-World on 3.3.0; first "
               << "success at step " << d.rsim_first << " (Meta-World " << d.reference_first
@@ -211,13 +242,17 @@ TEST_P(MetaWorldParity, MetaWorldsEpisodesReplayWithinTheVersionGapAndSucceedAli
 
 INSTANTIATE_TEST_SUITE_P(Tasks, MetaWorldParity,
                          ::testing::Values("reach_metaworld", "push_metaworld",
-                                           "pick_place_metaworld"),
+                                           "pick_place_metaworld", "door_open_metaworld",
+                                           "drawer_open_metaworld", "drawer_close_metaworld",
+                                           "button_press_topdown_metaworld",
+                                           "peg_insert_side_metaworld", "window_open_metaworld",
+                                           "window_close_metaworld"),
                          [](const auto& param_info) { return param_info.param; });
 
 TEST(MetaWorldLedgerTest, ASeedTheLedgerLacksIsRefusedWithTheRange) {
   Loaded w("reach_metaworld");
   try {
-    w.task->Reset(*w.model, *w.data, 999);
+    w.Reset(999);
     FAIL() << "expected an error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("no ledger entry for seed 999; the ledger holds seeds "
@@ -227,12 +262,57 @@ TEST(MetaWorldLedgerTest, ASeedTheLedgerLacksIsRefusedWithTheRange) {
   }
 }
 
+TEST(MetaWorldLedgerTest, AResetOnAModelWithoutTheEpisodesWritesIsRefused) {
+  Loaded w("door_open_metaworld");
+  ASSERT_TRUE(w.task->WritesModelAtReset());
+  try {  // the loaded model: the door where the scene puts it, not where episode 1000's reset did
+    w.task->Reset(*w.model, *w.data, 1000);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("the model does not hold the body_pos of 'door' "
+                                               "that Meta-World's reset writes for seed 1000; "
+                                               "call ResetModel on a model of your own first"));
+  }
+  EXPECT_NO_THROW(w.Reset(1000));
+}
+
+TEST(MetaWorldLedgerTest, AFieldAnEntryLeavesAloneIsRestoredToTheScenes) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() /
+                                     ("rsim_ledger_door_" + std::to_string(::getpid()) + ".json");
+  nlohmann::json ledger = ReadJson(kRoot / "embodiments/sawyer/metaworld_ledger/door_open.json");
+  ledger["entries"][1]["model"]["body_pos"] = nlohmann::json::object();  // 1001 leaves it alone
+  std::ofstream(file) << ledger.dump();
+  Loaded w("door_open_metaworld");
+  const int door = mj_name2id(w.model.get(), mjOBJ_BODY, "door");
+  const std::vector<double> scene(w.model->body_pos + 3 * door, w.model->body_pos + 3 * door + 3);
+  w.spec.ledger = file;
+  const auto task = Builtin().FindTask("sawyer", "door_open_metaworld").create(w.spec, *w.model);
+  task->ResetModel(*w.model, 1000);
+  EXPECT_EQ(std::vector<double>(w.model->body_pos + 3 * door, w.model->body_pos + 3 * door + 3),
+            ledger["entries"][0]["model"]["body_pos"]["door"].get<std::vector<double>>());
+  task->ResetModel(*w.model, 1001);
+  EXPECT_EQ(std::vector<double>(w.model->body_pos + 3 * door, w.model->body_pos + 3 * door + 3),
+            scene);
+  std::filesystem::remove(file);
+}
+
+TEST(MetaWorldObservationTest, SciPysQuaternionIsXFirstOnItsBranches) {
+  const double identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  EXPECT_EQ(ScipyQuatFromMatrix(identity), (std::array<double, 4>{0, 0, 0, 1}));
+  const double half_turn_x[9] = {1, 0, 0, 0, -1, 0, 0, 0, -1};  // the diagonal's branch
+  EXPECT_EQ(ScipyQuatFromMatrix(half_turn_x), (std::array<double, 4>{1, 0, 0, 0}));
+  const double quarter_turn_z[9] = {0, -1, 0, 1, 0, 0, 0, 0, 1};
+  const std::array<double, 4> q = ScipyQuatFromMatrix(quarter_turn_z);
+  EXPECT_NEAR(q[2], std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(q[3], std::sqrt(0.5), 1e-15);
+}
+
 TEST(MetaWorldLedgerTest, AModelWithoutMetaWorldsWeldIsRefused) {
   const sim::TaskSpec spec =
       sim::LoadTaskSpec(kRoot / "embodiments/sawyer/reach_metaworld/task.yaml");
   const sim::ModelPtr model = sim::LoadModel(spec.scene_xml, spec.reference_scene->root);
   try {  // no ApplyModelWrites: the weld keeps its compiled torque scale
-    ReferenceTask(spec, *model, Goal::kReach);
+    ReferenceTask(spec, *model, Env::kReach);
     FAIL() << "expected an error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("eq_data[0] is not what Meta-World's reset writes"),
