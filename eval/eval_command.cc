@@ -46,7 +46,9 @@ int EvalCommand(const Workspace& ws, const EvalOptions& options, std::ostream& o
 
 void AddEvalFlags(CLI::App& c, EvalCliOptions& o) {
   EvalOptions& e = o.eval;
-  c.add_option("--skill", e.skill, "Skill name under rskills/, folder or rskill.yaml")->required();
+  c.add_option("--skill", e.skill,
+               "Skill name under rskills/, folder or rskill.yaml (optional with --policy: the "
+               "suite's tasks then run that policy on their robot's every action group)");
   c.add_option("--suite", e.suite, "Suite id (eval/suites/<id>.yaml)")->required();
   c.add_option("--jobs", e.jobs, "Worker threads")->capture_default_str();
   c.add_option("--episodes", e.episodes,

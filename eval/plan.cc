@@ -191,6 +191,14 @@ nlohmann::json EvalPlan::skill_name() const {
   return first().skill() ? nlohmann::json(first().skill()->manifest.name) : nlohmann::json();
 }
 
+std::string EvalPlan::policy_name() const {
+  const std::string name = first().policy().name;
+  for (const auto& s : sessions) {
+    if (s->policy().name != name) return "scripted";  // only experts differ by task
+  }
+  return name;
+}
+
 EvalPlan PlanEvaluation(const Workspace& ws, const EvalOptions& options) {
   EvalPlan plan;
   plan.suite = LoadNamedSuite(ws, options.suite, &plan.suite_file);
@@ -204,6 +212,14 @@ EvalPlan PlanEvaluation(const Workspace& ws, const EvalOptions& options) {
   if (plan.episodes < 1)
     Fail("--episodes", "at least one episode", std::to_string(plan.episodes), ">= 1");
   if (options.jobs < 1) Fail("--jobs", "at least one worker", std::to_string(options.jobs), ">= 1");
+  if (options.skill.empty() && options.policy.empty()) {
+    Fail("--skill", "a run needs a skill or a policy", "neither --skill nor --policy",
+         "--skill NAME, or --policy scripted (each task's expert) or another registered policy");
+  }
+  if (options.skill.empty() && options.record) {
+    Fail("--record", "a record belongs to a skill", "no --skill",
+         "--skill NAME (the record goes to rskills/NAME/eval/" + plan.suite.id + ".json)");
+  }
   plan.full_protocol = plan.episodes == static_cast<int>(plan.suite.episodes);
 
   plan.sessions = OpenSessions(ws, plan.suite, options);
@@ -226,7 +242,7 @@ EvalPlan PlanEvaluation(const Workspace& ws, const EvalOptions& options) {
   plan.identity = {{"journal", 1},
                    {"suite", plan.suite.id},
                    {"skill", plan.skill_name()},
-                   {"policy", first.policy().name},
+                   {"policy", plan.policy_name()},
                    {"tasks", plan.suite.tasks},
                    {"episodes_per_task", plan.episodes},
                    {"base_seed", plan.suite.base_seed},

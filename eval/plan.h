@@ -99,6 +99,9 @@ struct EvalPlan {
   const Session& first() const { return *sessions.front(); }
   // The skill's manifest name, or null when the run has no skill (--embodiment runs).
   nlohmann::json skill_name() const;
+  // The policy the suite ran: the one name its sessions share, or "scripted" when each task ran
+  // its own expert (--policy scripted, or a skill whose policy is the experts).
+  std::string policy_name() const;
 };
 
 // Loads and checks the suite, the shard, the episode count, the workers and --record's rules,

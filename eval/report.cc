@@ -57,7 +57,7 @@ nlohmann::json SuiteResult(const EvalPlan& plan, const Execution& run, const Eva
   j["skill"] = plan.skill_name();
   j["embodiment"] = plan.suite.embodiment;
   j["tasks"] = plan.suite.tasks;
-  j["policy"] = first.policy().name;
+  j["policy"] = plan.policy_name();
   j["policy_is_skills_own"] = first.policy_is_skills_own();
   if (run.partial()) j["partial"] = true;
   j["protocol"] = {{"episodes_per_task", plan.episodes},

@@ -154,6 +154,50 @@ TEST_F(PlanEvaluationTest, BadRunsAreRefusedWithTheRule) {
   EXPECT_FALSE(fs::exists(out_));
 }
 
+TEST_F(PlanEvaluationTest, ARunWithoutASkillNeedsAPolicyAndIsNeverRecorded) {
+  EvalOptions o = Options();
+  o.skill.clear();
+  const std::string neither = ErrorOf([&] { PlanEvaluation(ws_, o); });
+  EXPECT_THAT(neither, HasSubstr("--skill"));
+  EXPECT_THAT(neither, HasSubstr("neither --skill nor --policy"));
+  EXPECT_THAT(neither, HasSubstr("--policy scripted"));
+  o.policy = "scripted";
+  o.record = true;
+  EXPECT_THAT(ErrorOf([&] { PlanEvaluation(ws_, o); }),
+              HasSubstr("a record belongs to a skill; got no --skill"));
+  o.record = false;
+  o.episodes = 1;
+  const EvalPlan plan = PlanEvaluation(ws_, o);
+  EXPECT_TRUE(plan.skill_name().is_null());
+  EXPECT_EQ(plan.policy_name(), "scripted_transfer_cube");
+  EXPECT_FALSE(fs::exists(out_));
+}
+
+// Each task of a multi-task suite runs its own expert under --policy scripted: the run names the
+// policy "scripted", not the first task's expert.
+TEST(MultiTaskPlanTest, EachTaskRunsItsOwnExpertAndTheRunSaysScripted) {
+  if (!fs::exists(fs::path(RSIM_SOURCE_DIR) / ".deps/metaworld-3.1.1/.complete")) {
+    GTEST_SKIP() << "no Meta-World assets: run bash scripts/fetch_metaworld.sh";
+  }
+  EvalOptions o;
+  o.suite = "metaworld_mt10";
+  o.policy = "scripted";
+  o.episodes = 1;
+  o.out = rsim::testing::UniqueTempPath("rsim_mt10_plan").string();
+  const EvalPlan plan = PlanEvaluation(Workspace{RSIM_SOURCE_DIR}, o);
+  ASSERT_EQ(plan.sessions.size(), 10u);
+  EXPECT_EQ(plan.sessions[3]->policy().name, std::string("scripted_door_open_metaworld"));
+  EXPECT_EQ(plan.policy_name(), "scripted");
+  EXPECT_EQ(plan.identity["policy"], "scripted");
+  for (const char* task :
+       {"reach", "push", "pick_place", "door_open", "drawer_open", "drawer_close",
+        "button_press_topdown", "peg_insert_side", "window_open", "window_close"}) {
+    EXPECT_TRUE(
+        plan.scene_sha256.contains(std::string("sawyer/metaworld_ledger/") + task + ".json"))
+        << "every task's ledger is in the run's provenance: " << task;
+  }
+}
+
 // A reference suite runs on the scene files its reference block pins, or is refused before
 // anything is written, naming the suite's key, both hashes and the package.
 TEST(ReferencePlanTest, ARunOnOtherSceneFilesThanTheReferencesIsRefused) {
