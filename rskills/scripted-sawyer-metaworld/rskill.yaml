@@ -30,10 +30,20 @@ description: >-
   rsim's privileged scripted experts for Meta-World's tasks (the hand, object and goal read from
   the simulator and the episode's ledger entry, Meta-World's policies' waypoints and gains), through
   Meta-World's xyz-delta-and-grip action. A reference for the harness, not a learned policy.
-actions: [reach, push, pick_and_place]
-objects: [puck]
-evaluated_tasks: [reach_metaworld, push_metaworld, pick_place_metaworld]
+actions: [reach, push, pick_and_place, open, close, insert, slide]
+objects: [puck, door, drawer, button, peg, window]
+evaluated_tasks: [reach_metaworld, push_metaworld, pick_place_metaworld, door_open_metaworld,
+                  drawer_open_metaworld, drawer_close_metaworld, button_press_topdown_metaworld,
+                  peg_insert_side_metaworld, window_open_metaworld, window_close_metaworld]
 benchmarks:
+  metaworld_button_press_topdown: 1.0
+  metaworld_door_open: 0.96
+  metaworld_drawer_close: 1.0
+  metaworld_drawer_open: 1.0
+  metaworld_mt10: 0.98
+  metaworld_peg_insert_side: 0.84
   metaworld_pick_place: 1.0
   metaworld_push: 1.0
   metaworld_reach: 1.0
+  metaworld_window_close: 1.0
+  metaworld_window_open: 1.0

@@ -22,17 +22,25 @@ from paired_comparison import mcnemar_exact  # noqa: E402
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--metaworld", type=Path, required=True)
-    parser.add_argument("--rsim", type=Path, required=True, help="a folder of eval records")
+    parser.add_argument("--rsim", type=Path, required=True,
+                        help="a folder of per-task eval records (metaworld_<task>.json), or one "
+                             "result.json (e.g. of metaworld_mt10)")
     parser.add_argument("--out", type=Path, required=True)
     args = parser.parse_args()
     reference = json.loads(args.metaworld.read_text())
+    records = ([args.rsim] if args.rsim.is_file() else
+               [r for r in sorted(args.rsim.glob("metaworld_*.json")) if r.stem != "metaworld_mt10"])
+    ours: dict[str, dict[int, bool]] = {}
+    source: dict[str, str] = {}
+    for record in records:
+        for e in json.loads(record.read_text())["episodes"]:
+            task = e["task"].removesuffix("_metaworld")
+            ours.setdefault(task, {})[e["seed"]] = bool(e["success"])
+            source[task] = str(record)
     out = {"metaworld_versions": reference["versions"], "tasks": {}}
-    for record in sorted(args.rsim.glob("metaworld_*.json")):
-        rsim = json.loads(record.read_text())
-        task = record.stem[len("metaworld_"):]
+    for task in sorted(ours):
         theirs = reference["tasks"][task]["per_episode"]
-        ours = {e["seed"]: bool(e["success"]) for e in rsim["episodes"]}
-        pairs = [(seed, ours[seed], theirs[seed - 1000]) for seed in sorted(ours)]
+        pairs = [(seed, ours[task][seed], theirs[seed - 1000]) for seed in sorted(ours[task])]
         b = sum(1 for _, o, t in pairs if o and not t)
         c = sum(1 for _, o, t in pairs if t and not o)
         out["tasks"][task] = {
@@ -41,7 +49,7 @@ def main():
             "metaworld_successes": sum(t for _, _, t in pairs),
             "discordant": {"rsim_only": b, "metaworld_only": c},
             "mcnemar_exact_p": mcnemar_exact(b, c),
-            "rsim_record": str(record),
+            "rsim_record": source[task],
         }
         print(f"{task}: rsim {out['tasks'][task]['rsim_successes']}/{len(pairs)}, Meta-World "
               f"{out['tasks'][task]['metaworld_successes']}/{len(pairs)}, discordant {b}+{c}, "
