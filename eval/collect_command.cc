@@ -52,6 +52,9 @@ class RecordingPolicy : public policies::Policy {
     ++rows_;
   }
 
+  bool ObservesEveryStep() const override { return inner_->ObservesEveryStep(); }
+  void Observe(const policies::Observation& observation) override { inner_->Observe(observation); }
+
   int rows() const { return rows_; }
   int state_dim() const { return state_dim_; }
   int action_dim() const { return action_dim_; }

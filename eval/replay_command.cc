@@ -113,6 +113,8 @@ int ReplayCommand(const Workspace& ws, const ReplayOptions& o, std::ostream& out
                     "; expected rows >= 1 x " + std::to_string(dim));
       }
       schedule.Accept(static_cast<int>(t), action);
+    } else if (policy->ObservesEveryStep()) {
+      policy->Observe(obs);  // as the runner does between calls
     }
     std::copy(action.begin(), action.end(), result.data<double>() + t * dim);
   }

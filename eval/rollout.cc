@@ -131,6 +131,8 @@ EpisodeResult EpisodeRunner::RunSteps(std::uint64_t seed, StepObserver* observer
     if (!schedule_.Next(action_)) {
       if (!CallPolicy(step, images, result)) break;
       schedule_.Accept(step, action_);
+    } else if (policy_.ObservesEveryStep() && !ObservePolicy(step, images, result)) {
+      break;
     }
     if (!std::all_of(action_.begin(), action_.end(), [](double v) { return std::isfinite(v); })) {
       result.outcome = Outcome::kActionInvalid;
@@ -232,6 +234,20 @@ bool EpisodeRunner::CallPolicy(int step, std::span<const policies::ImageView> im
                     std::to_string(chunk.dim) + "; expected rows >= 1 x " + std::to_string(dim);
     return false;
   }
+  return true;
+}
+
+bool EpisodeRunner::ObservePolicy(int step, std::span<const policies::ImageView> images,
+                                  EpisodeResult& result) {
+  const auto start = Clock::now();
+  try {
+    policy_.Observe({step, state_, images, data_.get()});
+  } catch (const std::exception& e) {
+    result.outcome = Outcome::kPolicyError;
+    result.detail = "policy: observing step " + std::to_string(step) + ": " + e.what();
+    return false;
+  }
+  result.total.policy_ms += MillisecondsSince(start);
   return true;
 }
 

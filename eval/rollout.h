@@ -154,6 +154,8 @@ class EpisodeRunner {
   // The loop's steps. Each returns false after writing the outcome and detail into `result`.
   bool ResetTask(std::uint64_t seed, EpisodeResult& result);
   bool CallPolicy(int step, std::span<const policies::ImageView> images, EpisodeResult& result);
+  // A step between calls, for a policy that observes every step (Policy::ObservesEveryStep).
+  bool ObservePolicy(int step, std::span<const policies::ImageView> images, EpisodeResult& result);
   bool StepPhysics(int step, EpisodeResult& result);
 
   sim::ModelPtr own_model_;  // set for a task that writes its model at reset

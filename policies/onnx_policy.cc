@@ -190,16 +190,37 @@ std::vector<float> ReadVector(const nn::Model& model, const std::string& key, in
   return values;
 }
 
+// The denoiser's rsim.observation_history: how many observations, oldest first, its global_cond
+// concatenates (lerobot's n_obs_steps); 1 without the key. A bad value is added to `problems`
+// (and 1 returned).
+int ObservationHistory(const nn::Model& denoiser, int chunk_size,
+                       std::vector<std::string>& problems) {
+  const auto it = denoiser.metadata().find(kObservationHistoryKey);
+  if (it == denoiser.metadata().end()) return 1;
+  int k = 0;
+  const std::string& text = it->second;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), k);
+  if (ec != std::errc() || end != text.data() + text.size() || k < 1 || k > chunk_size) {
+    problems.push_back("denoiser metadata " + std::string(kObservationHistoryKey) + " is '" + text +
+                       "'; expected a whole number from 1 to chunk_size (" +
+                       std::to_string(chunk_size) + ")");
+    return 1;
+  }
+  return k;
+}
+
 class DiffusionPolicy : public Policy {
  public:
-  DiffusionPolicy(const nn::Model& encoder, const nn::Model& denoiser, const OnnxContract& contract)
+  DiffusionPolicy(const nn::Model& encoder, const nn::Model& denoiser, const OnnxContract& contract,
+                  int history)
       : encoder_(encoder),
         denoiser_(denoiser),
         contract_(contract),
         inputs_(encoder_, encoder, contract_),
         schedule_(DiffusionSchedule::FromMetadata(denoiser.metadata(), denoiser.origin())),
         scale_(ReadVector(denoiser, "rsim.action_scale", contract.n_dof)),
-        offset_(ReadVector(denoiser, "rsim.action_offset", contract.n_dof)) {
+        offset_(ReadVector(denoiser, "rsim.action_offset", contract.n_dof)),
+        history_(history) {
     const std::size_t cond = *encoder_.FindOutput("global_cond");
     cond_output_ = cond;
     noisy_index_ = *denoiser_.FindInput("noisy_action");
@@ -225,23 +246,33 @@ class DiffusionPolicy : public Policy {
     };
   }
 
-  // The episode seed starts the noise stream: the same seed, the same samples.
-  void Reset(std::uint64_t seed) override { noise_.Seed(seed); }
+  // The episode seed starts the noise stream: the same seed, the same samples. The observation
+  // history starts empty.
+  void Reset(std::uint64_t seed) override {
+    noise_.Seed(seed);
+    conds_.clear();
+  }
 
+  bool ObservesEveryStep() const override { return history_ > 1; }
+  void Observe(const Observation& observation) override { Remember(observation); }
+
+  // With a history of k, the chunk is the sample's rows from k - 1 on: lerobot executes from
+  // index n_obs_steps - 1, the row of the newest observation.
   void Act(const Observation& observation, ActionChunk& chunk) override {
-    encoder_.Run(inputs_.Fill(observation));
-    const nn::Tensor& cond = encoder_.output(cond_output_);
+    Remember(observation);
     nn::Tensor& cond_in = denoiser_tensors_[cond_index_];
-    cond_in.Reset(nn::DType::kFloat32, cond.shape());
-    std::copy(cond.data<float>(), cond.data<float>() + cond.size(), cond_in.data<float>());
+    cond_in.Reset(nn::DType::kFloat32, {1, static_cast<std::int64_t>(conds_.size())});
+    std::copy(conds_.begin(), conds_.end(), cond_in.data<float>());
     noise_.Fill(sample_);
     ReverseDiffusion(schedule_, denoise_, sample_, noise_, scratch_);
-    chunk.Resize(contract_.chunk_size, contract_.n_dof);
-    for (int r = 0; r < contract_.chunk_size; ++r) {
+    const int first = history_ - 1;
+    chunk.Resize(contract_.chunk_size - first, contract_.n_dof);
+    for (int r = first; r < contract_.chunk_size; ++r) {
       for (int d = 0; d < contract_.n_dof; ++d) {
         const std::size_t i = static_cast<std::size_t>(r * contract_.n_dof + d);
-        chunk.values[i] = static_cast<double>(sample_[i]) * scale_[static_cast<std::size_t>(d)] +
-                          offset_[static_cast<std::size_t>(d)];
+        chunk.values[i - static_cast<std::size_t>(first * contract_.n_dof)] =
+            static_cast<double>(sample_[i]) * scale_[static_cast<std::size_t>(d)] +
+            offset_[static_cast<std::size_t>(d)];
       }
     }
   }
@@ -259,6 +290,23 @@ class DiffusionPolicy : public Policy {
   std::vector<float> sample_, scratch_;
   GaussianNoise noise_;
   Denoiser denoise_;
+  int history_ = 1;
+  std::vector<float> conds_;  // the last history_ encodings, oldest first
+
+  // Encodes `observation` and appends it to the history, dropping the oldest. The first one of
+  // an episode fills the whole history, as lerobot's queues start with copies of it.
+  void Remember(const Observation& observation) {
+    encoder_.Run(inputs_.Fill(observation));
+    const nn::Tensor& cond = encoder_.output(cond_output_);
+    const float* values = cond.data<float>();
+    const auto width = static_cast<std::size_t>(cond.size());
+    if (conds_.empty()) {
+      for (int k = 0; k < history_; ++k) conds_.insert(conds_.end(), values, values + width);
+      return;
+    }
+    std::copy(conds_.begin() + static_cast<std::ptrdiff_t>(width), conds_.end(), conds_.begin());
+    std::copy(values, values + width, conds_.end() - static_cast<std::ptrdiff_t>(width));
+  }
 };
 
 }  // namespace
@@ -347,13 +395,18 @@ std::vector<std::string> CheckDiffusionContract(const nn::Model& encoder, const 
              timestep->shape->size() != 1) {
     problems.push_back("'timestep' is " + timestep->TypeString() + "; expected int64[batch]");
   }
+  const int history = ObservationHistory(denoiser, contract.chunk_size, problems);
   if (cond_in == nullptr) {
     problems.push_back("denoiser: no input 'global_cond' (float32[batch, C])");
   } else if (cond_out != nullptr && cond_out->shape && cond_out->shape->size() == 2 &&
              (*cond_out->shape)[1].known()) {
-    CheckTensor(*cond_in, {0, (*cond_out->shape)[1].value},
-                "float32[batch, " + std::to_string((*cond_out->shape)[1].value) +
-                    "] (the encoder's global_cond)",
+    const std::int64_t width = history * (*cond_out->shape)[1].value;
+    CheckTensor(*cond_in, {0, width},
+                "float32[batch, " + std::to_string(width) + "] (" +
+                    (history == 1 ? std::string("the encoder's global_cond")
+                                  : std::to_string(history) + " x the encoder's global_cond, " +
+                                        kObservationHistoryKey + " " + std::to_string(history)) +
+                    ")",
                 problems);
   }
   if (prediction == nullptr) {
@@ -385,8 +438,11 @@ std::unique_ptr<Policy> CreateDiffusionPolicy(const PolicyContext& context) {
     for (const auto& p : problems) what += "\n  - " + p;
     ThrowInputError(context.onnx_model->origin(), what, "the contract in docs/onnx.md");
   }
+  std::vector<std::string> unused;
+  const int history =
+      ObservationHistory(*context.onnx_model, context.onnx_contract->chunk_size, unused);
   return std::make_unique<DiffusionPolicy>(*context.onnx_encoder, *context.onnx_model,
-                                           *context.onnx_contract);
+                                           *context.onnx_contract, history);
 }
 
 }  // namespace rsim::policies

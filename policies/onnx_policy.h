@@ -40,13 +40,20 @@ struct ImageSize {
 };
 ImageSize OnnxImageSize(const nn::Model& model, const OnnxContract& contract);
 
+// The denoiser metadata key of a diffusion policy's observation history (below).
+constexpr const char* kObservationHistoryKey = "rsim.observation_history";
+
 // A diffusion policy ships two models. The observation encoder takes the feature-keyed inputs
 // above and returns `global_cond` float32 [batch, C]. The denoiser takes `noisy_action` float32
 // [batch, chunk_size, n_dof], `timestep` int64 [batch] and `global_cond` [batch, C], and returns
 // `prediction` [batch, chunk_size, n_dof] (noise or clean sample, in the normalised action space).
 // The denoiser's metadata holds the noise schedule (policies/diffusion_sampler.h) and
 // rsim.action_scale / rsim.action_offset (n_dof comma-separated numbers each):
-// action = sample * scale + offset. Returns every breach, as CheckOnnxContract does.
+// action = sample * scale + offset. With rsim.observation_history k > 1 (lerobot's n_obs_steps)
+// the denoiser's global_cond is the last k observations' encodings, oldest first ([batch, k * C]):
+// rsim encodes every control step's observation, starts an episode with k copies of its first,
+// and executes the chunk from row k - 1 (the newest observation's row), so a call returns
+// chunk_size - k + 1 rows. Returns every breach, as CheckOnnxContract does.
 std::vector<std::string> CheckDiffusionContract(const nn::Model& encoder, const nn::Model& denoiser,
                                                 const OnnxContract& contract);
 

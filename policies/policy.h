@@ -72,6 +72,12 @@ class Policy {
   // Fills `chunk` with at least one row of `dim` actions. May throw InvalidActionError (the
   // episode outcome action_invalid) or any other rsim::Error (policy_error).
   virtual void Act(const Observation& observation, ActionChunk& chunk) = 0;
+  // Whether the policy reads every control step's observation, not only those of its calls (a
+  // policy with an observation history, lerobot's n_obs_steps). The runner then passes it the
+  // observation of each step between calls; Act still receives its own step's.
+  virtual bool ObservesEveryStep() const { return false; }
+  // The observation of a step on which the last call's chunk runs. Throws as Act does.
+  virtual void Observe(const Observation& /*observation*/) {}
 };
 
 // What a policy is built against.

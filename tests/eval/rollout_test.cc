@@ -122,6 +122,47 @@ TEST_F(RolloutTest, ExecutesNActionStepsPerChunk) {
   EXPECT_THAT(recorder_.ctrl, ::testing::ElementsAre(0, 1, 10, 11, 20, 21));
 }
 
+// A policy with an observation history (Policy::ObservesEveryStep): which steps it acted on and
+// which it only observed, and, optionally, an Observe that throws at one step.
+class HistoryPolicy : public ScriptedChunks {
+ public:
+  explicit HistoryPolicy(int rows, int throw_at_step = -1)
+      : ScriptedChunks(rows), throw_at_(throw_at_step) {}
+  bool ObservesEveryStep() const override { return true; }
+  void Observe(const policies::Observation& observation) override {
+    if (observation.step == throw_at_) throw std::runtime_error("no encoder");
+    observed.push_back(observation.step);
+  }
+  void Act(const policies::Observation& observation, policies::ActionChunk& chunk) override {
+    acted.push_back(observation.step);
+    ScriptedChunks::Act(observation, chunk);
+  }
+  std::vector<int> observed, acted;
+
+ private:
+  int throw_at_;
+};
+
+TEST_F(RolloutTest, APolicyWithAHistoryObservesEveryStepItDoesNotActOn) {
+  HistoryPolicy policy(/*rows=*/3);
+  const EpisodeResult r = Run(policy, {.n_action_steps = 3, .chunk_size = 3}, /*steps=*/7);
+  EXPECT_EQ(r.outcome, Outcome::kCompleted);
+  EXPECT_THAT(policy.acted, ::testing::ElementsAre(0, 3, 6));
+  EXPECT_THAT(policy.observed, ::testing::ElementsAre(1, 2, 4, 5));
+  EXPECT_THAT(recorder_.ctrl, ::testing::ElementsAre(0, 1, 2, 10, 11, 12, 20));
+
+  ScriptedChunks plain(/*rows=*/3);  // the default: observations of its calls only
+  EXPECT_FALSE(plain.ObservesEveryStep());
+}
+
+TEST_F(RolloutTest, AnObservationThePolicyCannotTakeIsAPolicyErrorOutcome) {
+  HistoryPolicy policy(/*rows=*/3, /*throw_at_step=*/2);
+  const EpisodeResult r = Run(policy, {.n_action_steps = 3, .chunk_size = 3}, /*steps=*/7);
+  EXPECT_EQ(r.outcome, Outcome::kPolicyError);
+  EXPECT_EQ(r.detail, "policy: observing step 2: no encoder");
+  EXPECT_EQ(r.steps, 2);
+}
+
 TEST_F(RolloutTest, WholeChunkWhenNActionStepsIsZero) {
   ScriptedChunks policy(/*rows=*/3);
   const EpisodeResult r = Run(policy, {.n_action_steps = 0, .chunk_size = 3}, /*steps=*/6);

@@ -1,5 +1,6 @@
 rsim_add_test(baselines_test SRCS baselines_test.cc LIBS rsim::eval)
 rsim_add_test(diffusion_sampler_test SRCS diffusion_sampler_test.cc LIBS rsim::policies)
+rsim_add_test(diffusion_history_test SRCS diffusion_history_test.cc LIBS rsim::policies)
 rsim_add_test(ik_test SRCS scripted/ik_test.cc LIBS rsim::eval)
 rsim_add_test(trajectory_test SRCS scripted/trajectory_test.cc LIBS rsim::policies)
 rsim_add_test(expert_test SRCS scripted/expert_test.cc LIBS rsim::eval)
