@@ -17,9 +17,14 @@ temporal ensembler) against `rsim replay` of the staged skill (rsim's chunk sche
 that differs by more than --tolerance (1e-4 relative) writes nothing. Finally it runs
 `rsim validate` and `rsim check --skill OUT` and prints their verdicts.
 
-Supported: ACT (chunking, n_action_steps and temporal ensembling carried over). Not yet: Diffusion
-Policy (refused, by name), and checkpoints older than lerobot 0.4 that keep their normalisation
-buffers inside model.safetensors (refused, by name). Run in .venv-lerobot
+Supported: ACT (chunking, n_action_steps and temporal ensembling carried over) and Diffusion
+Policy: lerobot's observation encoder (normalisation, ResNet with spatial softmax, the state)
+becomes OUT/encoder.onnx, its U-Net OUT/denoiser.onnx, whose metadata carries the noise scheduler
+(DDPM or DDIM: type, train steps, beta schedule, prediction type, clipping, inference steps), the
+unnormalisation and the observation history (n_obs_steps: rsim.observation_history,
+docs/onnx.md). Its episode check injects rsim's noise stream (the initial sample and DDPM's
+per-step draws) into lerobot's sampler. Not yet: checkpoints older than lerobot 0.4 that keep
+their normalisation buffers inside model.safetensors (refused, by name). Run in .venv-lerobot
 (scripts/lerobot/setup_venv.sh).
 """
 
@@ -38,7 +43,7 @@ import warnings
 import numpy as np
 import yaml
 
-SUPPORTED = ("act",)
+SUPPORTED = ("act", "diffusion")
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
@@ -70,9 +75,9 @@ def check_fit(checkpoint: pathlib.Path, config: dict, embodiment: str) -> dict:
     policy_type = config.get("type")
     if policy_type not in SUPPORTED:
         problems.append(f"{checkpoint / 'config.json'}: type: unsupported policy type "
-                        f"{policy_type!r}; expected one of {', '.join(SUPPORTED)}"
-                        + (" (Diffusion Policy is not imported yet)" if policy_type == "diffusion"
-                           else ""))
+                        f"{policy_type!r}; expected one of {', '.join(SUPPORTED)}")
+    if policy_type == "diffusion":
+        problems += diffusion_problems(checkpoint / "config.json", config)
     if not (checkpoint / "policy_preprocessor.json").is_file():
         problems.append(f"{checkpoint}: no policy_preprocessor.json: a checkpoint from before "
                         "lerobot 0.4 (normalisation buffers inside model.safetensors) is not "
@@ -115,14 +120,47 @@ def check_fit(checkpoint: pathlib.Path, config: dict, embodiment: str) -> dict:
     return {"state_key": state_key, "state_dim": state_dim, "action_dim": action_dim}
 
 
-def load(checkpoint: pathlib.Path):
+def diffusion_problems(config_file: pathlib.Path, config: dict) -> list:
+    """What of a Diffusion Policy's configuration rsim's sampler cannot do as lerobot does."""
+    problems = []
+    scheduler = config.get("noise_scheduler_type")
+    if scheduler not in ("DDPM", "DDIM"):
+        problems.append(f"{config_file}: noise_scheduler_type {scheduler!r}; expected DDPM or DDIM")
+    if config.get("prediction_type") not in ("epsilon", "sample"):
+        problems.append(f"{config_file}: prediction_type {config.get('prediction_type')!r}; "
+                        "expected epsilon or sample")
+    if config.get("beta_schedule") not in ("squaredcos_cap_v2", "linear", "scaled_linear"):
+        problems.append(f"{config_file}: beta_schedule {config.get('beta_schedule')!r}; expected "
+                        "squaredcos_cap_v2, linear or scaled_linear")
+    if config.get("resize_shape") is not None:
+        problems.append(f"{config_file}: resize_shape {config['resize_shape']}: lerobot's resize "
+                        "step is not imported yet; expected none (a crop is supported)")
+    steps = config.get("num_inference_steps")
+    if scheduler == "DDPM" and steps not in (None, config.get("num_train_timesteps")):
+        problems.append(f"{config_file}: num_inference_steps {steps} with DDPM; rsim's DDPM takes "
+                        f"all {config.get('num_train_timesteps')} training steps (use DDIM to skip)")
+    if config.get("n_action_steps", 0) > config.get("horizon", 0) - config.get("n_obs_steps", 1) + 1:
+        problems.append(f"{config_file}: n_action_steps {config.get('n_action_steps')} > horizon - "
+                        "n_obs_steps + 1")
+    return problems
+
+
+def chunk_size(config: dict) -> int:
+    """The actions one call samples: ACT's chunk_size, Diffusion's horizon."""
+    return config["horizon"] if config["type"] == "diffusion" else config["chunk_size"]
+
+
+def load(checkpoint: pathlib.Path, policy_type: str):
     """lerobot's own policy and processor pipelines, as its inference loads them."""
     import torch
-    from lerobot.policies.act.modeling_act import ACTPolicy
     from lerobot.policies.factory import make_pre_post_processors
 
+    if policy_type == "diffusion":
+        from lerobot.policies.diffusion.modeling_diffusion import DiffusionPolicy as Policy
+    else:
+        from lerobot.policies.act.modeling_act import ACTPolicy as Policy
     torch.set_grad_enabled(False)
-    policy = ACTPolicy.from_pretrained(str(checkpoint))
+    policy = Policy.from_pretrained(str(checkpoint))
     policy.eval()
     preprocessor, postprocessor = make_pre_post_processors(policy.config,
                                                            pretrained_path=str(checkpoint))
@@ -200,11 +238,12 @@ def verify(policy, preprocessor, postprocessor, keys, config, model: pathlib.Pat
 def episode_check(policy, preprocessor, postprocessor, keys: list, config: dict, skill: pathlib.Path,
                   rsim: str, work: pathlib.Path, seed: int = 7) -> dict:
     """One episode's worth of observations through lerobot's select_action (its queue or its
-    temporal ensembler, post-processed) and through `rsim replay` of the imported skill (rsim's
-    chunk schedule): the largest relative difference over all steps."""
+    temporal ensembler, post-processed; a diffusion policy's with rsim's noise) and through
+    `rsim replay` of the imported skill (rsim's chunk schedule): the largest relative difference
+    over all steps."""
     import torch
 
-    steps = 2 * config["chunk_size"] + 5  # several chunk boundaries, a full ensemble window
+    steps = 2 * chunk_size(config) + 5  # several chunk boundaries, a full ensemble window
     rng = np.random.default_rng(seed)
     state_key, image_keys = keys[0], keys[1:]
     state = rng.normal(0, 0.5, (steps, features(config, "STATE")[state_key][0])).astype(np.float32)
@@ -212,14 +251,20 @@ def episode_check(policy, preprocessor, postprocessor, keys: list, config: dict,
     for k in image_keys:
         _, h, w = features(config, "VISUAL")[k]
         images[k] = rng.integers(0, 256, (steps, h, w, 3), dtype=np.uint8)
-    policy.reset()
-    expected = []
+    batches = []
     for t in range(steps):
         batch = {state_key: torch.from_numpy(state[t:t + 1])}
         for k in image_keys:
             batch[k] = torch.from_numpy(images[k][t]).permute(2, 0, 1)[None].float() / 255
-        expected.append(postprocessor(policy.select_action(preprocessor(batch))).numpy()[0])
-    expected = np.stack(expected)
+        batches.append(batch)
+    if config["type"] == "diffusion":
+        import lerobot_diffusion  # torch and diffusers: loaded only once the checkpoint fits
+
+        expected = lerobot_diffusion.lerobot_episode(policy, preprocessor, postprocessor, batches)
+    else:
+        policy.reset()
+        expected = np.stack([postprocessor(policy.select_action(preprocessor(b))).numpy()[0]
+                             for b in batches])
     np.save(work / "episode_state.npy", state)
     args = [rsim, "replay", "--skill", str(skill), "--state", str(work / "episode_state.npy"),
             "--out", str(work / "episode_actions.npy")]
@@ -233,12 +278,13 @@ def episode_check(policy, preprocessor, postprocessor, keys: list, config: dict,
     return {"steps": steps, "max_relative_error": relative_error(actual, expected)}
 
 
-def call_latency_ms(rsim: str, model: pathlib.Path, work: pathlib.Path, keys: list) -> float:
+def call_latency_ms(rsim: str, model: pathlib.Path, work: pathlib.Path, keys: list,
+                    output: str = "action") -> float:
     """rsim's median time per call of the exported model on this machine (inputs from verify)."""
     args = [rsim, "policy", "run", str(model), "--repeat", "6"]
     for k in keys:
         args += ["--input", f"{k}={work / (k + '.npy')}"]
-    args += ["--output", f"action={work / 'action.npy'}"]
+    args += ["--output", f"{output}={work / ('latency_' + output + '.npy')}"]
     out = subprocess.run(args, check=True, capture_output=True, text=True).stdout
     match = re.search(r"median ([0-9.]+) ms", out)
     if not match:
@@ -248,11 +294,14 @@ def call_latency_ms(rsim: str, model: pathlib.Path, work: pathlib.Path, keys: li
 
 def manifest(config: dict, fit: dict, embodiment: str, name: str, license_: str,
              checkpoint: pathlib.Path, actions: list, latency_ms: float) -> str:
+    """The rSkill manifest of the imported checkpoint: its features, chunking and runtime."""
     cameras = features(config, "VISUAL")
+    inside = ("encoder.onnx and denoiser.onnx's metadata" if config["type"] == "diffusion"
+              else "model.onnx")
     lines = [
         f"# Imported from the lerobot {config['type']} checkpoint {checkpoint.name} by",
         "# policies/export/import_lerobot.py: lerobot's normalisation and unnormalisation are inside",
-        "# model.onnx. provenance.json beside this file has the checkpoint's file hashes and the",
+        f"# {inside}. provenance.json beside this file has the checkpoint's file hashes and the",
         "# conversion's check against lerobot's own inference.",
         'schema_version: "0.1"',
         f"name: {name}",
@@ -277,14 +326,27 @@ def manifest(config: dict, fit: dict, embodiment: str, name: str, license_: str,
         "quantization:",
         "  dtype: fp32",
         "  backend: onnx",
-        "weights_uri: local://model.onnx",
-        f"chunk_size: {config['chunk_size']}",
+    ]
+    diffusion = config["type"] == "diffusion"
+    if diffusion:
+        lines += [
+            "# lerobot's U-Net; its metadata holds the noise scheduler, the unnormalisation and the",
+            f"# observation history ({config['n_obs_steps']} steps; docs/onnx.md).",
+            "weights_uri: local://denoiser.onnx",
+            "policy_extras:",
+            "  observation_encoder: encoder.onnx",
+            f"# The horizon; execution starts at row n_obs_steps - 1 ({config['n_obs_steps'] - 1}).",
+        ]
+    else:
+        lines.append("weights_uri: local://model.onnx")
+    lines += [
+        f"chunk_size: {chunk_size(config)}",
         f"# Four times rsim's median call on the importing machine ({latency_ms:.1f} ms); edit it for",
         "# the machine that evaluates.",
         "latency_budget:",
         f"  per_chunk_ms: {max(5, 5 * math.ceil(4 * latency_ms / 5))}",
     ]
-    if config.get("temporal_ensemble_coeff") is not None:
+    if not diffusion and config.get("temporal_ensemble_coeff") is not None:
         lines += ["# lerobot re-infers every step and blends the overlapping chunks.",
                   "policy_extras:",
                   f"  temporal_ensemble_coeff: {config['temporal_ensemble_coeff']}"]
@@ -294,7 +356,7 @@ def manifest(config: dict, fit: dict, embodiment: str, name: str, license_: str,
         "description: >-",
         f"  A lerobot {config['type'].upper()} policy imported from its checkpoint: "
         + ", ".join(f"{k} at {w}x{h}" for k, (_, h, w) in cameras.items())
-        + f" and the {fit['state_dim']}-D state in, chunks of {config['chunk_size']} "
+        + f" and the {fit['state_dim']}-D state in, chunks of {chunk_size(config)} "
         f"{fit['action_dim']}-D actions out.",
         f"actions: [{', '.join(actions)}]",
         f"state_contract:\n  dim: {fit['state_dim']}",
@@ -302,6 +364,47 @@ def manifest(config: dict, fit: dict, embodiment: str, name: str, license_: str,
         "benchmarks: {}",
     ]
     return "\n".join(lines) + "\n"
+
+
+def export_and_verify(policy, preprocessor, postprocessor, keys: list, config: dict, fit: dict,
+                      args, work: pathlib.Path):
+    """The exported models in WORK, their check against lerobot on the same inputs and rsim's
+    median call time; None (after saying why) when a check differs by more than --tolerance."""
+    if config["type"] == "diffusion":
+        import lerobot_diffusion  # torch and diffusers: loaded only once the checkpoint fits
+
+        encoder, denoiser = lerobot_diffusion.export(
+            policy, preprocessor, postprocessor, keys, random_inputs(keys, config, 0),
+            fit["action_dim"], work)
+        check = lerobot_diffusion.verify(
+            policy, preprocessor, keys, lambda seed: random_inputs(keys, config, seed), encoder,
+            denoiser, args.rsim, work)
+        print(f"import_lerobot: against lerobot's own modules over {check['calls']} calls: max "
+              f"relative error, encoder {check['max_relative_error_encoder_onnxruntime']:.2e} "
+              f"(onnxruntime) {check['max_relative_error_encoder_rsim']:.2e} (rsim), denoiser "
+              f"{check['max_relative_error_denoiser_onnxruntime']:.2e} (onnxruntime) "
+              f"{check['max_relative_error_denoiser_rsim']:.2e} (rsim)")
+        models = [encoder, denoiser]
+        # One call: the encoder, then the denoiser at every inference step.
+        latency_ms = (call_latency_ms(args.rsim, encoder, work, keys, "global_cond")
+                      + policy.diffusion.num_inference_steps * call_latency_ms(
+                          args.rsim, denoiser, work, ["noisy_action", "timestep", "global_cond"],
+                          "prediction"))
+    else:
+        model = work / "model.onnx"
+        export(policy, preprocessor, postprocessor, keys, random_inputs(keys, config, 0), model)
+        check = verify(policy, preprocessor, postprocessor, keys, config, model, args.rsim, work)
+        print(f"import_lerobot: against lerobot's own inference over {check['calls']} calls: max "
+              f"relative error {check['max_relative_error_onnxruntime']:.2e} (onnxruntime), "
+              f"{check['max_relative_error_rsim']:.2e} (rsim)")
+        models = [model]
+        latency_ms = call_latency_ms(args.rsim, model, work, keys)
+    worst = max(v for k, v in check.items() if k.startswith("max_relative_error"))
+    if worst > args.tolerance:
+        print(f"import_lerobot: the export differs from lerobot by {worst:.2e} > "
+              f"{args.tolerance:.0e}; nothing written", file=sys.stderr)
+        return None
+    return models, check, latency_ms
 
 
 def run_rsim(rsim: str, args: list) -> tuple[int, str]:
@@ -337,27 +440,21 @@ def main() -> int:
         print(f"import_lerobot: refused, nothing written: {e}", file=sys.stderr)
         return 2
 
-    policy, preprocessor, postprocessor = load(args.checkpoint)
+    policy, preprocessor, postprocessor = load(args.checkpoint, config["type"])
     keys = [fit["state_key"], *features(config, "VISUAL")]
     with tempfile.TemporaryDirectory() as scratch:
         work = pathlib.Path(scratch)
-        model = work / "model.onnx"
-        export(policy, preprocessor, postprocessor, keys, random_inputs(keys, config, 0), model)
-        check = verify(policy, preprocessor, postprocessor, keys, config, model, args.rsim, work)
-        print(f"import_lerobot: against lerobot's own inference over {check['calls']} calls: max "
-              f"relative error {check['max_relative_error_onnxruntime']:.2e} (onnxruntime), "
-              f"{check['max_relative_error_rsim']:.2e} (rsim)")
-        worst = max(check["max_relative_error_onnxruntime"], check["max_relative_error_rsim"])
-        if worst > args.tolerance:
-            print(f"import_lerobot: the export differs from lerobot by {worst:.2e} > "
-                  f"{args.tolerance:.0e}; nothing written", file=sys.stderr)
+        exported = export_and_verify(policy, preprocessor, postprocessor, keys, config, fit, args,
+                                     work)
+        if exported is None:
             return 1
-        latency_ms = call_latency_ms(args.rsim, model, work, keys)
+        models, check, latency_ms = exported
         # The skill is staged in the scratch folder: the episode check replays it there, and a
         # failed check leaves nothing in --out.
         stage = work / "skill"
         stage.mkdir()
-        shutil.copy(model, stage / "model.onnx")
+        for model in models:
+            shutil.copy(model, stage / model.name)
         name = args.name or f"lerobot/{args.out.name}"
         (stage / "rskill.yaml").write_text(
             manifest(config, fit, args.embodiment, name, args.license, args.checkpoint,
@@ -385,9 +482,10 @@ def main() -> int:
             "command": " ".join(sys.argv),
         }, indent=2) + "\n")
         args.out.mkdir(parents=True, exist_ok=True)
-        for f in ("model.onnx", "rskill.yaml", "provenance.json"):
+        written = [m.name for m in models] + ["rskill.yaml", "provenance.json"]
+        for f in written:
             shutil.copy(stage / f, args.out / f)
-    print(f"import_lerobot: wrote {args.out}/rskill.yaml, model.onnx, provenance.json")
+    print(f"import_lerobot: wrote {args.out}/" + ", ".join(sorted(written)))
 
     verdict = 0
     for label, command in (("rsim validate", ["validate", str(args.out / "rskill.yaml")]),

@@ -1,12 +1,15 @@
 """A lerobot checkpoint made by lerobot itself, as `save_pretrained` writes one, for the importer's
-tests: lerobot 0.4.4's own ACTPolicy from random initialisation (no hub access here, so no
-ImageNet backbone: pretrained_backbone_weights=None), with non-trivial normalisation statistics,
-saved with its pre- and post-processor pipelines. Run in .venv-lerobot
+tests: lerobot 0.4.4's own ACTPolicy or DiffusionPolicy from random initialisation (no hub access
+here, so no ImageNet backbone: pretrained_backbone_weights=None), with non-trivial normalisation
+statistics, saved with its pre- and post-processor pipelines. Run in .venv-lerobot
 (scripts/lerobot/setup_venv.sh):
 
     .venv-lerobot/bin/python scripts/lerobot/make_checkpoint.py OUT_DIR [--height 96 --width 128]
         [--chunk-size 20] [--n-action-steps 10 | --temporal-ensemble-coeff 0.01] [--state-dim 14]
         [--camera observation.images.top] [--seed 0]
+    .venv-lerobot/bin/python scripts/lerobot/make_checkpoint.py OUT_DIR --type diffusion
+        [--scheduler DDPM|DDIM] [--train-steps 100] [--inference-steps N] [--n-obs-steps 2]
+        [--chunk-size 16 (the horizon)] [--n-action-steps 8] ...
 """
 
 import argparse
@@ -16,31 +19,21 @@ import torch
 from lerobot.configs.types import FeatureType, NormalizationMode, PolicyFeature
 from lerobot.policies.act.configuration_act import ACTConfig
 from lerobot.policies.act.modeling_act import ACTPolicy
+from lerobot.policies.diffusion.configuration_diffusion import DiffusionConfig
+from lerobot.policies.diffusion.modeling_diffusion import DiffusionPolicy
 from lerobot.policies.factory import make_pre_post_processors
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("out", type=pathlib.Path)
-    parser.add_argument("--height", type=int, default=96)
-    parser.add_argument("--width", type=int, default=128)
-    parser.add_argument("--chunk-size", type=int, default=20)
-    parser.add_argument("--n-action-steps", type=int, default=10)
-    parser.add_argument("--temporal-ensemble-coeff", type=float, default=None)
-    parser.add_argument("--state-dim", type=int, default=14)
-    parser.add_argument("--action-dim", type=int, default=None, help="default: --state-dim")
-    parser.add_argument("--camera", action="append", default=None,
-                        help="image feature key (repeatable; default observation.images.top)")
-    parser.add_argument("--seed", type=int, default=0)
-    args = parser.parse_args()
-    cameras = args.camera or ["observation.images.top"]
-    action_dim = args.action_dim or args.state_dim
+def vector_stats(n: int, g: torch.Generator) -> dict:
+    """Mean and std (ACT's MEAN_STD) and min and max (Diffusion's MIN_MAX), far from identity."""
+    mean = torch.randn(n, generator=g) * 0.5
+    half_range = torch.rand(n, generator=g) * 0.8 + 0.4
+    return {"mean": mean, "std": torch.rand(n, generator=g) * 0.8 + 0.2,
+            "min": mean - half_range, "max": mean + half_range}
 
-    torch.manual_seed(args.seed)
-    inputs = {"observation.state": PolicyFeature(FeatureType.STATE, (args.state_dim,))}
-    for key in cameras:
-        inputs[key] = PolicyFeature(FeatureType.VISUAL, (3, args.height, args.width))
-    config = ACTConfig(
+
+def act_config(args, inputs: dict, action_dim: int) -> ACTConfig:
+    return ACTConfig(
         input_features=inputs,
         output_features={"action": PolicyFeature(FeatureType.ACTION, (action_dim,))},
         chunk_size=args.chunk_size,
@@ -62,17 +55,70 @@ def main() -> None:
             "ACTION": NormalizationMode.MEAN_STD,
         },
     )
-    policy = ACTPolicy(config)
+
+
+def diffusion_config(args, inputs: dict, action_dim: int) -> DiffusionConfig:
+    # lerobot's defaults but a small U-Net (the checkpoints are test data), the backbone its
+    # ResNet-18 with group norm, a centre crop at inference; normalisation as lerobot's default
+    # (images MEAN_STD, state and action MIN_MAX).
+    return DiffusionConfig(
+        input_features=inputs,
+        output_features={"action": PolicyFeature(FeatureType.ACTION, (action_dim,))},
+        n_obs_steps=args.n_obs_steps,
+        horizon=args.chunk_size,
+        n_action_steps=args.n_action_steps,
+        crop_shape=(args.height - 12, args.width - 16),
+        pretrained_backbone_weights=None,
+        down_dims=(32, 64),
+        diffusion_step_embed_dim=32,
+        spatial_softmax_num_keypoints=16,
+        noise_scheduler_type=args.scheduler,
+        num_train_timesteps=args.train_steps,
+        num_inference_steps=args.inference_steps,
+        device="cpu",
+    )
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("out", type=pathlib.Path)
+    parser.add_argument("--height", type=int, default=96)
+    parser.add_argument("--width", type=int, default=128)
+    parser.add_argument("--chunk-size", type=int, default=20)
+    parser.add_argument("--n-action-steps", type=int, default=10)
+    parser.add_argument("--temporal-ensemble-coeff", type=float, default=None)
+    parser.add_argument("--state-dim", type=int, default=14)
+    parser.add_argument("--action-dim", type=int, default=None, help="default: --state-dim")
+    parser.add_argument("--camera", action="append", default=None,
+                        help="image feature key (repeatable; default observation.images.top)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--type", choices=("act", "diffusion"), default="act")
+    parser.add_argument("--scheduler", choices=("DDPM", "DDIM"), default="DDPM",
+                        help="diffusion: the noise scheduler")
+    parser.add_argument("--train-steps", type=int, default=100, help="diffusion: T")
+    parser.add_argument("--inference-steps", type=int, default=None,
+                        help="diffusion: reverse steps (default: T)")
+    parser.add_argument("--n-obs-steps", type=int, default=2, help="diffusion: observation history")
+    args = parser.parse_args()
+    cameras = args.camera or ["observation.images.top"]
+    action_dim = args.action_dim or args.state_dim
+
+    torch.manual_seed(args.seed)
+    inputs = {"observation.state": PolicyFeature(FeatureType.STATE, (args.state_dim,))}
+    for key in cameras:
+        inputs[key] = PolicyFeature(FeatureType.VISUAL, (3, args.height, args.width))
+    if args.type == "act":
+        config = act_config(args, inputs, action_dim)
+        policy = ACTPolicy(config)
+    else:
+        config = diffusion_config(args, inputs, action_dim)
+        policy = DiffusionPolicy(config)
     policy.eval()
 
     # Statistics far from identity, so that an importer that drops or misplaces them fails.
     g = torch.Generator().manual_seed(args.seed + 1)
-    stats = {
-        "observation.state": {"mean": torch.randn(args.state_dim, generator=g) * 0.5,
-                              "std": torch.rand(args.state_dim, generator=g) * 0.8 + 0.2},
-        "action": {"mean": torch.randn(action_dim, generator=g) * 0.5,
-                   "std": torch.rand(action_dim, generator=g) * 0.8 + 0.2},
-    }
+    stats = {"observation.state": vector_stats(args.state_dim, g),
+             "action": vector_stats(action_dim, g)}
     for key in cameras:
         stats[key] = {"mean": (torch.rand(3, 1, 1, generator=g) * 0.4 + 0.3),
                       "std": (torch.rand(3, 1, 1, generator=g) * 0.2 + 0.15)}
@@ -82,8 +128,8 @@ def main() -> None:
     policy.save_pretrained(args.out)
     preprocessor.save_pretrained(args.out)
     postprocessor.save_pretrained(args.out)
-    print(f"make_checkpoint: lerobot ACT ({sum(p.numel() for p in policy.parameters()) / 1e6:.1f} M "
-          f"parameters, {args.height}x{args.width}, chunk {args.chunk_size}) -> {args.out}")
+    print(f"make_checkpoint: lerobot {args.type} ({sum(p.numel() for p in policy.parameters()) / 1e6:.1f}"
+          f" M parameters, {args.height}x{args.width}, chunk {args.chunk_size}) -> {args.out}")
 
 
 if __name__ == "__main__":

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # policies/export/import_lerobot.py against lerobot itself (ctest label lerobot, registered where
 # .venv-lerobot exists): checkpoints made by lerobot's own classes (scripts/lerobot/
-# make_checkpoint.py), one chunked (n_action_steps 10) and one with temporal ensembling, become
-# rSkills that match lerobot's inference, per call and over an episode of select_action against
-# rsim replay (the importer refuses to write one that differs by more than 1e-4), pass rsim validate and rsim check, and run under rsim run; a checkpoint for another
-# embodiment and an unsupported policy type are refused with the reason, nothing written.
+# make_checkpoint.py) become rSkills that match lerobot's inference, per call and over an episode
+# of select_action against rsim replay (the importer refuses to write one that differs by more
+# than 1e-4), pass rsim validate and rsim check, and run under rsim run: ACT chunked
+# (n_action_steps 10) and with temporal ensembling; Diffusion Policy with DDIM (10 steps) and
+# with DDPM (100), both with lerobot's observation history of 2, rsim's noise injected into
+# lerobot's sampler. A checkpoint for another embodiment and an unsupported policy type are
+# refused with the reason, nothing written.
 #   import_lerobot_test.sh VENV_PYTHON RSIM
 set -euo pipefail
 python=$1
@@ -17,8 +20,12 @@ fail() { echo "import_lerobot_test: $*" >&2; exit 1; }
 "$python" "$root/scripts/lerobot/make_checkpoint.py" "$work/ckpt-chunked" --n-action-steps 10 >/dev/null
 "$python" "$root/scripts/lerobot/make_checkpoint.py" "$work/ckpt-ensembled" \
   --temporal-ensemble-coeff 0.01 --seed 1 >/dev/null
+"$python" "$root/scripts/lerobot/make_checkpoint.py" "$work/ckpt-ddim" --type diffusion \
+  --scheduler DDIM --inference-steps 10 --seed 2 >/dev/null
+"$python" "$root/scripts/lerobot/make_checkpoint.py" "$work/ckpt-ddpm" --type diffusion \
+  --scheduler DDPM --seed 3 >/dev/null
 
-for kind in chunked ensembled; do
+for kind in chunked ensembled ddim ddpm; do
   log=$work/import-$kind.log
   "$python" "$root/policies/export/import_lerobot.py" "$work/ckpt-$kind" --embodiment aloha \
     --out "$work/skill-$kind" --rsim "$rsim" >"$log" 2>&1 || { cat "$log"; fail "$kind: import failed"; }
@@ -33,6 +40,11 @@ grep -q "^n_action_steps: 10$" "$work/skill-chunked/rskill.yaml" || fail "chunke
 grep -q "^  temporal_ensemble_coeff: 0.01$" "$work/skill-ensembled/rskill.yaml" ||
   fail "ensembled: no temporal_ensemble_coeff"
 grep -q '"checkpoint_sha256"' "$work/skill-chunked/provenance.json" || fail "no checkpoint hashes"
+for kind in ddim ddpm; do
+  grep -q "^model_family: diffusion$" "$work/skill-$kind/rskill.yaml" || fail "$kind: not a diffusion skill"
+  grep -q "^  observation_encoder: encoder.onnx$" "$work/skill-$kind/rskill.yaml" || fail "$kind: no encoder"
+  grep -q "^n_action_steps: 10$" "$work/skill-$kind/rskill.yaml" || fail "$kind: no n_action_steps 10"
+done
 
 # Refusals: before any export work, with the reason (exit 2), nothing written.
 #   expect_refusal LABEL CHECKPOINT EMBODIMENT: the log is $work/LABEL.log
@@ -49,8 +61,9 @@ grep -q "state feature 'observation.state' has shape \[14\]; ur5e's state has 6 
 grep -q "camera 'observation.images.top': the ur5e scene has no such camera" "$work/ur5e.log" ||
   fail "ur5e: the camera mismatch is not named"
 
-cp -r "$work/ckpt-chunked" "$work/ckpt-diffusion"
-sed -i 's/"type": "act"/"type": "diffusion"/' "$work/ckpt-diffusion/config.json"
-expect_refusal diffusion "$work/ckpt-diffusion" aloha
-grep -q "unsupported policy type 'diffusion'" "$work/diffusion.log" || fail "diffusion: not named"
+cp -r "$work/ckpt-chunked" "$work/ckpt-vqbet"
+sed -i 's/"type": "act"/"type": "vqbet"/' "$work/ckpt-vqbet/config.json"
+expect_refusal vqbet "$work/ckpt-vqbet" aloha
+grep -q "unsupported policy type 'vqbet'; expected one of act, diffusion" "$work/vqbet.log" ||
+  { cat "$work/vqbet.log"; fail "vqbet: not named"; }
 echo "import_lerobot_test: passed"
