@@ -23,9 +23,10 @@ becomes OUT/encoder.onnx, its U-Net OUT/denoiser.onnx, whose metadata carries th
 (DDPM or DDIM: type, train steps, beta schedule, prediction type, clipping, inference steps), the
 unnormalisation and the observation history (n_obs_steps: rsim.observation_history,
 docs/onnx.md). Its episode check injects rsim's noise stream (the initial sample and DDPM's
-per-step draws) into lerobot's sampler. Not yet: checkpoints older than lerobot 0.4 that keep
-their normalisation buffers inside model.safetensors (refused, by name). Run in .venv-lerobot
-(scripts/lerobot/setup_venv.sh).
+per-step draws) into lerobot's sampler. A checkpoint older than lerobot 0.4, which keeps its
+normalisation buffers inside model.safetensors and has no processor files, is first migrated by
+lerobot's own lerobot.processor.migrate_policy_normalization into the scratch folder. Run in
+.venv-lerobot (scripts/lerobot/setup_venv.sh).
 """
 
 import argparse
@@ -78,10 +79,10 @@ def check_fit(checkpoint: pathlib.Path, config: dict, embodiment: str) -> dict:
                         f"{policy_type!r}; expected one of {', '.join(SUPPORTED)}")
     if policy_type == "diffusion":
         problems += diffusion_problems(checkpoint / "config.json", config)
-    if not (checkpoint / "policy_preprocessor.json").is_file():
-        problems.append(f"{checkpoint}: no policy_preprocessor.json: a checkpoint from before "
-                        "lerobot 0.4 (normalisation buffers inside model.safetensors) is not "
-                        "imported yet; expected lerobot 0.4's processor files")
+    if not (checkpoint / "policy_preprocessor.json").is_file() and not legacy(checkpoint):
+        problems.append(f"{checkpoint}: no policy_preprocessor.json and no normalisation buffers "
+                        "in model.safetensors; expected lerobot 0.4's processor files, or an "
+                        "older checkpoint's normalize_inputs / unnormalize_outputs buffers")
     robot_file = ROOT / "embodiments" / embodiment / "robot.yaml"
     if not robot_file.is_file():
         known = sorted(p.parent.name for p in (ROOT / "embodiments").glob("*/robot.yaml"))
@@ -118,6 +119,45 @@ def check_fit(checkpoint: pathlib.Path, config: dict, embodiment: str) -> dict:
     if problems:
         raise Refused("the checkpoint does not fit:\n  " + "\n  ".join(problems))
     return {"state_key": state_key, "state_dim": state_dim, "action_dim": action_dim}
+
+
+# The state-dict prefixes of the normalisation modules lerobot kept inside its policies before
+# 0.4 (lerobot's migrate_policy_normalization reads the same ones).
+LEGACY_PREFIXES = ("normalize_inputs.", "normalize_targets.", "unnormalize_outputs.")
+
+
+def legacy(checkpoint: pathlib.Path) -> bool:
+    """Whether the checkpoint keeps its normalisation statistics inside model.safetensors (lerobot
+    before 0.4) and has no processor files."""
+    weights = checkpoint / "model.safetensors"
+    if (checkpoint / "policy_preprocessor.json").is_file() or not weights.is_file():
+        return False
+    from safetensors import safe_open
+
+    with safe_open(str(weights), "np") as f:
+        return any(k.startswith(LEGACY_PREFIXES) for k in f.keys())
+
+
+# Runs lerobot's migration as its command line does, except that the model card it writes last
+# is not sent to the hub's YAML validator (no network here; the card does not affect the
+# migrated files).
+MIGRATE = """
+import runpy, sys
+import huggingface_hub.repocard
+huggingface_hub.repocard.RepoCard.validate = lambda self, repo_type=None: None
+sys.argv = ["migrate_policy_normalization", "--pretrained-path", sys.argv[1], "--output-dir", sys.argv[2]]
+runpy.run_module("lerobot.processor.migrate_policy_normalization", run_name="__main__")
+"""
+
+
+def migrate(checkpoint: pathlib.Path, out: pathlib.Path) -> pathlib.Path:
+    """A pre-0.4 checkpoint in lerobot 0.4's layout, by lerobot's own migration (its statistics
+    moved into processor files), written to OUT."""
+    p = subprocess.run([sys.executable, "-c", MIGRATE, str(checkpoint), str(out)],
+                       capture_output=True, text=True)
+    if p.returncode != 0:
+        raise RuntimeError(f"lerobot's migrate_policy_normalization failed: {p.stdout}{p.stderr}")
+    return out
 
 
 def diffusion_problems(config_file: pathlib.Path, config: dict) -> list:
@@ -190,8 +230,9 @@ def export(policy, preprocessor, postprocessor, keys: list, example: dict, out: 
     # The tracer warns about lerobot's Python loops over tensors: their counts are fixed by the
     # features (cameras, chunk), which the trace fixes too.
     warnings.filterwarnings("ignore", category=torch.jit.TracerWarning)
-    torch.onnx.export(Pipeline(), tuple(example[k] for k in keys), str(out), opset_version=17,
-                      input_names=keys, output_names=["action"], dynamo=False)
+    # In eval mode: the exporter restores the wrapper's own mode afterwards, for every submodule.
+    torch.onnx.export(Pipeline().eval(), tuple(example[k] for k in keys), str(out),
+                      opset_version=17, input_names=keys, output_names=["action"], dynamo=False)
 
 
 def random_inputs(keys: list, config: dict, seed: int) -> dict:
@@ -440,10 +481,15 @@ def main() -> int:
         print(f"import_lerobot: refused, nothing written: {e}", file=sys.stderr)
         return 2
 
-    policy, preprocessor, postprocessor = load(args.checkpoint, config["type"])
     keys = [fit["state_key"], *features(config, "VISUAL")]
     with tempfile.TemporaryDirectory() as scratch:
         work = pathlib.Path(scratch)
+        source = args.checkpoint
+        if legacy(args.checkpoint):
+            source = migrate(args.checkpoint, work / "migrated")
+            print("import_lerobot: a checkpoint from before lerobot 0.4 (normalisation inside "
+                  "model.safetensors): migrated with lerobot's migrate_policy_normalization")
+        policy, preprocessor, postprocessor = load(source, config["type"])
         exported = export_and_verify(policy, preprocessor, postprocessor, keys, config, fit, args,
                                      work)
         if exported is None:
@@ -478,6 +524,7 @@ def main() -> int:
             "lerobot_version": version("lerobot"),
             "torch_version": version("torch"),
             "policy_type": config["type"],
+            "migrated_from_pre_0_4": source != args.checkpoint,
             "check_against_lerobot": check,
             "command": " ".join(sys.argv),
         }, indent=2) + "\n")

@@ -32,6 +32,27 @@ def vector_stats(n: int, g: torch.Generator) -> dict:
             "min": mean - half_range, "max": mean + half_range}
 
 
+def write_legacy_buffers(out: pathlib.Path, config, stats: dict) -> None:
+    """Adds the statistics to OUT/model.safetensors as lerobot's Normalize / Unnormalize modules
+    stored them before 0.4 (normalize_inputs.buffer_<key with _>.<stat>, normalize_targets and
+    unnormalize_outputs for the action), only the statistics of each feature's mode."""
+    from safetensors.torch import load_file, save_file
+
+    weights = load_file(str(out / "model.safetensors"))
+    kinds = {key: f.type.name for key, f in {**config.input_features,
+                                              **config.output_features}.items()}
+    for key, values in stats.items():
+        mode = config.normalization_mapping[kinds[key]]
+        names = ("mean", "std") if mode == NormalizationMode.MEAN_STD else ("min", "max")
+        buffer = "buffer_" + key.replace(".", "_")
+        modules = (["normalize_targets", "unnormalize_outputs"] if key == "action"
+                   else ["normalize_inputs"])
+        for module in modules:
+            for name in names:
+                weights[f"{module}.{buffer}.{name}"] = values[name].clone().contiguous()
+    save_file(weights, str(out / "model.safetensors"))
+
+
 def act_config(args, inputs: dict, action_dim: int) -> ACTConfig:
     return ACTConfig(
         input_features=inputs,
@@ -99,6 +120,9 @@ def main() -> None:
     parser.add_argument("--inference-steps", type=int, default=None,
                         help="diffusion: reverse steps (default: T)")
     parser.add_argument("--n-obs-steps", type=int, default=2, help="diffusion: observation history")
+    parser.add_argument("--legacy", action="store_true",
+                        help="write the layout of lerobot before 0.4: the statistics as "
+                             "normalisation buffers inside model.safetensors, no processor files")
     args = parser.parse_args()
     cameras = args.camera or ["observation.images.top"]
     action_dim = args.action_dim or args.state_dim
@@ -126,8 +150,11 @@ def main() -> None:
 
     args.out.mkdir(parents=True, exist_ok=True)
     policy.save_pretrained(args.out)
-    preprocessor.save_pretrained(args.out)
-    postprocessor.save_pretrained(args.out)
+    if args.legacy:
+        write_legacy_buffers(args.out, config, stats)
+    else:
+        preprocessor.save_pretrained(args.out)
+        postprocessor.save_pretrained(args.out)
     print(f"make_checkpoint: lerobot {args.type} ({sum(p.numel() for p in policy.parameters()) / 1e6:.1f}"
           f" M parameters, {args.height}x{args.width}, chunk {args.chunk_size}) -> {args.out}")
 
