@@ -90,7 +90,7 @@ def diffusion_config(args, inputs: dict, action_dim: int) -> DiffusionConfig:
         n_action_steps=args.n_action_steps,
         crop_shape=(args.height - 12, args.width - 16),
         pretrained_backbone_weights=None,
-        down_dims=(32, 64),
+        down_dims=tuple(int(d) for d in args.down_dims.split(",")),
         diffusion_step_embed_dim=32,
         spatial_softmax_num_keypoints=16,
         noise_scheduler_type=args.scheduler,
@@ -120,6 +120,7 @@ def main() -> None:
     parser.add_argument("--inference-steps", type=int, default=None,
                         help="diffusion: reverse steps (default: T)")
     parser.add_argument("--n-obs-steps", type=int, default=2, help="diffusion: observation history")
+    parser.add_argument("--down-dims", default="32,64", help="diffusion: the U-Net's channels")
     parser.add_argument("--legacy", action="store_true",
                         help="write the layout of lerobot before 0.4: the statistics as "
                              "normalisation buffers inside model.safetensors, no processor files")
