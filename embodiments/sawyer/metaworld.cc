@@ -326,8 +326,8 @@ Frame Observer::Current(const mjData& data) const {
   }
   // The claws open at most about 0.1 m apart: Meta-World normalises by it.
   f[3] = std::clamp(std::sqrt(apart) / 0.1, 0.0, 1.0);
-  const double* p = Xpos(data, o.position_type, object_);
-  for (std::size_t k = 0; k < 3; ++k) f[4 + k] = p[k] + o.offset[k];
+  const std::array<double, 3> position = ObjectPosition(data);
+  std::copy(position.begin(), position.end(), f.begin() + 4);
   if (o.quat == QuatForm::kXquat) {
     std::copy(data.xquat + 4 * quat_, data.xquat + 4 * quat_ + 4, f.begin() + 7);
   } else if (o.quat == QuatForm::kScipy) {
@@ -335,6 +335,12 @@ Frame Observer::Current(const mjData& data) const {
     std::copy(q.begin(), q.end(), f.begin() + 7);
   }
   return f;
+}
+
+std::array<double, 3> Observer::ObjectPosition(const mjData& data) const {
+  const EnvObject& o = ObjectOf(env_);
+  const double* p = Xpos(data, o.position_type, object_);
+  return {p[0] + o.offset[0], p[1] + o.offset[1], p[2] + o.offset[2]};
 }
 
 Observation Observer::Stack(const Frame& frame, const std::array<double, 3>& goal) const {
@@ -499,8 +505,9 @@ std::array<double, 3> ReferenceTask::GoalOf(const mjData& data) const {
 
 double ReferenceTask::Reward(const mjModel& /*model*/, const mjData& data) const {
   const std::array<double, 3> goal = GoalOf(data);
-  const Frame frame = observer_.Current(data);
-  const double* object = frame.data() + 4;  // obs[4:7]
+  // obs[4:7]; the rest of the observation (the quaternion's conversion) is not needed here.
+  const std::array<double, 3> position = observer_.ObjectPosition(data);
+  const double* object = position.data();
   bool success = false;
   // evaluate_state's info["success"], environment by environment.
   switch (env_) {

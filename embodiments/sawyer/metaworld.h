@@ -93,6 +93,8 @@ class Observer {
   Observer(const mjModel& model, Env env);
   // This frame's 18 values (unclipped).
   Frame Current(const mjData& data) const;
+  // obs[4:7] alone, the object's position that the success rules read.
+  std::array<double, 3> ObjectPosition(const mjData& data) const;
   // The reset's observation: the previous frame is this one, nothing clipped (Meta-World's reset
   // returns its observation unclipped).
   Observation First(const mjData& data, const std::array<double, 3>& goal);
@@ -166,7 +168,7 @@ class ReferenceTask : public sim::Task {
 
   Env env_;
   Ledger ledger_;
-  Observer observer_;  // Current() only: const
+  Observer observer_;  // ObjectPosition() only: const
   std::vector<ModelField> writes_;
   int mocap_ = -1;
   int right_pad_ = -1, left_pad_ = -1;  // sites rightEndEffector, leftEndEffector
