@@ -266,8 +266,9 @@ class Compilation {
 
   // Offers `step`'s kernel the node that alone reads its output, again and again while it takes
   // them: MatMul + bias Add + Relu become one step. A node is offered only if rsim could run it
-  // on its own (default domain, a version in the registry's range) and all its other inputs are
-  // constants, so dropping it changes neither the order nor what is computed.
+  // on its own (default domain, a version in the registry's range) and each of its other inputs
+  // is a constant or a value an earlier step produces (a residual), so dropping it changes
+  // neither the order nor what is computed. The latter become inputs of the step, after its own.
   void FuseFollowers(Step& step) {
     if (!options_.fuse) return;
     while (step.outputs.size() == 1) {
@@ -285,6 +286,8 @@ class Compilation {
         return;
       }
       std::size_t at = 0;
+      int reads = 0;  // how often `next` reads this step's output
+      std::vector<int> operands;
       for (int i = 0; i < node.input_size(); ++i) {
         const std::string& in = node.input(i);
         if (in.empty()) continue;
@@ -292,15 +295,19 @@ class Compilation {
         if (found == slot_of_.end()) return;  // an undefined input: reported with the node
         if (found->second == slot) {
           at = static_cast<std::size_t>(i);
+          ++reads;
         } else if (!known_[found->second]) {
-          return;
+          if (!produced_[found->second]) return;  // computed later: the order would change
+          operands.push_back(found->second);
         }
       }
+      if (reads != 1) return;
       try {
         if (!step.kernel->Absorb(InfoOf(next, version), at)) return;
       } catch (const Error&) {
         return;  // a malformed attribute: the node is reported when it is compiled on its own
       }
+      step.inputs.insert(step.inputs.end(), operands.begin(), operands.end());
       absorbed_[next] = true;
       const int out = slot_of_.at(node.output(0));
       step.outputs[0] = out;

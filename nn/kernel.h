@@ -84,11 +84,14 @@ class Kernel {
   virtual void Run(std::span<const Tensor* const> inputs, std::span<Tensor* const> outputs) = 0;
 
   // Fusion, at load. `next` is the one node that reads this kernel's output 0 (the output is not
-  // a graph output, and every other input of `next` is a constant); `input` is the index at
-  // which `next` reads it. A kernel that can compute next's result as part of its own (a bias
-  // Add or a Relu applied as it stores its output) takes it over and returns true; the executor
-  // then drops `next` and writes its output here. The fused result must equal, bit for bit, what
-  // the two kernels give apart. By default a kernel takes nothing.
+  // a graph output), once; `input` is the index at which `next` reads it. Each other input of
+  // `next` is a constant (in next.constant_inputs) or a value that earlier steps compute
+  // (constant_inputs[i] null). A kernel that can compute next's result as part of its own (a
+  // bias Add or a Relu applied as it stores its output) takes it over and returns true; the
+  // executor then drops `next`, writes its output here, and passes next's non-constant inputs to
+  // Run after this node's own inputs (the count of the node's inputs, absent ones included), in
+  // next's order. The fused result must equal, bit for bit, what the two kernels give apart. By
+  // default a kernel takes nothing.
   virtual bool Absorb(const NodeInfo& next, std::size_t input) {
     (void)next, (void)input;
     return false;

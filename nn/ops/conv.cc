@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstring>
+#include <utility>
 
 #include "nn/ops/common.h"
 #include "nn/ops/ops.h"
@@ -233,10 +234,33 @@ std::int64_t ReadGroup(const NodeInfo& node) {
   return group;
 }
 
+// The per-channel values of `t` for an output of rank `rank` with `channels` channels on axis 1,
+// or empty when `t` is not a float32 per-channel constant ([C, 1, 1], [1, C, 1, 1], a scalar...)
+// that leaves the output's shape as it is.
+std::vector<float> PerChannel(const Tensor* t, std::size_t rank, std::int64_t channels) {
+  if (t == nullptr || t->dtype() != DType::kFloat32 || t->rank() > rank) return {};
+  std::int64_t per_channel = 1;
+  for (std::size_t d = 0; d < t->rank(); ++d) {
+    const std::size_t axis = rank - t->rank() + d;
+    if (axis == 1 && t->dim(d) == channels) {
+      per_channel = channels;
+    } else if (t->dim(d) != 1) {
+      return {};
+    }
+  }
+  std::vector<float> values(static_cast<std::size_t>(channels));
+  for (std::int64_t i = 0; i < channels; ++i) {
+    values[static_cast<std::size_t>(i)] = t->data<float>()[per_channel == 1 ? 0 : i];
+  }
+  return values;
+}
+
 class ConvKernel final : public Kernel {
  public:
   explicit ConvKernel(const NodeInfo& node)
-      : window_(ReadWindowAttributes(node.attributes)), group_(ReadGroup(node)) {
+      : window_(ReadWindowAttributes(node.attributes)),
+        group_(ReadGroup(node)),
+        own_inputs_(node.inputs.size()) {
     if (!node.HasInput(1)) throw Error("required input 1 (weight W) is missing");
     const Tensor* weight = node.constant_inputs[1];
     if (weight != nullptr) {
@@ -245,22 +269,45 @@ class ConvKernel final : public Kernel {
       if (weight->dtype() == DType::kFloat32 && PackedSgemm::Available()) {
         PackWeight(weight->data<float>(), weight->dim(0), weight->size() / weight->dim(0));
         packed_at_load_ = true;
+        out_rank_ = weight->rank();
+        out_channels_ = weight->dim(0);
       }
     }
   }
 
-  // A Relu after the convolution is applied as the product stores its output (float32 on the
-  // sgemm only: the Eigen path would need its own pass anyway).
-  bool Absorb(const NodeInfo& next, std::size_t) override {
-    if (next.op != "Relu" || relu_ || !packed_at_load_) return false;
-    relu_ = true;
-    return true;
+  // What follows the convolution and the product can apply as it stores its output (float32 on
+  // the sgemm only), in the epilogue's order: a per-channel constant Mul, then a per-channel
+  // constant Add (a frozen batch norm that was not folded into the weights), then an Add of a
+  // value computed earlier (a residual), then a Relu.
+  bool Absorb(const NodeInfo& next, std::size_t input) override {
+    if (!packed_at_load_ || relu_) return false;
+    if (next.op == "Relu") return relu_ = true;
+    if ((next.op != "Mul" && next.op != "Add") || next.inputs.size() != 2 || residual_) {
+      return false;
+    }
+    const Tensor* other = next.constant_inputs[1 - input];
+    if (next.op == "Add" && other == nullptr) {  // an earlier step's value: read at Run
+      residual_ = true;
+      residual_first_ = input == 1;
+      return true;
+    }
+    std::vector<float> values = PerChannel(other, out_rank_, out_channels_);
+    if (values.empty()) return false;
+    if (next.op == "Mul" && scale_.empty() && shift_.empty()) {
+      scale_ = std::move(values);
+      return true;
+    }
+    if (next.op == "Add" && shift_.empty()) {
+      shift_ = std::move(values);
+      return true;
+    }
+    return false;
   }
 
   void Run(Inputs in, Outputs out) override {
     const Tensor& x = RequireInput(in, 0);
     const Tensor& weight = RequireInput(in, 1);
-    const Tensor* bias = in.size() > 2 ? in[2] : nullptr;
+    const Tensor* bias = own_inputs_ > 2 ? in[2] : nullptr;
     CheckWeight(weight, bias, window_, group_, false);
     if (x.rank() != weight.rank()) {
       throw Error("input X " + ShapeString(x.shape()) + " and weight W " +
@@ -281,6 +328,10 @@ class ConvKernel final : public Kernel {
     out_shape_.assign({n, m});
     for (std::size_t i = 0; i < w_.spatial; ++i)
       out_shape_.push_back(w_.out[kMaxSpatial - w_.spatial + i]);
+    if (residual_) {
+      RunWithResidual(x, weight, bias, RequireInput(in, own_inputs_), n, cg, m, *out[0]);
+      return;
+    }
     VisitDType<RSIM_NN_FLOATS>(x.dtype(), "input X", [&](auto tag) {
       using T = decltype(tag);
       if (weight.dtype() != x.dtype() || (bias != nullptr && bias->dtype() != x.dtype())) {
@@ -293,6 +344,40 @@ class ConvKernel final : public Kernel {
   }
 
  private:
+  // With an absorbed residual Add: an addend of the output's shape is added as the product
+  // stores; any other (one the Add broadcasts) after it, as the Add op would, Relu last.
+  void RunWithResidual(const Tensor& x, const Tensor& weight, const Tensor* bias,
+                       const Tensor& addend, std::int64_t n, std::int64_t cg, std::int64_t m,
+                       Tensor& y) {
+    if (x.dtype() != DType::kFloat32 || weight.dtype() != DType::kFloat32 ||
+        addend.dtype() != DType::kFloat32 || (bias != nullptr && bias->dtype() != x.dtype())) {
+      throw Error("input X is " + std::string(DTypeName(x.dtype())) + ", the residual " +
+                  std::string(DTypeName(addend.dtype())) + "; expected float32 throughout");
+    }
+    const float* b = bias == nullptr ? nullptr : bias->data<float>();
+    if (std::equal(out_shape_.begin(), out_shape_.end(), addend.shape().begin(),
+                   addend.shape().end())) {
+      y.Reset(DType::kFloat32, out_shape_);
+      Compute<float>(x.data<float>(), weight.data<float>(), b, n, cg, m, y.data<float>(),
+                     addend.data<float>());
+      return;
+    }
+    BroadcastShapes(out_shape_, addend.shape(), sum_shape_);
+    const bool relu = std::exchange(relu_, false);  // Relu comes after the Add
+    conv_out_.Reset(DType::kFloat32, out_shape_);
+    Compute<float>(x.data<float>(), weight.data<float>(), b, n, cg, m, conv_out_.data<float>());
+    relu_ = relu;
+    y.Reset(DType::kFloat32, sum_shape_);
+    const float* v = conv_out_.data<float>();
+    const float* a = addend.data<float>();
+    float* out = y.data<float>();
+    BroadcastLoop<2>(sum_shape_, {std::span<const std::int64_t>(out_shape_), addend.shape()})
+        .Run([&](std::int64_t o, const std::array<std::int64_t, 2>& off) {
+          const float sum = residual_first_ ? a[off[1]] + v[off[0]] : v[off[0]] + a[off[1]];
+          out[o] = relu && sum < 0.0f ? 0.0f : sum;
+        });
+  }
+
   // Packs each group's [m / group, rows] block of the weight for PackedSgemm.
   void PackWeight(const float* weight, std::int64_t m, std::int64_t rows) {
     const std::int64_t mg = m / group_;
@@ -302,9 +387,11 @@ class ConvKernel final : public Kernel {
     }
   }
 
+  // y = the convolution of x, with the absorbed steps; `addend` (of y's shape) is the residual,
+  // or null to leave it out.
   template <typename T>
   void Compute(const T* x, const T* weight, const T* bias, std::int64_t n, std::int64_t cg,
-               std::int64_t m, T* y) {
+               std::int64_t m, T* y, const T* addend = nullptr) {
     const std::int64_t mg = m / group_;
     const std::int64_t rows = cg * w_.kernel_size();  // GEMM depth
     const std::int64_t cols = w_.out_size();
@@ -318,8 +405,16 @@ class ConvKernel final : public Kernel {
         for (std::int64_t b = 0; b < n; ++b) {
           for (std::int64_t g = 0; g < group_; ++g) {
             const float* xg = x + (b * group_ + g) * cg * in_plane;
-            const Epilogue epilogue{bias == nullptr ? nullptr : bias + g * mg, nullptr, relu_};
-            float* yg = y + (b * m + g * mg) * cols;
+            const std::int64_t first = b * m + g * mg;  // the group's first output channel
+            Epilogue epilogue{bias == nullptr ? nullptr : bias + g * mg, nullptr, relu_};
+            if (!scale_.empty()) epilogue.row_scale = scale_.data() + g * mg;
+            if (!shift_.empty()) epilogue.row_shift = shift_.data() + g * mg;
+            if (addend != nullptr) {
+              epilogue.addend = addend + first * cols;
+              epilogue.addend_ld = cols;
+              epilogue.addend_first = residual_first_;
+            }
+            float* yg = y + first * cols;
             const PackedSgemm& pack = packs_[static_cast<std::size_t>(g)];
             if (pointwise) {  // a 1x1 kernel with unit stride reads the input as it is
               pack.Multiply(RowMajorStrips(xg, rows, cols), cols, epilogue, yg, cols, strip_);
@@ -361,7 +456,16 @@ class ConvKernel final : public Kernel {
   // float32 on AVX2: the weight packed per group (at load when it is a constant), B's strips
   std::vector<PackedSgemm> packs_;
   bool packed_at_load_ = false;
-  bool relu_ = false;  // an absorbed Relu (only with packed_at_load_)
+  // what the product applies as it stores, absorbed from the nodes after it (packed_at_load_)
+  std::size_t own_inputs_;    // the node's own inputs; an absorbed residual is the next one
+  std::size_t out_rank_ = 0;  // the output's rank and channels (from the constant weight)
+  std::int64_t out_channels_ = 0;
+  std::vector<float> scale_, shift_;  // a per-channel Mul, then Add, or empty
+  bool residual_ = false;             // an Add of an earlier step's value
+  bool residual_first_ = false;       // the residual is the Add's first operand
+  bool relu_ = false;
+  std::vector<std::int64_t> sum_shape_;  // a broadcasting residual Add's output shape
+  Tensor conv_out_;                      // the convolution before such an Add
   std::vector<TapRange> taps_;
   std::vector<float> strip_;
 };

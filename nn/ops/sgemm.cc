@@ -29,23 +29,35 @@ bool HasAvx512() {
 }
 
 #ifdef RSIM_SGEMM_AVX2
-// The epilogue of one tile: row_bias from the tile's first row, column_bias from its first column.
-struct TileEpilogue {
-  const float* row_bias;
-  const float* column_bias;
-  bool relu;
-};
+// `e` moved to the tile whose first element is C's (i0, j0): a tile's epilogue reads its row
+// vectors from the tile's first row, column_bias from its first column, the addend from its
+// first element.
+Epilogue AtTile(const Epilogue& e, std::int64_t i0, std::int64_t j0) {
+  Epilogue t = e;
+  if (t.row_bias != nullptr) t.row_bias += i0;
+  if (t.column_bias != nullptr) t.column_bias += j0;
+  if (t.row_scale != nullptr) t.row_scale += i0;
+  if (t.row_shift != nullptr) t.row_shift += i0;
+  if (t.addend != nullptr) t.addend += i0 * t.addend_ld + j0;
+  return t;
+}
 
 // Stores a tile kept in `tile` (rows of `stride` floats) into C with the epilogue, for the
-// partial tiles of the AVX2 and AVX-512 paths. ReLU as the Relu op computes it: NaN stays NaN.
-void StoreTile(const float* tile, std::int64_t stride, const TileEpilogue& e, float* c,
+// partial tiles of the AVX2 and AVX-512 paths. The row bias is added as 0 where there is none,
+// as these kernels always have (-0 becomes +0: a record's bits depend on it). ReLU as the Relu
+// op computes it: NaN stays NaN.
+void StoreTile(const float* tile, std::int64_t stride, const Epilogue& e, float* c,
                std::int64_t ldc, std::int64_t rows, std::int64_t cols) {
   for (std::int64_t i = 0; i < rows; ++i) {
     const float add = e.row_bias == nullptr ? 0.0f : e.row_bias[i];
     float* row = c + i * ldc;
+    const float* addend = e.addend == nullptr ? nullptr : e.addend + i * e.addend_ld;
     for (std::int64_t j = 0; j < cols; ++j) {
       float v = tile[i * stride + j] + add;
       if (e.column_bias != nullptr) v += e.column_bias[j];
+      if (e.row_scale != nullptr) v *= e.row_scale[i];
+      if (e.row_shift != nullptr) v += e.row_shift[i];
+      if (addend != nullptr) v = e.addend_first ? addend[j] + v : v + addend[j];
       row[j] = e.relu && v < 0.0f ? 0.0f : v;
     }
   }
@@ -54,7 +66,7 @@ void StoreTile(const float* tile, std::int64_t stride, const TileEpilogue& e, fl
 // C tile [rows, cols] = A [6 rows][k] * B strip [k][16] with the epilogue, rows <= 6, cols <= 16.
 // Row i of A is a[i][0], a[i][step], ...: a packed panel (step 6) or a row-major matrix (step 1).
 __attribute__((target("avx2,fma"))) void Tile(const float* const* a_rows, std::int64_t step,
-                                              const float* b, std::int64_t k, const TileEpilogue& e,
+                                              const float* b, std::int64_t k, const Epilogue& e,
                                               float* c, std::int64_t ldc, std::int64_t rows,
                                               std::int64_t cols) {
   const float *a0 = a_rows[0], *a1 = a_rows[1], *a2 = a_rows[2];
@@ -108,9 +120,9 @@ __attribute__((target("avx2,fma"))) void Tile(const float* const* a_rows, std::i
 }
 
 __attribute__((target("avx512f"))) void Tile512(const float* const* a_rows, std::int64_t step,
-                                                const float* b, std::int64_t k,
-                                                const TileEpilogue& e, float* c, std::int64_t ldc,
-                                                std::int64_t rows, std::int64_t cols) {
+                                                const float* b, std::int64_t k, const Epilogue& e,
+                                                float* c, std::int64_t ldc, std::int64_t rows,
+                                                std::int64_t cols) {
   __m512 acc[kRows512][2];
   for (auto& row : acc) row[0] = row[1] = _mm512_setzero_ps();
   const float* a[kRows512];
@@ -139,6 +151,22 @@ __attribute__((target("avx512f"))) void Tile512(const float* const* a_rows, std:
       if (e.column_bias != nullptr) {
         v0 = _mm512_add_ps(v0, col0);
         v1 = _mm512_add_ps(v1, col1);
+      }
+      if (e.row_scale != nullptr) {
+        const __m512 scale = _mm512_set1_ps(e.row_scale[i]);
+        v0 = _mm512_mul_ps(v0, scale);
+        v1 = _mm512_mul_ps(v1, scale);
+      }
+      if (e.row_shift != nullptr) {
+        const __m512 shift = _mm512_set1_ps(e.row_shift[i]);
+        v0 = _mm512_add_ps(v0, shift);
+        v1 = _mm512_add_ps(v1, shift);
+      }
+      if (e.addend != nullptr) {
+        const float* addend = e.addend + i * e.addend_ld;
+        const __m512 a0 = _mm512_loadu_ps(addend), a1 = _mm512_loadu_ps(addend + 16);
+        v0 = e.addend_first ? _mm512_add_ps(a0, v0) : _mm512_add_ps(v0, a0);
+        v1 = e.addend_first ? _mm512_add_ps(a1, v1) : _mm512_add_ps(v1, a1);
       }
       if (e.relu) {
         // max(0, v) returns v when v is NaN or -0, as the Relu op does. (The maskz form with all
@@ -201,9 +229,7 @@ void PackedSgemm::Multiply(const StripSource& b, std::int64_t n, const Epilogue&
       const std::int64_t i0 = panel * rows;
       const float* a_rows[kRows512];
       for (std::int64_t i = 0; i < rows; ++i) a_rows[i] = packed_.data() + panel * k_ * rows + i;
-      const TileEpilogue e{epilogue.row_bias == nullptr ? nullptr : epilogue.row_bias + i0,
-                           epilogue.column_bias == nullptr ? nullptr : epilogue.column_bias + j0,
-                           epilogue.relu};
+      const Epilogue e = AtTile(epilogue, i0, j0);
       tile(a_rows, rows, strip, k_, e, c + i0 * ldc + j0, ldc, std::min(rows, m_ - i0), cols);
     }
   }
@@ -247,9 +273,7 @@ void RightPackedSgemm::Multiply(const float* a, std::int64_t m, std::int64_t lda
     const float* a_rows[kRows512];
     for (std::int64_t i = 0; i < rows; ++i) a_rows[i] = a + std::min(i0 + i, m - 1) * lda;
     for (std::int64_t j0 = 0, strip = 0; j0 < n_; j0 += width, ++strip) {
-      const TileEpilogue e{epilogue.row_bias == nullptr ? nullptr : epilogue.row_bias + i0,
-                           epilogue.column_bias == nullptr ? nullptr : epilogue.column_bias + j0,
-                           epilogue.relu};
+      const Epilogue e = AtTile(epilogue, i0, j0);
       tile(a_rows, 1, packed_.data() + strip * k_ * width, k_, e, c + i0 * ldc + j0, ldc,
            std::min(rows, m - i0), std::min(width, n_ - j0));
     }

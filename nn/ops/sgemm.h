@@ -16,12 +16,19 @@
 
 namespace rsim::nn::ops {
 
-// What a product applies to each element of C as it stores it, in this order: a bias per row
-// (a conv's output channel), a bias per column (a linear layer's output feature), then ReLU.
+// What a product applies to each element of C as it stores it, in this order, each step rounded
+// to float as the separate op would: a bias per row (a conv's own bias), a bias per column (a
+// linear layer's), a scale and then a shift per row (a per-channel Mul and Add after a conv, as
+// a frozen batch norm exports), a tensor of C's layout (a residual Add), then ReLU.
 struct Epilogue {
   const float* row_bias = nullptr;     // [m], or null
   const float* column_bias = nullptr;  // [n], or null
   bool relu = false;
+  const float* row_scale = nullptr;  // [m], or null
+  const float* row_shift = nullptr;  // [m], or null
+  const float* addend = nullptr;     // [m, n] with leading dimension addend_ld, or null
+  std::int64_t addend_ld = 0;
+  bool addend_first = false;  // addend + v instead of v + addend (the Add's operand order)
 };
 
 // Produces B strip by strip for PackedSgemm: Fill writes columns [j0, j0 + cols) of B, k rows of

@@ -596,11 +596,11 @@ std::vector<float> Wave(std::size_t n, float phase) {
 
 // Runs `model` fused and unfused on x; returns {fused steps, unfused steps} and checks that the
 // output is the same bits both ways.
-std::pair<std::size_t, std::size_t> FusedAndUnfused(const Model& model, const Tensor& x,
+std::pair<std::size_t, std::size_t> FusedAndUnfused(const Model& model,
+                                                    std::vector<const Tensor*> inputs,
                                                     std::vector<std::string>* fused_ops = nullptr) {
   Executor fused(model);
   Executor unfused(model, ExecutorOptions{.fuse = false});
-  const Tensor* inputs[] = {&x};
   fused.Run(inputs);
   unfused.Run(inputs);
   const Tensor& a = fused.output(0);
@@ -613,6 +613,10 @@ std::pair<std::size_t, std::size_t> FusedAndUnfused(const Model& model, const Te
     for (const Executor::NodeTime& t : fused.node_times()) fused_ops->push_back(t.op);
   }
   return {fused.node_count(), unfused.node_count()};
+}
+std::pair<std::size_t, std::size_t> FusedAndUnfused(const Model& model, const Tensor& x,
+                                                    std::vector<std::string>* fused_ops = nullptr) {
+  return FusedAndUnfused(model, std::vector<const Tensor*>{&x}, fused_ops);
 }
 
 TEST(ExecutorTest, FusesALinearLayersBiasAndReluIntoTheProduct) {
@@ -673,6 +677,79 @@ TEST(ExecutorTest, FusesAReluIntoTheConvolutionBeforeIt) {
                             Tensor::From<float>({1, 2, 9, 11}, Wave(198, 1.5f)), &ops),
             std::make_pair(std::size_t{1}, std::size_t{2}));
   EXPECT_EQ(ops, std::vector<std::string>{"Conv+Relu"});
+}
+
+// A ResNet block as lerobot's backbone exports it: a frozen batch norm as Mul and Add with
+// per-channel constants, the residual Add of a value computed before, then Relu, all applied as
+// the product stores.
+TEST(ExecutorTest, FusesABatchNormTheResidualAndReluIntoTheConvolution) {
+  if (!ops::PackedSgemm::Available()) GTEST_SKIP() << "fusion rides on the AVX2/FMA sgemm";
+  auto block = [](const std::vector<std::int64_t>& scale_dims, bool residual_first) {
+    GraphBuilder b;
+    b.Input("x", onnx::TensorProto::FLOAT, {1, 3, 9, 11})
+        .FloatInitializer("w0", {4, 3, 1, 1}, Wave(12, 0.1f))
+        .FloatInitializer("w1", {4, 4, 3, 3}, Wave(144, 0.5f))
+        .FloatInitializer("scale", scale_dims, Wave(scale_dims.back() == 1 ? 4 : 11, 2.0f))
+        .FloatInitializer("shift", {4, 1, 1}, Wave(4, 4.0f))
+        .Output("y");
+    b.Node("Conv", {"x", "w0"}, {"skip"});  // read twice: stays a step of its own
+    GraphBuilder::SetInts(b.Node("Conv", {"skip", "w1"}, {"c"}), "pads", {1, 1, 1, 1});
+    b.Node("Mul", {"c", "scale"}, {"scaled"});
+    b.Node("Add", {"shift", "scaled"}, {"shifted"});
+    b.Node("Add",
+           residual_first ? std::vector<std::string>{"skip", "shifted"}
+                          : std::vector<std::string>{"shifted", "skip"},
+           {"sum"});
+    b.Node("Relu", {"sum"}, {"y"});
+    return b.Build("test.onnx");
+  };
+  const Tensor x = Tensor::From<float>({1, 3, 9, 11}, Wave(297, 1.5f));
+  using Steps = std::pair<std::size_t, std::size_t>;
+  for (bool residual_first : {false, true}) {
+    std::vector<std::string> ops;
+    EXPECT_EQ(FusedAndUnfused(block({1, 4, 1, 1}, residual_first), x, &ops), Steps(2, 6));
+    EXPECT_EQ(ops, (std::vector<std::string>{"Conv", "Conv+Mul+Add+Add+Relu"}));
+  }
+  // a scale per column, not per channel, stays a node, and so do the nodes after it
+  std::vector<std::string> ops;
+  EXPECT_EQ(FusedAndUnfused(block({1, 1, 1, 11}, false), x, &ops), Steps(6, 6));
+  EXPECT_EQ(ops, (std::vector<std::string>{"Conv", "Conv", "Mul", "Add", "Add", "Relu"}));
+}
+
+// A residual that broadcasts ([1, C, 1, 1], or one that makes the sum larger than the
+// convolution) is added after the product, as the Add op would; one computed after the
+// convolution is not fused at all.
+TEST(ExecutorTest, FusesAResidualThatBroadcastsAndLeavesOneComputedLater) {
+  if (!ops::PackedSgemm::Available()) GTEST_SKIP() << "fusion rides on the AVX2/FMA sgemm";
+  auto graph = [](const std::vector<std::int64_t>& t_dims, bool t_later) {
+    GraphBuilder b;
+    b.Input("x", onnx::TensorProto::FLOAT, {1, 2, 5, 6})
+        .Input("t", onnx::TensorProto::FLOAT, t_dims)
+        .FloatInitializer("w", {4, 2, 3, 3}, Wave(72, 0.5f))
+        .FloatInitializer("bias", {4}, Wave(4, 3.0f))
+        .Output("y");
+    if (!t_later) b.Node("Neg", {"t"}, {"r"});
+    GraphBuilder::SetInts(b.Node("Conv", {"x", "w", "bias"}, {"c"}), "pads", {1, 1, 1, 1});
+    if (t_later) b.Node("Neg", {"t"}, {"r"});
+    b.Node("Add", {"c", "r"}, {"sum"});
+    b.Node("Relu", {"sum"}, {"y"});
+    return b.Build("test.onnx");
+  };
+  const Tensor x = Tensor::From<float>({1, 2, 5, 6}, Wave(60, 1.5f));
+  using Steps = std::pair<std::size_t, std::size_t>;
+  for (const std::vector<std::int64_t>& dims :
+       {std::vector<std::int64_t>{1, 4, 1, 1}, std::vector<std::int64_t>{3, 4, 5, 6}}) {
+    std::int64_t count = 1;
+    for (std::int64_t d : dims) count *= d;
+    const Tensor t = Tensor::From<float>(dims, Wave(static_cast<std::size_t>(count), 0.2f));
+    std::vector<std::string> ops;
+    EXPECT_EQ(FusedAndUnfused(graph(dims, false), {&x, &t}, &ops), Steps(2, 4));
+    EXPECT_EQ(ops, (std::vector<std::string>{"Neg", "Conv+Add+Relu"}));
+  }
+  const Tensor t = Tensor::From<float>({1, 4, 5, 6}, Wave(120, 0.2f));
+  std::vector<std::string> ops;
+  EXPECT_EQ(FusedAndUnfused(graph({1, 4, 5, 6}, true), {&x, &t}, &ops), Steps(4, 4));
+  EXPECT_EQ(ops, (std::vector<std::string>{"Conv", "Neg", "Add", "Relu"}));
 }
 
 // Fusion must not change what the graph computes or exposes: an intermediate that is a graph

@@ -11,6 +11,8 @@
 #include <random>
 #include <vector>
 
+#include "nn/kernel_path.h"
+
 namespace rsim::nn::ops {
 namespace {
 
@@ -122,6 +124,50 @@ TEST(PackedSgemmTest, FusedReluKeepsNanAsTheReluOpDoes) {
     EXPECT_TRUE(c[1] == 0.0f && !std::signbit(c[1])) << "n=" << n << ": " << c[1];
     EXPECT_EQ(c[2], 1.5f) << "n=" << n;
   }
+}
+
+// The steps a fused batch norm and residual add (scale, shift, addend in either order, ReLU)
+// give the bits of the plain product followed by each step rounded to float, as the separate
+// Mul, Add and Relu ops compute them: on every SIMD kernel path, full tiles and ragged ones.
+TEST(PackedSgemmTest, ScaleShiftAddendAndReluAreTheSeparateOpsBits) {
+  if (!PackedSgemm::Available()) GTEST_SKIP() << "this CPU has no AVX2/FMA";
+  const KernelPath before = ActiveKernelPath();
+  std::mt19937 rng(11);
+  for (KernelPath path : SupportedKernelPaths()) {
+    if (path == KernelPath::kScalar) continue;
+    SetKernelPath(path);
+    for (const auto& [m, k, n] : kSizes) {
+      const std::int64_t ldc = n + 2;
+      const std::vector<float> a = Random(static_cast<std::size_t>(m * k), rng);
+      const std::vector<float> b = Random(static_cast<std::size_t>(k * n), rng);
+      const std::vector<float> scale = Random(static_cast<std::size_t>(m), rng);
+      const std::vector<float> shift = Random(static_cast<std::size_t>(m), rng);
+      const std::vector<float> addend = Random(static_cast<std::size_t>(m * ldc), rng);
+      PackedSgemm gemm;
+      gemm.PackA(a.data(), m, k, k);
+      std::vector<float> plain(static_cast<std::size_t>(m * ldc), 99.0f), scratch;
+      gemm.Multiply(RowMajorStrips(b.data(), k, n), n, Epilogue{}, plain.data(), ldc, scratch);
+      for (bool addend_first : {false, true}) {
+        Epilogue e{nullptr,      nullptr,       true, scale.data(),
+                   shift.data(), addend.data(), ldc,  addend_first};
+        std::vector<float> c(static_cast<std::size_t>(m * ldc), 99.0f);
+        gemm.Multiply(RowMajorStrips(b.data(), k, n), n, e, c.data(), ldc, scratch);
+        for (std::int64_t i = 0; i < m; ++i) {
+          for (std::int64_t j = 0; j < n; ++j) {
+            const std::size_t at = static_cast<std::size_t>(i * ldc + j);
+            float want = plain[at] * scale[static_cast<std::size_t>(i)];
+            want = want + shift[static_cast<std::size_t>(i)];
+            want = addend_first ? addend[at] + want : want + addend[at];
+            want = want < 0.0f ? 0.0f : want;
+            ASSERT_EQ(c[at], want) << KernelPathName(path) << " m=" << m << " k=" << k << " n=" << n
+                                   << " at " << i << "," << j;
+          }
+          ASSERT_EQ(c[static_cast<std::size_t>(i * ldc + n)], 99.0f) << "wrote past column n";
+        }
+      }
+    }
+  }
+  SetKernelPath(before);
 }
 
 }  // namespace
