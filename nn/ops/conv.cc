@@ -387,6 +387,57 @@ class ConvKernel final : public Kernel {
     }
   }
 
+  // Whether this call's product reads B from a zero-padded copy of the input (PaddedRowsB)
+  // rather than im2col strips: a stride-1 window over at most two dimensions, on the AVX-512
+  // path, where the padded grid's extra columns (the pads, computed and dropped) cost less than
+  // building the strips. At 480x640, lerobot's ResNet-18 spent a sixth of layer 1's time there.
+  bool ReadsPaddedRows(bool pointwise) const {
+    if (pointwise || packs_.empty() || !packs_[0].PaddedAvailable()) return false;
+    if (w_.in[0] != 1 || w_.kernel[0] != 1 || w_.pad_begin[0] != 0 || w_.pad_end[0] != 0) {
+      return false;
+    }
+    if (w_.stride[1] != 1 || w_.stride[2] != 1) return false;
+    const std::int64_t pitch = w_.in[2] + w_.pad_begin[2] + w_.pad_end[2];
+    const std::int64_t strips = (w_.out[1] * w_.out[2] + 31) / 32;
+    const std::int64_t padded_strips = (w_.out[1] * pitch + 31) / 32;
+    return padded_strips * 20 <= strips * 21;  // at most 5% more tiles
+  }
+
+  // Sizes the padded copy of one group's cg input planes and B's row offsets for this call's
+  // window: zeros where the pads are (written once: later calls overwrite the interior only).
+  void PreparePadded(std::int64_t cg) {
+    pitch_ = w_.in[2] + w_.pad_begin[2] + w_.pad_end[2];
+    const std::int64_t height = w_.in[1] + w_.pad_begin[1] + w_.pad_end[1];
+    plane_ = height * pitch_;
+    // reads run to cg * plane + (kw - 1) * dilation + 32 (PaddedRowsB's bound)
+    const std::size_t size =
+        static_cast<std::size_t>(cg * plane_ + (w_.kernel[2] - 1) * w_.dilation[2] + 32);
+    if (padded_.size() != size || padded_geometry_ != std::array{pitch_, height, cg}) {
+      padded_.assign(size, 0.0f);
+      padded_geometry_ = {pitch_, height, cg};
+    }
+    offsets_.clear();
+    for (std::int64_t c = 0; c < cg; ++c) {
+      for (std::int64_t i = 0; i < w_.kernel[1]; ++i) {
+        for (std::int64_t j = 0; j < w_.kernel[2]; ++j) {
+          offsets_.push_back(static_cast<std::int32_t>(c * plane_ + i * w_.dilation[1] * pitch_ +
+                                                       j * w_.dilation[2]));
+        }
+      }
+    }
+  }
+
+  // Copies one group's cg input planes into the padded buffer's interior.
+  void FillPadded(const float* x, std::int64_t cg) {
+    const std::int64_t in_h = w_.in[1], in_w = w_.in[2];
+    for (std::int64_t c = 0; c < cg; ++c) {
+      float* dst = padded_.data() + c * plane_ + w_.pad_begin[1] * pitch_ + w_.pad_begin[2];
+      const float* src = x + c * in_h * in_w;
+      for (std::int64_t h = 0; h < in_h; ++h)
+        std::copy(src + h * in_w, src + (h + 1) * in_w, dst + h * pitch_);
+    }
+  }
+
   // y = the convolution of x, with the absorbed steps; `addend` (of y's shape) is the residual,
   // or null to leave it out.
   template <typename T>
@@ -402,6 +453,8 @@ class ConvKernel final : public Kernel {
       if (PackedSgemm::Available()) {
         if (!packed_at_load_) PackWeight(weight, m, rows);
         ResolveTaps(w_, taps_);
+        const bool padded = ReadsPaddedRows(pointwise);
+        if (padded) PreparePadded(cg);
         for (std::int64_t b = 0; b < n; ++b) {
           for (std::int64_t g = 0; g < group_; ++g) {
             const float* xg = x + (b * group_ + g) * cg * in_plane;
@@ -418,6 +471,11 @@ class ConvKernel final : public Kernel {
             const PackedSgemm& pack = packs_[static_cast<std::size_t>(g)];
             if (pointwise) {  // a 1x1 kernel with unit stride reads the input as it is
               pack.Multiply(RowMajorStrips(xg, rows, cols), cols, epilogue, yg, cols, strip_);
+            } else if (padded) {
+              FillPadded(xg, cg);
+              const PaddedRowsB rows_b{padded_.data(), offsets_.data(), pitch_, w_.out[1],
+                                       w_.out[2]};
+              pack.MultiplyPadded(rows_b, epilogue, yg, cols);
             } else {
               pack.Multiply(Im2ColStrips(xg, cg, w_, taps_), cols, epilogue, yg, cols, strip_);
             }
@@ -468,6 +526,11 @@ class ConvKernel final : public Kernel {
   Tensor conv_out_;                      // the convolution before such an Add
   std::vector<TapRange> taps_;
   std::vector<float> strip_;
+  // the padded copy of one group's input, its row pitch, plane size and geometry, B's offsets
+  std::vector<float> padded_;
+  std::int64_t pitch_ = 0, plane_ = 0;
+  std::array<std::int64_t, 3> padded_geometry_{};
+  std::vector<std::int32_t> offsets_;
 };
 
 class ConvTransposeKernel final : public Kernel {

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "nn/kernel_path.h"
 #include "nn/ops/common.h"
 #include "nn/ops/ops.h"
 #include "nn/ops/sgemm.h"
@@ -122,6 +123,22 @@ class ConstantWeightMatMulKernel final : public Kernel {
       : k_(weight.shape()[0]), n_(weight.shape()[1]) {
     packed_.PackB(weight.data<float>(), k_, n_, n_);
   }
+  // A Gemm's: W [k, n], or W^T when `transposed` (W given as [n, k]), and a bias [n] or none.
+  ConstantWeightMatMulKernel(const float* weight, std::int64_t k, std::int64_t n, bool transposed,
+                             const float* bias)
+      : k_(k), n_(n) {
+    if (transposed) {
+      std::vector<float> w(static_cast<std::size_t>(k * n));
+      for (std::int64_t j = 0; j < n; ++j) {
+        for (std::int64_t p = 0; p < k; ++p) w[p * n + j] = weight[j * k + p];
+      }
+      packed_.PackB(w.data(), k_, n_, n_);
+    } else {
+      packed_.PackB(weight, k_, n_, n_);
+    }
+    if (bias != nullptr) bias_.assign(bias, bias + n);
+    gemm_ = true;
+  }
 
   bool Absorb(const NodeInfo& next, std::size_t input) override {
     if (next.op == "Relu" && !relu_) {
@@ -143,6 +160,9 @@ class ConstantWeightMatMulKernel final : public Kernel {
 
   void Run(Inputs in, Outputs out) override {
     const Tensor& a = RequireInput(in, 0);
+    if (gemm_ && a.rank() != 2) {
+      throw Error("Gemm needs a 2-D A; got " + ShapeString(a.shape()));
+    }
     const std::int64_t rows = StartConstantWeightProduct(a, k_, n_, out_shape_, *out[0]);
     if (rows == 0) return;
     const Epilogue epilogue{nullptr, bias_.empty() ? nullptr : bias_.data(), relu_};
@@ -154,6 +174,7 @@ class ConstantWeightMatMulKernel final : public Kernel {
   RightPackedSgemm packed_;
   std::vector<float> bias_;  // an absorbed Add's [n] bias, or empty
   bool relu_ = false;        // an absorbed Relu
+  bool gemm_ = false;        // a Gemm's: A must be 2-D
   std::vector<std::int64_t> out_shape_;
 };
 
@@ -280,7 +301,28 @@ std::unique_ptr<Kernel> CreateMatMul(const NodeInfo& node) {
   }
   return std::make_unique<MatMulKernel>();
 }
+// On the AVX-512 path, a Gemm by a constant float32 weight with alpha and beta 1 and a constant
+// bias of [n] or [1, n] (nn.MultiheadAttention's input projection as torch exports it) runs as a
+// MatMul by a constant weight. The AVX2 path keeps Eigen's product, whose bits its records hold.
 std::unique_ptr<Kernel> CreateGemm(const NodeInfo& node) {
+  const Tensor* weight = node.constant_inputs.size() > 1 ? node.constant_inputs[1] : nullptr;
+  const Tensor* bias = node.HasInput(2) ? node.constant_inputs[2] : nullptr;
+  const bool trans_b = node.attributes.Int("transB", 0) != 0;
+  const bool plain = node.attributes.Float("alpha", 1.0f) == 1.0f &&
+                     node.attributes.Float("beta", 1.0f) == 1.0f &&
+                     node.attributes.Int("transA", 0) == 0;
+  if (ActiveKernelPath() == KernelPath::kAvx512 && plain && weight != nullptr &&
+      weight->dtype() == DType::kFloat32 && weight->rank() == 2 && weight->size() > 0) {
+    const std::int64_t k = trans_b ? weight->dim(1) : weight->dim(0);
+    const std::int64_t n = trans_b ? weight->dim(0) : weight->dim(1);
+    const bool bias_ok =
+        !node.HasInput(2) || (bias != nullptr && bias->dtype() == DType::kFloat32 &&
+                              bias->size() == n && bias->shape().back() == n && bias->rank() <= 2);
+    if (n >= kMinSgemmColumns && bias_ok) {
+      return std::make_unique<ConstantWeightMatMulKernel>(
+          weight->data<float>(), k, n, trans_b, bias == nullptr ? nullptr : bias->data<float>());
+    }
+  }
   return std::make_unique<GemmKernel>(node);
 }
 

@@ -119,6 +119,48 @@ __attribute__((target("avx2,fma"))) void Tile(const float* const* a_rows, std::i
   StoreTile(tile[0], kCols, e, c, ldc, rows, cols);
 }
 
+// The epilogue's steps that are the same along a row (the row bias, added as 0 where there is
+// none, as StoreTile does; the column bias; the row's scale and shift) on row i's two vectors.
+__attribute__((target("avx512f"))) inline void RowSteps512(const Epilogue& e, std::int64_t i,
+                                                           __m512& v0, __m512& v1) {
+  const __m512 add = _mm512_set1_ps(e.row_bias == nullptr ? 0.0f : e.row_bias[i]);
+  v0 = _mm512_add_ps(v0, add);
+  v1 = _mm512_add_ps(v1, add);
+  if (e.column_bias != nullptr) {
+    v0 = _mm512_add_ps(v0, _mm512_loadu_ps(e.column_bias));
+    v1 = _mm512_add_ps(v1, _mm512_loadu_ps(e.column_bias + 16));
+  }
+  if (e.row_scale != nullptr) {
+    const __m512 scale = _mm512_set1_ps(e.row_scale[i]);
+    v0 = _mm512_mul_ps(v0, scale);
+    v1 = _mm512_mul_ps(v1, scale);
+  }
+  if (e.row_shift != nullptr) {
+    const __m512 shift = _mm512_set1_ps(e.row_shift[i]);
+    v0 = _mm512_add_ps(v0, shift);
+    v1 = _mm512_add_ps(v1, shift);
+  }
+}
+
+// Then the addend (the lanes of masks m0 and m1 read from `addend`, null for none) and ReLU.
+__attribute__((target("avx512f"))) inline void FinalSteps512(const Epilogue& e, const float* addend,
+                                                             __mmask16 m0, __mmask16 m1, __m512& v0,
+                                                             __m512& v1) {
+  if (addend != nullptr) {
+    const __m512 a0 = _mm512_maskz_loadu_ps(m0, addend);
+    const __m512 a1 = _mm512_maskz_loadu_ps(m1, addend + 16);
+    v0 = e.addend_first ? _mm512_add_ps(a0, v0) : _mm512_add_ps(v0, a0);
+    v1 = e.addend_first ? _mm512_add_ps(a1, v1) : _mm512_add_ps(v1, a1);
+  }
+  if (e.relu) {
+    // max(0, v) returns v when v is NaN or -0, as the Relu op does. (The maskz form with all
+    // lanes set: GCC 12 warns that plain _mm512_max_ps's undefined source is uninitialised.)
+    const __m512 zero = _mm512_setzero_ps();
+    v0 = _mm512_maskz_max_ps(0xFFFF, zero, v0);
+    v1 = _mm512_maskz_max_ps(0xFFFF, zero, v1);
+  }
+}
+
 __attribute__((target("avx512f"))) void Tile512(const float* const* a_rows, std::int64_t step,
                                                 const float* b, std::int64_t k, const Epilogue& e,
                                                 float* c, std::int64_t ldc, std::int64_t rows,
@@ -138,43 +180,11 @@ __attribute__((target("avx512f"))) void Tile512(const float* const* a_rows, std:
     }
   }
   if (cols == kCols512) {
-    const __m512 zero = _mm512_setzero_ps();
-    __m512 col0 = zero, col1 = zero;
-    if (e.column_bias != nullptr) {
-      col0 = _mm512_loadu_ps(e.column_bias);
-      col1 = _mm512_loadu_ps(e.column_bias + 16);
-    }
     for (std::int64_t i = 0; i < rows; ++i) {
-      const __m512 add = _mm512_set1_ps(e.row_bias == nullptr ? 0.0f : e.row_bias[i]);
-      __m512 v0 = _mm512_add_ps(acc[i][0], add);
-      __m512 v1 = _mm512_add_ps(acc[i][1], add);
-      if (e.column_bias != nullptr) {
-        v0 = _mm512_add_ps(v0, col0);
-        v1 = _mm512_add_ps(v1, col1);
-      }
-      if (e.row_scale != nullptr) {
-        const __m512 scale = _mm512_set1_ps(e.row_scale[i]);
-        v0 = _mm512_mul_ps(v0, scale);
-        v1 = _mm512_mul_ps(v1, scale);
-      }
-      if (e.row_shift != nullptr) {
-        const __m512 shift = _mm512_set1_ps(e.row_shift[i]);
-        v0 = _mm512_add_ps(v0, shift);
-        v1 = _mm512_add_ps(v1, shift);
-      }
-      if (e.addend != nullptr) {
-        const float* addend = e.addend + i * e.addend_ld;
-        const __m512 a0 = _mm512_loadu_ps(addend), a1 = _mm512_loadu_ps(addend + 16);
-        v0 = e.addend_first ? _mm512_add_ps(a0, v0) : _mm512_add_ps(v0, a0);
-        v1 = e.addend_first ? _mm512_add_ps(a1, v1) : _mm512_add_ps(v1, a1);
-      }
-      if (e.relu) {
-        // max(0, v) returns v when v is NaN or -0, as the Relu op does. (The maskz form with all
-        // lanes set: GCC 12 warns that plain _mm512_max_ps's undefined source is uninitialised.)
-        const __mmask16 all = 0xFFFF;
-        v0 = _mm512_maskz_max_ps(all, zero, v0);
-        v1 = _mm512_maskz_max_ps(all, zero, v1);
-      }
+      __m512 v0 = acc[i][0], v1 = acc[i][1];
+      RowSteps512(e, i, v0, v1);
+      const float* addend = e.addend == nullptr ? nullptr : e.addend + i * e.addend_ld;
+      FinalSteps512(e, addend, 0xFFFF, 0xFFFF, v0, v1);
       _mm512_storeu_ps(c + i * ldc, v0);
       _mm512_storeu_ps(c + i * ldc + 16, v1);
     }
@@ -187,6 +197,74 @@ __attribute__((target("avx512f"))) void Tile512(const float* const* a_rows, std:
   }
   _mm256_zeroupper();  // as in Tile: StoreTile is SSE code
   StoreTile(tile[0], kCols512, e, c, ldc, rows, cols);
+}
+
+// A run of one tile's lanes that lands in one output row: lanes [lane, lane + len) go to C's
+// column `column`.
+struct Segment {
+  std::int64_t lane, len, column;
+};
+
+// The segments of the padded-grid columns [q0, q0 + 32): positions oh * pitch + ow with
+// ow < out_w and oh < out_h are stored at C's column oh * out_w + ow; the rest are dropped.
+int Segments(const PaddedRowsB& b, std::int64_t q0, Segment* out) {
+  int count = 0;
+  for (std::int64_t q = q0; q < q0 + kCols512;) {
+    const std::int64_t oh = q / b.pitch, ow = q % b.pitch;
+    if (oh >= b.out_h) break;
+    if (ow >= b.out_w) {
+      q = (oh + 1) * b.pitch;
+      continue;
+    }
+    const std::int64_t len = std::min(b.out_w - ow, q0 + kCols512 - q);
+    out[count++] = {q - q0, len, oh * b.out_w + ow};
+    q += len;
+  }
+  return count;
+}
+
+// C rows [0, rows) at the tile's segments = A panel [k][8] * B read in place from the padded
+// input at b.padded + q0 + b.offsets[p], with the epilogue; each segment's lanes are moved to
+// the front of the vectors and stored under a mask.
+__attribute__((target("avx512f"))) void TilePadded512(const float* a, const PaddedRowsB& b,
+                                                      std::int64_t q0, std::int64_t k,
+                                                      const Epilogue& e, float* c, std::int64_t ldc,
+                                                      std::int64_t rows) {
+  __m512 acc[kRows512][2];
+  for (auto& row : acc) row[0] = row[1] = _mm512_setzero_ps();
+  const float* base = b.padded + q0;
+  for (std::int64_t p = 0; p < k; ++p, a += kRows512) {
+    const float* row = base + b.offsets[p];
+    const __m512 b0 = _mm512_loadu_ps(row);
+    const __m512 b1 = _mm512_loadu_ps(row + 16);
+#pragma GCC unroll 8
+    for (std::int64_t i = 0; i < kRows512; ++i) {
+      const __m512 s = _mm512_set1_ps(a[i]);
+      acc[i][0] = _mm512_fmadd_ps(s, b0, acc[i][0]);
+      acc[i][1] = _mm512_fmadd_ps(s, b1, acc[i][1]);
+    }
+  }
+  Segment segments[kCols512 + 1];
+  const int count = Segments(b, q0, segments);
+  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  for (std::int64_t i = 0; i < rows; ++i) {
+    __m512 r0 = acc[i][0], r1 = acc[i][1];
+    RowSteps512(e, i, r0, r1);
+    for (int s = 0; s < count; ++s) {
+      const Segment& g = segments[s];
+      // lanes lane.. of [r0 r1] to the front: v0[j] = [r0 r1][lane + j] and v1[j] = r1[lane + j]
+      // (lanes past the segment, len <= 32 - lane, are never stored)
+      const __m512i index = _mm512_add_epi32(iota, _mm512_set1_epi32(static_cast<int>(g.lane)));
+      __m512 v0 = _mm512_permutex2var_ps(r0, index, r1);
+      __m512 v1 = _mm512_permutex2var_ps(r1, index, _mm512_setzero_ps());
+      const std::uint32_t mask = g.len >= 32 ? 0xFFFFFFFFu : (1u << g.len) - 1u;
+      const __mmask16 m0 = static_cast<__mmask16>(mask), m1 = static_cast<__mmask16>(mask >> 16);
+      const float* addend = e.addend == nullptr ? nullptr : e.addend + i * e.addend_ld + g.column;
+      FinalSteps512(e, addend, m0, m1, v0, v1);
+      _mm512_mask_storeu_ps(c + i * ldc + g.column, m0, v0);
+      _mm512_mask_storeu_ps(c + i * ldc + g.column + 16, m1, v1);
+    }
+  }
 }
 #endif
 
@@ -235,6 +313,25 @@ void PackedSgemm::Multiply(const StripSource& b, std::int64_t n, const Epilogue&
   }
 #else
   (void)b, (void)n, (void)epilogue, (void)c, (void)ldc, (void)scratch;
+#endif
+}
+
+bool PackedSgemm::PaddedAvailable() const { return wide_; }
+
+void PackedSgemm::MultiplyPadded(const PaddedRowsB& b, const Epilogue& epilogue, float* c,
+                                 std::int64_t ldc) const {
+#ifdef RSIM_SGEMM_AVX2
+  const std::int64_t panels = (m_ + kRows512 - 1) / kRows512;
+  const std::int64_t columns = b.out_h * b.pitch;  // the padded grid's positions
+  for (std::int64_t q0 = 0; q0 < columns; q0 += kCols512) {
+    for (std::int64_t panel = 0; panel < panels; ++panel) {
+      const std::int64_t i0 = panel * kRows512;
+      TilePadded512(packed_.data() + panel * k_ * kRows512, b, q0, k_, AtTile(epilogue, i0, 0),
+                    c + i0 * ldc, ldc, std::min(kRows512, m_ - i0));
+    }
+  }
+#else
+  (void)b, (void)epilogue, (void)c, (void)ldc;
 #endif
 }
 

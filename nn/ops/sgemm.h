@@ -53,6 +53,18 @@ class RowMajorStrips final : public StripSource {
   std::int64_t k_, ldb_;
 };
 
+// B of a stride-1 convolution read in place from its zero-padded input, with no im2col: B's
+// row p at column q is padded[offsets[p] + q], where q = oh * pitch + ow runs over the padded
+// grid (pitch: the padded row's length). Positions with ow >= out_w are computed and dropped;
+// the rest are C's column oh * out_w + ow. Every read stays below
+// padded + offsets[k - 1] + out_h * pitch + 32: the caller's buffer must reach that far.
+struct PaddedRowsB {
+  const float* padded;
+  const std::int32_t* offsets;  // [k]
+  std::int64_t pitch;
+  std::int64_t out_h, out_w;
+};
+
 // C = A * B with A packed once ahead of time (a conv's weight) and B produced strip by strip.
 class PackedSgemm {
  public:
@@ -70,6 +82,15 @@ class PackedSgemm {
   // `scratch` holds one strip between calls (allocated once). Requires Available() and a packed A.
   void Multiply(const StripSource& b, std::int64_t n, const Epilogue& epilogue, float* c,
                 std::int64_t ldc, std::vector<float>& scratch) const;
+
+  // Whether MultiplyPadded runs on this pack: on the AVX-512 path (the tile's 32 lanes are
+  // moved to their output row and stored under masks).
+  bool PaddedAvailable() const;
+  // C [m, out_h * out_w] (leading dimension ldc) = A * B with `epilogue` (no column bias; the
+  // addend in C's layout), B as `b` says. The same sums, in the same order, as Multiply with
+  // the im2col strips of the same convolution: the same bits. Requires PaddedAvailable().
+  void MultiplyPadded(const PaddedRowsB& b, const Epilogue& epilogue, float* c,
+                      std::int64_t ldc) const;
 
  private:
   std::int64_t m_ = 0;

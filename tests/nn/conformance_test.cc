@@ -11,6 +11,7 @@
 #include <iterator>
 
 #include "core/error.h"
+#include "nn/kernel_path.h"
 
 namespace rsim::nn {
 
@@ -79,9 +80,17 @@ TEST_P(ConformanceTest, Passes) {
   const ConformanceCase& c = GetParam();
   const auto skip = Skips().find(c.name);
   if (skip != Skips().end()) GTEST_SKIP() << skip->second;
-  const CaseOutcome outcome = RunConformanceCase(c);
-  EXPECT_TRUE(outcome.passed) << c.dir.string() << ": " << outcome.detail;
-  EXPECT_GT(outcome.data_sets, 0);
+  // on every kernel path this CPU offers: each has kernels of its own (AVX-512's padded-row
+  // convolution, its Gemm on the sgemm)
+  const KernelPath before = ActiveKernelPath();
+  for (KernelPath path : SupportedKernelPaths()) {
+    SetKernelPath(path);
+    const CaseOutcome outcome = RunConformanceCase(c);
+    EXPECT_TRUE(outcome.passed) << c.dir.string() << " on kernel path " << KernelPathName(path)
+                                << ": " << outcome.detail;
+    EXPECT_GT(outcome.data_sets, 0);
+  }
+  SetKernelPath(before);
 }
 
 INSTANTIATE_TEST_SUITE_P(Onnx, ConformanceTest, ::testing::ValuesIn(Cases()),

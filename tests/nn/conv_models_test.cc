@@ -12,6 +12,7 @@
 #include <string>
 
 #include "nn/executor.h"
+#include "nn/kernel_path.h"
 #include "nn/model.h"
 #include "nn/npy.h"
 
@@ -45,9 +46,9 @@ Tensor FirstRow(const Tensor& t) {
 
 // Runs `model` on the named .npy inputs and compares output 0 with `expected` (.npy), for the
 // whole batch and for its first row.
-void ExpectMatchesTorch(const std::string& model_file,
-                        const std::map<std::string, std::string>& inputs,
-                        const std::string& expected_file) {
+void ExpectMatchesTorchOnThisPath(const std::string& model_file,
+                                  const std::map<std::string, std::string>& inputs,
+                                  const std::string& expected_file) {
   const Model model = Model::Load(kDir / model_file);
   Executor executor(model);
   std::map<std::string, Tensor> fed, fed_one;
@@ -64,6 +65,19 @@ void ExpectMatchesTorch(const std::string& model_file,
   EXPECT_LE(err_one, 1e-4) << model_file << " batch 1";
   // and again at the first batch size, on buffers sized for both
   EXPECT_LE(RelativeError(executor.Run(fed).at(output), expected), 1e-4) << model_file;
+}
+
+// The same on every kernel path this CPU offers (each has convolution kernels of its own).
+void ExpectMatchesTorch(const std::string& model_file,
+                        const std::map<std::string, std::string>& inputs,
+                        const std::string& expected_file) {
+  const KernelPath before = ActiveKernelPath();
+  for (KernelPath path : SupportedKernelPaths()) {
+    SCOPED_TRACE("kernel path " + std::string(KernelPathName(path)));
+    SetKernelPath(path);
+    ExpectMatchesTorchOnThisPath(model_file, inputs, expected_file);
+  }
+  SetKernelPath(before);
 }
 
 TEST(ConvModelsTest, SmallCnnMatchesPyTorch) {

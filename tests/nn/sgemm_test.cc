@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
@@ -164,6 +165,83 @@ TEST(PackedSgemmTest, ScaleShiftAddendAndReluAreTheSeparateOpsBits) {
           }
           ASSERT_EQ(c[static_cast<std::size_t>(i * ldc + n)], 99.0f) << "wrote past column n";
         }
+      }
+    }
+  }
+  SetKernelPath(before);
+}
+
+// A stride-1 convolution's B read in place from its padded input (MultiplyPadded) gives the bits
+// of the same B written out as an im2col matrix and multiplied strip by strip (Multiply), with
+// the whole epilogue: output rows narrower and wider than a tile, dilation, uneven pads.
+TEST(PackedSgemmTest, PaddedRowsGiveTheBitsOfTheIm2colProduct) {
+  if (!KernelPathSupported(KernelPath::kAvx512)) GTEST_SKIP() << "this CPU has no AVX-512";
+  const KernelPath before = ActiveKernelPath();
+  SetKernelPath(KernelPath::kAvx512);
+  struct Geometry {
+    std::int64_t channels, m, in_h, in_w, kh, kw, dilation, pad_top, pad_left, pad_bottom,
+        pad_right;
+  };
+  std::mt19937 rng(13);
+  for (const Geometry& g :
+       {Geometry{3, 10, 7, 5, 3, 3, 1, 1, 1, 1, 1}, Geometry{4, 16, 6, 45, 3, 3, 1, 1, 1, 1, 1},
+        Geometry{2, 9, 9, 11, 3, 2, 2, 2, 0, 1, 3}, Geometry{5, 8, 4, 70, 1, 5, 1, 0, 2, 0, 2}}) {
+    const std::int64_t pitch = g.in_w + g.pad_left + g.pad_right;
+    const std::int64_t height = g.in_h + g.pad_top + g.pad_bottom;
+    const std::int64_t out_h = height - (g.kh - 1) * g.dilation;
+    const std::int64_t out_w = pitch - (g.kw - 1) * g.dilation;
+    const std::int64_t k = g.channels * g.kh * g.kw, n = out_h * out_w;
+    // the padded input, with its tail (PaddedRowsB's bound), and the im2col matrix it stands for
+    const std::vector<float> x =
+        Random(static_cast<std::size_t>(g.channels * g.in_h * g.in_w), rng);
+    std::vector<float> padded(
+        static_cast<std::size_t>(g.channels * height * pitch + (g.kw - 1) * g.dilation + 32), 0.0f);
+    for (std::int64_t c = 0; c < g.channels; ++c) {
+      for (std::int64_t h = 0; h < g.in_h; ++h) {
+        for (std::int64_t w = 0; w < g.in_w; ++w) {
+          padded[static_cast<std::size_t>((c * height + h + g.pad_top) * pitch + w + g.pad_left)] =
+              x[static_cast<std::size_t>((c * g.in_h + h) * g.in_w + w)];
+        }
+      }
+    }
+    std::vector<std::int32_t> offsets;
+    std::vector<float> im2col(static_cast<std::size_t>(k * n));
+    for (std::int64_t c = 0; c < g.channels; ++c) {
+      for (std::int64_t i = 0; i < g.kh; ++i) {
+        for (std::int64_t j = 0; j < g.kw; ++j) {
+          const std::int64_t offset = (c * height + i * g.dilation) * pitch + j * g.dilation;
+          for (std::int64_t oh = 0; oh < out_h; ++oh) {
+            for (std::int64_t ow = 0; ow < out_w; ++ow) {
+              im2col[static_cast<std::size_t>(static_cast<std::int64_t>(offsets.size()) * n +
+                                              oh * out_w + ow)] =
+                  padded[static_cast<std::size_t>(offset + oh * pitch + ow)];
+            }
+          }
+          offsets.push_back(static_cast<std::int32_t>(offset));
+        }
+      }
+    }
+    const std::vector<float> a = Random(static_cast<std::size_t>(g.m * k), rng);
+    const std::vector<float> bias = Random(static_cast<std::size_t>(g.m), rng);
+    const std::vector<float> scale = Random(static_cast<std::size_t>(g.m), rng);
+    const std::vector<float> shift = Random(static_cast<std::size_t>(g.m), rng);
+    const std::int64_t ldc = n + 3;
+    const std::vector<float> addend = Random(static_cast<std::size_t>(g.m * ldc), rng);
+    PackedSgemm gemm;
+    gemm.PackA(a.data(), g.m, k, k);
+    ASSERT_TRUE(gemm.PaddedAvailable());
+    for (bool whole : {false, true}) {
+      Epilogue e{bias.data(), nullptr, whole};
+      if (whole)
+        e = {bias.data(), nullptr, true, scale.data(), shift.data(), addend.data(), ldc, true};
+      std::vector<float> want(static_cast<std::size_t>(g.m * ldc), 99.0f), got = want, scratch;
+      gemm.Multiply(RowMajorStrips(im2col.data(), k, n), n, e, want.data(), ldc, scratch);
+      gemm.MultiplyPadded(PaddedRowsB{padded.data(), offsets.data(), pitch, out_h, out_w}, e,
+                          got.data(), ldc);
+      for (std::size_t i = 0; i < want.size(); ++i) {
+        ASSERT_EQ(std::memcmp(&got[i], &want[i], sizeof(float)), 0)
+            << "element " << i << " of [" << g.m << ", " << ldc << "] (out " << out_h << "x"
+            << out_w << "): " << got[i] << " vs " << want[i];
       }
     }
   }

@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "nn/executor.h"
+#include "nn/kernel_path.h"
 #include "nn/model.h"
 #include "nn/npy.h"
 #include "tests/counting_allocator.h"
@@ -95,12 +96,24 @@ TEST(TorchModelTest, NoAllocationAfterWarmUpAndLatency) {
 // for a sample input beside each.
 class ShippedActTest : public ::testing::TestWithParam<std::string> {};
 
+void ExpectShippedActMatches(const Model& model, const std::filesystem::path& skill);
+
 TEST_P(ShippedActTest, MatchesPyTorch) {
   const std::filesystem::path skill =
       std::filesystem::path(RSIM_SOURCE_DIR) / "rskills" / GetParam();
   const Model model = Model::Load(skill / "act.onnx");
   EXPECT_EQ(model.metadata().at("rsim.policy"), "act");
   EXPECT_EQ(model.metadata().at("rsim.chunk_size"), "50");
+  const KernelPath before = ActiveKernelPath();
+  for (KernelPath path : SupportedKernelPaths()) {  // each path has kernels of its own
+    SCOPED_TRACE("kernel path " + std::string(KernelPathName(path)));
+    SetKernelPath(path);
+    ExpectShippedActMatches(model, skill);
+  }
+  SetKernelPath(before);
+}
+
+void ExpectShippedActMatches(const Model& model, const std::filesystem::path& skill) {
   Executor executor(model);
   const Tensor state = ReadNpy(skill / "test_io/observation.state.npy");
   const Tensor image = ReadNpy(skill / "test_io/observation.images.top.npy");
@@ -117,7 +130,8 @@ TEST_P(ShippedActTest, MatchesPyTorch) {
   ASSERT_EQ(action.shape(), std::vector<std::int64_t>({1, 50, 14}));
   const double error = RelativeError(action, expected);
   EXPECT_LE(error, 1e-4);
-  RecordProperty("relative_error", std::to_string(error));
+  ::testing::Test::RecordProperty(
+      "relative_error_" + std::string(KernelPathName(ActiveKernelPath())), std::to_string(error));
 }
 
 std::string SkillTestName(const ::testing::TestParamInfo<std::string>& skill) {
