@@ -3,7 +3,13 @@
 
 #include <algorithm>
 #include <limits>
+#include <type_traits>
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#endif
+
+#include "nn/kernel_path.h"
 #include "nn/ops/common.h"
 #include "nn/ops/ops.h"
 #include "nn/ops/window.h"
@@ -66,6 +72,33 @@ void TapRange(std::int64_t start, std::int64_t kernel, std::int64_t dilation, st
 // valid kernel rows are found once; interior columns take every tap with no bounds logic, and
 // only the first and last columns clip. The taps are visited in the general loop's order, with
 // its rule (the first valid tap, then any larger one: NaN never wins), so the bits are the same.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// The interior columns [ow, ow + 16 * chunks) of one output row of a stride-2 float MaxPool on
+// AVX-512: 16 outputs per vector, each tap's 16 inputs the even lanes of 31 consecutive floats
+// (a masked load: the 32nd may lie past the input). vmaxps(x, best) is `x > best ? x : best`,
+// the scalar loop's rule, and the taps come in its order: the same bits.
+__attribute__((target("avx512f"))) void MaxPoolRowStride2Avx512(const float* first,
+                                                                std::int64_t rows,
+                                                                std::int64_t in_w, std::int64_t kw,
+                                                                std::int64_t chunks, float* out) {
+  const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+  for (std::int64_t chunk = 0; chunk < chunks; ++chunk, first += 32, out += 16) {
+    __m512 best = _mm512_setzero_ps();
+    for (std::int64_t r = 0; r < rows; ++r) {
+      for (std::int64_t c = 0; c < kw; ++c) {
+        const float* tap = first + r * in_w + c;
+        const __m512 lo = _mm512_loadu_ps(tap);
+        const __m512 hi = _mm512_maskz_loadu_ps(0x7FFF, tap + 16);
+        const __m512 x = _mm512_permutex2var_ps(lo, even, hi);
+        // (the maskz form with every lane set: GCC 12 warns on plain _mm512_max_ps)
+        best = r == 0 && c == 0 ? x : _mm512_maskz_max_ps(0xFFFF, x, best);
+      }
+    }
+    _mm512_storeu_ps(out, best);
+  }
+}
+#endif
+
 template <typename T>
 void MaxPool2dPlane(const Window& w, const T* x, T* y) {
   const std::int64_t in_h = w.in[1], in_w = w.in[2], out_h = w.out[1], out_w = w.out[2];
@@ -100,7 +133,21 @@ void MaxPool2dPlane(const Window& w, const T* x, T* y) {
       continue;
     }
     for (std::int64_t ow = 0; ow < col_lo; ++ow) clipped(ow);
-    for (std::int64_t ow = col_lo; ow < col_hi; ++ow) {
+    std::int64_t ow_vector_end = col_lo;
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+    if constexpr (std::is_same_v<T, float>) {
+      if (sw == 2 && ActiveKernelPath() == KernelPath::kAvx512 && col_hi - col_lo >= 16) {
+        const std::int64_t chunks = (col_hi - col_lo) / 16;
+        const float* first = x + (h0 + r_lo) * in_w - pad_w;
+        MaxPoolRowStride2Avx512(first + col_lo * sw, r_hi - r_lo, in_w, kw, chunks, out + col_lo);
+        // the last columns as one more chunk ending at col_hi (rewriting a few the same)
+        MaxPoolRowStride2Avx512(first + (col_hi - 16) * sw, r_hi - r_lo, in_w, kw, 1,
+                                out + col_hi - 16);
+        ow_vector_end = col_hi;
+      }
+    }
+#endif
+    for (std::int64_t ow = ow_vector_end; ow < col_hi; ++ow) {
       const T* first = x + (h0 + r_lo) * in_w + ow * sw - pad_w;
       T best = first[0];
       for (std::int64_t c = 1; c < kw; ++c) best = first[c] > best ? first[c] : best;

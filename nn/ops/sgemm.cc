@@ -230,6 +230,22 @@ __attribute__((target("avx512f"))) void TilePadded512(const float* a, const Padd
                                                       std::int64_t q0, std::int64_t k,
                                                       const Epilogue& e, float* c, std::int64_t ldc,
                                                       std::int64_t rows) {
+  Segment segments[kCols512 + 1];
+  const int count = Segments(b, q0, segments);
+  // The residual and the output are read and written once, long after they were last in cache:
+  // ask for their lines now, a k-long product ahead.
+  for (std::int64_t i = 0; i < rows; ++i) {
+    for (int s = 0; s < count; ++s) {
+      const std::int64_t column = segments[s].column, last = column + segments[s].len - 1;
+      if (e.addend != nullptr) {
+        _mm_prefetch(reinterpret_cast<const char*>(e.addend + i * e.addend_ld + column),
+                     _MM_HINT_T0);
+        _mm_prefetch(reinterpret_cast<const char*>(e.addend + i * e.addend_ld + last), _MM_HINT_T0);
+      }
+      _mm_prefetch(reinterpret_cast<const char*>(c + i * ldc + column), _MM_HINT_T0);
+      _mm_prefetch(reinterpret_cast<const char*>(c + i * ldc + last), _MM_HINT_T0);
+    }
+  }
   __m512 acc[kRows512][2];
   for (auto& row : acc) row[0] = row[1] = _mm512_setzero_ps();
   const float* base = b.padded + q0;
@@ -244,8 +260,6 @@ __attribute__((target("avx512f"))) void TilePadded512(const float* a, const Padd
       acc[i][1] = _mm512_fmadd_ps(s, b1, acc[i][1]);
     }
   }
-  Segment segments[kCols512 + 1];
-  const int count = Segments(b, q0, segments);
   const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   for (std::int64_t i = 0; i < rows; ++i) {
     __m512 r0 = acc[i][0], r1 = acc[i][1];

@@ -6,7 +6,7 @@ statistics, saved with its pre- and post-processor pipelines. Run in .venv-lerob
 
     .venv-lerobot/bin/python scripts/lerobot/make_checkpoint.py OUT_DIR [--height 96 --width 128]
         [--chunk-size 20] [--n-action-steps 10 | --temporal-ensemble-coeff 0.01] [--state-dim 14]
-        [--camera observation.images.top] [--seed 0]
+        [--camera observation.images.top] [--seed 0] [--full-size]
     .venv-lerobot/bin/python scripts/lerobot/make_checkpoint.py OUT_DIR --type diffusion
         [--scheduler DDPM|DDIM] [--train-steps 100] [--inference-steps N] [--n-obs-steps 2]
         [--chunk-size 16 (the horizon)] [--n-action-steps 8] ...
@@ -54,6 +54,11 @@ def write_legacy_buffers(out: pathlib.Path, config, stats: dict) -> None:
 
 
 def act_config(args, inputs: dict, action_dim: int) -> ACTConfig:
+    # A small transformer for the importer's tests (the backbone stays lerobot's ResNet-18), or
+    # lerobot's own default sizes (51.6 M parameters) for the executor's benchmark models.
+    transformer = {} if args.full_size else {
+        "dim_model": 64, "n_heads": 4, "dim_feedforward": 128, "n_encoder_layers": 2,
+        "n_decoder_layers": 1, "latent_dim": 16}
     return ACTConfig(
         input_features=inputs,
         output_features={"action": PolicyFeature(FeatureType.ACTION, (action_dim,))},
@@ -62,13 +67,7 @@ def act_config(args, inputs: dict, action_dim: int) -> ACTConfig:
         n_action_steps=1 if args.temporal_ensemble_coeff is not None else args.n_action_steps,
         temporal_ensemble_coeff=args.temporal_ensemble_coeff,
         pretrained_backbone_weights=None,
-        # Small transformer: the checkpoints are test data. The backbone stays lerobot's ResNet-18.
-        dim_model=64,
-        n_heads=4,
-        dim_feedforward=128,
-        n_encoder_layers=2,
-        n_decoder_layers=1,
-        latent_dim=16,
+        **transformer,
         device="cpu",
         normalization_mapping={
             "VISUAL": NormalizationMode.MEAN_STD,
@@ -113,6 +112,8 @@ def main() -> None:
     parser.add_argument("--camera", action="append", default=None,
                         help="image feature key (repeatable; default observation.images.top)")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--full-size", action="store_true",
+                        help="act: lerobot's default transformer sizes, not the small test one")
     parser.add_argument("--type", choices=("act", "diffusion"), default="act")
     parser.add_argument("--scheduler", choices=("DDPM", "DDIM"), default="DDPM",
                         help="diffusion: the noise scheduler")

@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "nn/executor.h"
+#include "nn/kernel_path.h"
 #include "nn/model.h"
 
 namespace rsim::nn {
@@ -315,17 +316,21 @@ TEST(PoolTest, MaxPoolCeilModeAndIndices) {
   EXPECT_THAT(std::vector<std::int64_t>(idx.begin(), idx.end()), ElementsAreArray({4, 5, 7, 8}));
 }
 
-// A 2-D MaxPool without indices takes the plane loop (pool.cc's MaxPool2dPlane); asking for the
-// indices takes the general one. Both must give the same bits on every geometry ResNet-like stems
-// and odd shapes use, NaN and -0 included (the first valid tap, then any larger one).
+// A 2-D MaxPool without indices takes the plane loop (pool.cc's MaxPool2dPlane, with AVX-512
+// rows for stride 2 on that kernel path); asking for the indices takes the general one. All must
+// give the same bits on every geometry ResNet-like stems and odd shapes use, NaN and -0 included
+// (the first valid tap, then any larger one), on every kernel path. Rows of 75 leave interior
+// columns for more than two 16-wide vectors at stride 2.
 TEST(PoolTest, MaxPoolPlaneLoopEqualsTheGeneralLoopBitForBit) {
-  std::vector<float> v(2 * 3 * 9 * 11);
+  std::vector<float> v(2 * 3 * 9 * 75);
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<float>((i * 37) % 23) - 11.0f;
-  v[5] = std::numeric_limits<float>::quiet_NaN();
-  v[40] = std::numeric_limits<float>::quiet_NaN();
-  v[41] = -0.0f;
-  v[42] = 0.0f;
-  const Tensor x = F({2, 3, 9, 11}, v);
+  for (std::size_t i : {5, 40, 180, 181, 333, 1000, 2047}) {
+    v[i] = std::numeric_limits<float>::quiet_NaN();
+  }
+  for (std::size_t i = 41; i < v.size(); i += 97) v[i] = -0.0f;
+  for (std::size_t i = 42; i < v.size(); i += 97) v[i] = 0.0f;
+  const Tensor x = F({2, 3, 9, 75}, v);
+  const KernelPath before = ActiveKernelPath();
   struct Geometry {
     std::vector<std::int64_t> kernel, strides, pads;
     int ceil = 0;
@@ -346,13 +351,19 @@ TEST(PoolTest, MaxPoolPlaneLoopEqualsTheGeneralLoopBitForBit) {
       if (outputs == 2) m.output_types = {DType::kFloat32, DType::kInt64};
       return m.Run()[0];
     };
-    const Tensor plane = model(1), general = model(2);
-    ASSERT_EQ(plane.shape(), general.shape());
-    const std::span<const float> a = plane.values<float>(), b = general.values<float>();
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      EXPECT_EQ(std::bit_cast<std::uint32_t>(a[i]), std::bit_cast<std::uint32_t>(b[i]))
-          << "output " << i << " of kernel " << g.kernel[0] << "x" << g.kernel[1];
+    const Tensor general = model(2);
+    for (KernelPath path : SupportedKernelPaths()) {
+      SetKernelPath(path);
+      const Tensor plane = model(1);
+      ASSERT_EQ(plane.shape(), general.shape());
+      const std::span<const float> a = plane.values<float>(), b = general.values<float>();
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(std::bit_cast<std::uint32_t>(a[i]), std::bit_cast<std::uint32_t>(b[i]))
+            << "output " << i << " of kernel " << g.kernel[0] << "x" << g.kernel[1]
+            << " on kernel path " << KernelPathName(path);
+      }
     }
+    SetKernelPath(before);
   }
 }
 
