@@ -10,6 +10,7 @@
 #include <cstring>
 #include <utility>
 
+#include "nn/kernel_path.h"
 #include "nn/ops/common.h"
 #include "nn/ops/ops.h"
 #include "nn/ops/sgemm.h"
@@ -255,6 +256,9 @@ std::vector<float> PerChannel(const Tensor* t, std::size_t rank, std::int64_t ch
   return values;
 }
 
+// Outputs with fewer positions than the AVX-512 tile's 32 columns take ComputeNarrow there.
+constexpr std::int64_t kNarrowColumns = 32;
+
 class ConvKernel final : public Kernel {
  public:
   explicit ConvKernel(const NodeInfo& node)
@@ -438,6 +442,65 @@ class ConvKernel final : public Kernel {
     }
   }
 
+  // Compute for an output narrower than a tile (kNarrowColumns) on the AVX-512 path: C^T =
+  // im2row(x) * W^T on the right-packed sgemm, one tile row per output position and the output
+  // channels across the tile, then transposed into y with the epilogue's later steps. lerobot's
+  // Diffusion U-Net convolves 512 to 2048 channels over 4 to 16 positions: in the usual layout
+  // most of every 32-wide tile was padding. Each element is the same k-ordered sum of the same
+  // products, so the bits are Compute's but for the sign of an exact zero sum with a -0 bias.
+  void ComputeNarrow(const float* x, const float* weight, const float* bias, std::int64_t n,
+                     std::int64_t cg, std::int64_t m, float* y, const float* addend,
+                     bool pointwise) {
+    const std::int64_t mg = m / group_;
+    const std::int64_t rows = cg * w_.kernel_size();
+    const std::int64_t cols = w_.out_size();
+    const std::int64_t in_plane = w_.in_size();
+    if (!packed_at_load_ || transposed_packs_.empty()) {
+      std::vector<float> transposed(static_cast<std::size_t>(rows * mg));
+      transposed_packs_.resize(static_cast<std::size_t>(group_));
+      for (std::int64_t g = 0; g < group_; ++g) {
+        const float* wg = weight + g * mg * rows;
+        for (std::int64_t i = 0; i < mg; ++i) {
+          for (std::int64_t p = 0; p < rows; ++p) transposed[p * mg + i] = wg[i * rows + p];
+        }
+        transposed_packs_[static_cast<std::size_t>(g)].PackB(transposed.data(), rows, mg, mg);
+      }
+      packs_.clear();  // one layout of the weight at a time
+    }
+    const std::array<std::int64_t, 2> col_shape = {rows, cols};
+    col_.Reset(DType::kFloat32, col_shape);
+    im2row_.resize(static_cast<std::size_t>(cols * rows));
+    product_.resize(static_cast<std::size_t>(cols * mg));
+    for (std::int64_t b = 0; b < n; ++b) {
+      for (std::int64_t g = 0; g < group_; ++g) {
+        const float* xg = x + (b * group_ + g) * cg * in_plane;
+        const float* col = xg;  // a 1x1 kernel with unit stride reads the input as it is
+        if (!pointwise) {
+          Im2Col(xg, cg, w_, col_.data<float>());
+          col = col_.data<float>();
+        }
+        for (std::int64_t p = 0; p < rows; ++p) {
+          for (std::int64_t j = 0; j < cols; ++j) im2row_[j * rows + p] = col[p * cols + j];
+        }
+        const Epilogue epilogue{nullptr, bias == nullptr ? nullptr : bias + g * mg, false};
+        transposed_packs_[static_cast<std::size_t>(g)].Multiply(im2row_.data(), cols, rows,
+                                                                epilogue, product_.data(), mg);
+        const std::int64_t first = b * m + g * mg;  // the group's first output channel
+        for (std::int64_t i = 0; i < mg; ++i) {
+          float* out = y + (first + i) * cols;
+          const float* residual = addend == nullptr ? nullptr : addend + (first + i) * cols;
+          for (std::int64_t j = 0; j < cols; ++j) {
+            float v = product_[static_cast<std::size_t>(j * mg + i)];
+            if (!scale_.empty()) v *= scale_[static_cast<std::size_t>(g * mg + i)];
+            if (!shift_.empty()) v += shift_[static_cast<std::size_t>(g * mg + i)];
+            if (residual != nullptr) v = residual_first_ ? residual[j] + v : v + residual[j];
+            out[j] = relu_ && v < 0.0f ? 0.0f : v;
+          }
+        }
+      }
+    }
+  }
+
   // y = the convolution of x, with the absorbed steps; `addend` (of y's shape) is the residual,
   // or null to leave it out.
   template <typename T>
@@ -450,8 +513,14 @@ class ConvKernel final : public Kernel {
                            w_.pad_begin == std::array<std::int64_t, kMaxSpatial>{};
     const std::int64_t in_plane = w_.in_size();
     if constexpr (std::is_same_v<T, float>) {
+      if (PackedSgemm::Available() && cols < kNarrowColumns &&
+          ActiveKernelPath() == KernelPath::kAvx512) {
+        ComputeNarrow(x, weight, bias, n, cg, m, y, addend, pointwise);
+        return;
+      }
       if (PackedSgemm::Available()) {
-        if (!packed_at_load_) PackWeight(weight, m, rows);
+        if (!packed_at_load_ || packs_.empty()) PackWeight(weight, m, rows);
+        transposed_packs_.clear();  // one layout of the weight at a time
         ResolveTaps(w_, taps_);
         const bool padded = ReadsPaddedRows(pointwise);
         if (padded) PreparePadded(cg);
@@ -514,6 +583,9 @@ class ConvKernel final : public Kernel {
   // float32 on AVX2: the weight packed per group (at load when it is a constant), B's strips
   std::vector<PackedSgemm> packs_;
   bool packed_at_load_ = false;
+  // the AVX-512 path's narrow outputs: W^T packed per group, im2row of one group, C^T
+  std::vector<RightPackedSgemm> transposed_packs_;
+  std::vector<float> im2row_, product_;
   // what the product applies as it stores, absorbed from the nodes after it (packed_at_load_)
   std::size_t own_inputs_;    // the node's own inputs; an absorbed residual is the next one
   std::size_t out_rank_ = 0;  // the output's rank and channels (from the constant weight)
