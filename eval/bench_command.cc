@@ -18,6 +18,7 @@
 #include "eval/command.h"
 #include "eval/results.h"
 #include "eval/session.h"
+#include "nn/kernel_path.h"
 #include "sim/mujoco_errors.h"
 
 // `rsim bench`, step 5: the report. Probing (eval/bench_probe.h), the bare loops
@@ -133,7 +134,62 @@ void AddRatios(json& report, const bench::PhysicsRuns& physics, const bench::Ren
                        {"scaling_2_workers", ">= 0.95 * bare_scaling_2_threads"},
                        {"speedup_vs_gym_aloha", ">= 10"},
                        {"speedup_vs_gym_aloha_same_scene", ">= 10"},
-                       {"onnx_vs_onnxruntime", "<= 1.5"}};
+                       {"onnx_vs_onnxruntime", "<= 1.0"}};
+}
+
+// The model set's ratios, notes and targets (lerobot's ACT at 480x640: <= 1.0), and its raw
+// timings and memory, beside the in-tree ACT's.
+void AddModelSet(json& report,
+                 const std::vector<std::pair<std::string, bench::OnnxComparison>>& set) {
+  for (const auto& [name, c] : set) {
+    const std::string key = "onnx_vs_onnxruntime_" + name;
+    report["ratios"][key] = c.ratio;
+    report["ratio_notes"][key] = c.note;
+    report["raw"]["onnx_model_set"][name] = c.raw;
+    if (c.raw.contains("rsim_memory")) {
+      report["memory"][name] = {{"rsim", c.raw["rsim_memory"]},
+                                {"onnxruntime", c.raw["onnxruntime_memory"]}};
+    }
+  }
+  if (!set.empty()) report["targets"]["onnx_vs_onnxruntime_lerobot_act_480x640"] = "<= 1.0";
+  report["ratio_notes"]["memory"] =
+      "peak resident MiB of a fresh process per side: load_mib = loaded - before loading (the "
+      "runtime's and the model's memory), call_mib = after the calls - loaded (a call's working "
+      "buffers)";
+}
+
+// `rsim bench --onnx-only`: the in-tree ACT and the model set against onnxruntime, nothing else.
+int OnnxOnly(const Workspace& ws, const BenchOptions& options, const bench::Sizes& sizes,
+             std::ostream& out, std::ostream& err) {
+  out << "rsim bench --onnx-only" << (options.quick ? " --quick" : "") << ": kernel path "
+      << nn::KernelPathName(nn::ActiveKernelPath()) << ", " << sizes.repeats << " repeats\n";
+  json report;
+  report["schema"] = "rsim-bench/1";
+  report["date"] = UtcIsoStamp();
+  report["command"] = options.command_line;
+  report["quick"] = options.quick;
+  report["rsim_version"] = RsimVersion();
+  report["revision"] = bench::Revision(ws);
+  report["machine"] = bench::Machine();
+  report["kernel_path"] = nn::KernelPathName(nn::ActiveKernelPath());
+  const bench::OnnxComparison onnx = bench::CompareOnnx(ws, options.peer_python, sizes, out);
+  report["ratios"] = {{"onnx_vs_onnxruntime", onnx.ratio}};
+  report["ratio_notes"] = {{"method",
+                            "each ratio is the median over repeats of the per-repeat (paired) "
+                            "ratio; rsim and onnxruntime alternate which runs first"},
+                           {"onnx_vs_onnxruntime", onnx.note}};
+  report["targets"] = {{"onnx_vs_onnxruntime", "<= 1.0"}};
+  report["raw"] = {{"onnx_policy_call", onnx.raw}};
+  AddModelSet(report, bench::CompareOnnxModelSet(ws, options.peer_python, sizes, out));
+  out << "ratios (median of " << sizes.repeats << "): " << report["ratios"].dump() << '\n';
+  if (!options.json.empty()) {
+    WriteJsonAtomically(options.json, report);
+    out << "wrote " << options.json << '\n';
+  } else {
+    err << "rsim bench: no --json FILE given; the report was printed only\n";
+    out << report.dump(2) << '\n';
+  }
+  return 0;
 }
 
 // Every repeat's raw number, and their medians.
@@ -173,6 +229,7 @@ json HostNoiseJson(const HostNoise& noise) {
 int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream& out,
                  std::ostream& err) {
   const bench::Sizes sizes = bench::SizesFor(options.quick);
+  if (options.onnx_only) return OnnxOnly(ws, options, sizes, out, err);
   SessionOptions so;
   so.embodiment = "aloha";
   so.task = "transfer_cube";
@@ -196,6 +253,8 @@ int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream&
   report["remote_overhead_ms"] = remote.overhead_ms;
   report["targets"]["remote_overhead_ms"] = "<= 1.0";
   report["raw"]["remote_policy_call"] = remote.raw;
+  report["kernel_path"] = nn::KernelPathName(nn::ActiveKernelPath());
+  AddModelSet(report, bench::CompareOnnxModelSet(ws, options.peer_python, sizes, out));
   const HostNoise noise =
       MeasureHostNoise(physics.bare_1_thread, physics.bare_2_threads, render.bare_ms);
   report["host_noise"] = HostNoiseJson(noise);
@@ -221,6 +280,10 @@ int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream&
 void AddBenchFlags(CLI::App& c, BenchOptions& o) {
   c.add_flag("--quick", o.quick, "Fewer repeats and episodes (minutes on 2 cores)");
   c.add_option("--json", o.json, "Write the report as JSON");
+  c.add_flag("--onnx-only", o.onnx_only,
+             "Only the ONNX comparisons: the in-tree ACT and the model set of "
+             "tests/benchmark/make_models.py against onnxruntime (on the kernel path RSIM_ISA "
+             "selects)");
   c.add_option("--peer-python", o.peer_python,
                "Python for the peers (onnxruntime, gym-aloha); default: the first of .venv-peers, "
                ".venv-export and python3 that imports each");

@@ -21,6 +21,8 @@ struct BenchOptions {
   // Runs the peers (onnxruntime, gym-aloha); "" = the first of .venv-peers, .venv-export and
   // python3 that imports the peer's package.
   std::string peer_python;
+  // Only the ONNX comparisons: the in-tree ACT and the benchmark model set against onnxruntime.
+  bool onnx_only = false;
 };
 
 // How much the host itself moved during a run: for each bare loop, (max - min) / median of its

@@ -6,6 +6,8 @@
 
 #include <ostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -28,6 +30,20 @@ struct OnnxComparison {
 
 OnnxComparison CompareOnnx(const Workspace& ws, const std::string& peer_python_flag,
                            const Sizes& sizes, std::ostream& out);
+
+// Where tests/benchmark/make_models.py writes the executor benchmark's model set (models.json
+// and a folder per model), relative to the checkout.
+inline constexpr const char* kBenchmarkModelsDir = "tests/benchmark/models";
+
+// The same comparison on each model of that set (lerobot's ACT at 480x640 and 240x320, its
+// ResNet-18 encoder alone, lerobot's Diffusion U-Net), named as models.json names them; each
+// model's calls per repeat scaled by sizes (fewer with --quick). Each raw entry also holds both
+// sides' peak resident memory: before loading, loaded, after the calls, and the differences.
+// Empty (with a line on `out` saying how to make it) when the set has not been made; throws
+// rsim::Error for a models.json that is not one.
+std::vector<std::pair<std::string, OnnxComparison>> CompareOnnxModelSet(
+    const Workspace& ws, const std::string& peer_python_flag, const Sizes& sizes,
+    std::ostream& out);
 
 // Episodes per second of the transfer-cube task in rsim and in gym-aloha from PyPI under a
 // LeRobot-style loop (scripts/peers/gym_aloha_episodes.py), both holding the first observed

@@ -1,5 +1,7 @@
 #include "eval/policy_command.h"
 
+#include <sys/resource.h>
+
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -155,9 +157,18 @@ void PrintProfile(const std::vector<nn::Executor::NodeTime>& nodes, std::ostream
   out << std::defaultfloat;
 }
 
+// The process's peak resident memory so far, MiB (getrusage: Linux reports KiB).
+double PeakResidentMib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
 int Run(const PolicyOptions& options, std::ostream& out) {
+  const double before_load_mib = PeakResidentMib();
   const nn::Model model = nn::Model::Load(options.model);
   nn::Executor executor(model);
+  const double loaded_mib = PeakResidentMib();
   std::vector<nn::Tensor> tensors(executor.inputs().size());
   std::vector<bool> given(executor.inputs().size(), false);
   for (const std::string& binding : options.inputs) {
@@ -208,6 +219,9 @@ int Run(const PolicyOptions& options, std::ostream& out) {
     out << "latency   median " << std::fixed << std::setprecision(4)
         << times_ms[times_ms.size() / 2] << " ms, min " << times_ms.front() << " ms over "
         << times_ms.size() << " calls after one warm-up (1 thread)\n"
+        << "memory    peak resident " << std::setprecision(1) << before_load_mib
+        << " MiB before loading, " << loaded_mib << " MiB loaded, " << PeakResidentMib()
+        << " MiB after the calls\n"
         << std::defaultfloat;
   }
   for (std::size_t i = 0; i < executor.outputs().size(); ++i) {
@@ -278,7 +292,8 @@ void AddPolicyFlags(CLI::App& policy_command, PolicyOptions& options) {
                   "printed");
   run->add_flag("--profile", options.profile,
                 "With --repeat: also print the time per op type (a second round of calls)");
-  run->add_option("--repeat", options.repeat, "Run N times and print the per-call latency")
+  run->add_option("--repeat", options.repeat,
+                  "Run N times and print the per-call latency and peak resident memory")
       ->capture_default_str();
   run->callback([&options] { options.action = "run"; });
   CLI::App* conformance = policy->add_subcommand(

@@ -5,11 +5,14 @@
 
 Runs the model as users run it (a CPU InferenceSession, default graph optimisations) with the
 intra- and inter-op thread counts fixed to --threads, warms it up, then times --calls calls one
-by one. Prints one JSON object: onnxruntime's version, the thread count and each call's ms.
+by one. Prints one JSON object: onnxruntime's version, the thread count, each call's ms, and the
+process's peak resident memory (MiB, getrusage) before the session is made, after it is made
+(the model loaded) and after the calls.
 """
 
 import argparse
 import json
+import resource
 import time
 
 import numpy as np
@@ -25,15 +28,20 @@ def main():
     parser.add_argument("--threads", type=int, default=1)
     args = parser.parse_args()
 
+    def peak_mib():  # ru_maxrss is in KiB on Linux
+        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+    feeds = {}
+    for item in args.input:
+        name, _, path = item.partition("=")
+        feeds[name] = np.load(path)
+    rss = {"before_load": peak_mib()}
     options = onnxruntime.SessionOptions()
     options.intra_op_num_threads = args.threads
     options.inter_op_num_threads = args.threads
     options.execution_mode = onnxruntime.ExecutionMode.ORT_SEQUENTIAL
     session = onnxruntime.InferenceSession(args.model, options, providers=["CPUExecutionProvider"])
-    feeds = {}
-    for item in args.input:
-        name, _, path = item.partition("=")
-        feeds[name] = np.load(path)
+    rss["after_load"] = peak_mib()
     for _ in range(args.warmup):
         session.run(None, feeds)
     ms = []
@@ -41,7 +49,9 @@ def main():
         start = time.perf_counter()
         session.run(None, feeds)
         ms.append(1000.0 * (time.perf_counter() - start))
-    print(json.dumps({"onnxruntime": onnxruntime.__version__, "threads": args.threads, "ms": ms}))
+    rss["after_calls"] = peak_mib()
+    print(json.dumps({"onnxruntime": onnxruntime.__version__, "threads": args.threads, "ms": ms,
+                      "peak_rss_mib": rss}))
 
 
 if __name__ == "__main__":

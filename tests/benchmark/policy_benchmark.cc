@@ -7,16 +7,26 @@
 //   ten denoiser calls (96x96 image + 2-D state -> a 16x2 chunk). No peer runs this pipeline;
 //   the number is there to catch slowdowns (a missing vzeroupper once made it 10x slower);
 // - the max-pool of a ResNet-18 stem at lerobot ACT's 480x640 camera (3x3, stride 2, pad 1 over
-//   64x240x320), one node alone: issue 22 measured it at 136 ms inside that model.
+//   64x240x320), one node alone: issue 22 measured it at 136 ms inside that model;
+// - one call of each model of the executor benchmark's set (lerobot's ACT at 480x640 and
+//   240x320, its ResNet-18 alone, lerobot's Diffusion U-Net) where tests/benchmark/make_models.py
+//   has made it (BM_ModelSet/<name>); `rsim bench --onnx-only` times them against ONNX Runtime.
 
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <fstream>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "eval/bench_peers.h"
 #include "eval/session.h"
 #include "nn/executor.h"
 #include "nn/graph_builder.h"
+#include "nn/kernel_path.h"
 #include "nn/model.h"
 #include "nn/npy.h"
 
@@ -96,7 +106,56 @@ void BM_ResNetStemMaxPool(benchmark::State& state) {
 }
 BENCHMARK(BM_ResNetStemMaxPool)->Unit(benchmark::kMillisecond);
 
+// One call of a model of the executor benchmark's set (tests/benchmark/make_models.py) on its
+// sample input; `rsim bench --onnx-only` times the same calls against ONNX Runtime.
+void ModelSetCall(benchmark::State& state, const fs::path& model_file,
+                  const std::vector<std::pair<std::string, fs::path>>& files) {
+  const nn::Model model = nn::Model::Load(model_file);
+  nn::Executor executor(model);
+  std::vector<nn::Tensor> tensors;
+  tensors.reserve(files.size());
+  std::vector<const nn::Tensor*> inputs(executor.inputs().size());
+  for (const auto& [name, file] : files) {
+    tensors.push_back(nn::ReadNpy(file));
+    inputs[*executor.FindInput(name)] = &tensors.back();
+  }
+  executor.Run(inputs);
+  for (auto _ : state) {
+    executor.Run(inputs);
+    benchmark::DoNotOptimize(executor.output(0));
+  }
+}
+
+// Registers ModelSetCall for each model of the set, when it has been made.
+void RegisterModelSet() {
+  const fs::path dir = kSource / eval::bench::kBenchmarkModelsDir;
+  std::ifstream in(dir / "models.json");
+  if (!in) return;
+  const nlohmann::json set = nlohmann::json::parse(in, nullptr, false);
+  if (set.is_discarded() || !set.contains("models")) return;
+  for (const nlohmann::json& entry : set["models"]) {
+    std::vector<std::pair<std::string, fs::path>> files;
+    const nlohmann::json inputs = entry.value("inputs", nlohmann::json::object());
+    for (const auto& [name, file] : inputs.items()) {
+      files.emplace_back(name, dir / file.get<std::string>());
+    }
+    const fs::path model = dir / entry.value("model", "");
+    benchmark::RegisterBenchmark(
+        ("BM_ModelSet/" + entry.value("name", "")).c_str(),
+        [model, files](benchmark::State& state) { ModelSetCall(state, model, files); })
+        ->Unit(benchmark::kMillisecond);
+  }
+}
+
 }  // namespace
 }  // namespace rsim
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  rsim::nn::ApplyKernelPathFromEnvironment();  // RSIM_ISA, as rsim's own main reads it
+  rsim::RegisterModelSet();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

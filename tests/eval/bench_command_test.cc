@@ -1,8 +1,16 @@
 #include "eval/bench_command.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <vector>
+
+#include "core/error.h"
+#include "eval/bench_peers.h"
+#include "tests/temp_path.h"
 
 namespace rsim::eval {
 namespace {
@@ -36,6 +44,42 @@ TEST(HostNoiseTest, ABusyHostIsTold) {
   EXPECT_TRUE(HostWasBusy(MeasureHostNoise(quiet_1, busy_1, render)));  // either loop
   // a render loop's spread is reported, not judged: the render ratio pairs frames closely
   EXPECT_FALSE(HostWasBusy(MeasureHostNoise(quiet_1, quiet_2, {5, 10, 7})));
+}
+
+// The executor benchmark's model set (tests/benchmark/make_models.py): a checkout without it is
+// told how to make it and measures nothing; a models.json that is not a set is refused with
+// what was expected; a model whose file is missing is reported as not measured.
+TEST(OnnxModelSetTest, AbsentMalformedAndMissingModels) {
+  namespace fs = std::filesystem;
+  const fs::path root = rsim::testing::UniqueTempPath("rsim_bench_model_set");
+  fs::create_directories(root / bench::kBenchmarkModelsDir);
+  Workspace ws;
+  ws.root = root;
+  const bench::Sizes sizes = bench::SizesFor(true);
+  std::ostringstream out;
+  fs::remove(root / bench::kBenchmarkModelsDir / "models.json");
+  EXPECT_TRUE(bench::CompareOnnxModelSet(ws, "", sizes, out).empty());
+  EXPECT_THAT(out.str(), ::testing::HasSubstr("tests/benchmark/make_models.py makes it"));
+
+  std::ofstream(root / bench::kBenchmarkModelsDir / "models.json") << "{\"model\": []}";
+  try {
+    bench::CompareOnnxModelSet(ws, "", sizes, out);
+    ADD_FAILURE() << "a models.json without \"models\" was accepted";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::AllOf(::testing::HasSubstr("models.json: not a model set"),
+                                           ::testing::HasSubstr("expected {\"models\": [...]}")));
+  }
+
+  std::ofstream(root / bench::kBenchmarkModelsDir / "models.json")
+      << R"({"models": [{"name": "gone", "model": "gone/model.onnx", "inputs": {}, "calls": 5}]})";
+  const auto results = bench::CompareOnnxModelSet(ws, "", sizes, out);
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_EQ(results[0].first, "gone");
+  EXPECT_TRUE(results[0].second.ratio.is_null());
+  EXPECT_THAT(results[0].second.note,
+              ::testing::AllOf(::testing::HasSubstr("gone/model.onnx does not exist"),
+                               ::testing::HasSubstr("not measured")));
+  fs::remove_all(root);
 }
 
 }  // namespace

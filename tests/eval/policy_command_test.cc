@@ -93,6 +93,18 @@ TEST(PolicyCommandTest, RunChecksNamesAndShapes) {
                              (kData / "transformer_b1_input.npy").string(), "--repeat", "20"});
   EXPECT_EQ(timed.code, kExitOk) << timed.err;
   EXPECT_THAT(timed.out, AllOf(HasSubstr("latency   median"), HasSubstr("y  float32[1, 8, 32]")));
+  // and the peak resident memory before loading, loaded and after the calls, never falling
+  const std::string marker = "memory    peak resident ";
+  const std::size_t at = timed.out.find(marker);
+  ASSERT_NE(at, std::string::npos) << timed.out;
+  std::istringstream line(timed.out.substr(at + marker.size()));
+  double before = 0, loaded = 0, after = 0;
+  std::string unit, w1, w2, w3, w4;
+  line >> before >> unit >> w1 >> w2 >> loaded >> unit >> w3 >> after >> unit >> w4;
+  EXPECT_EQ(w1 + " " + w2 + " " + w3 + " " + w4, "before loading, loaded, after");
+  EXPECT_GT(before, 1.0);
+  EXPECT_LE(before, loaded);
+  EXPECT_LE(loaded, after);
 }
 
 TEST(PolicyCommandTest, ProfileListsOpTypesAndTheSlowestNodes) {
