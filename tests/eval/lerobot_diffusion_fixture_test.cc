@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "eval/action_schedule.h"
+#include "nn/kernel_path.h"
 #include "nn/model.h"
 #include "nn/npy.h"
 #include "policies/onnx_policy.h"
@@ -29,7 +30,9 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kFixture = fs::path(RSIM_TESTDATA_DIR) / "lerobot_diffusion";
 
-TEST(LerobotDiffusionFixtureTest, RsimSamplesLerobotsActionsStepForStep) {
+// The fixture's episode on the active kernel path: rsim's largest error relative to lerobot's
+// largest action, in `error`.
+void RelativeErrorOnThisPath(double& error) {
   const nn::Model encoder = nn::Model::Load(kFixture / "encoder.onnx");
   const nn::Model denoiser = nn::Model::Load(kFixture / "denoiser.onnx");
   const nn::Tensor states = nn::ReadNpy(kFixture / "states.npy");
@@ -71,9 +74,22 @@ TEST(LerobotDiffusionFixtureTest, RsimSamplesLerobotsActionsStepForStep) {
       largest = std::max(largest, std::abs(want));
     }
   }
-  std::cout << "rsim against lerobot over " << states.dim(0) << " steps: max relative error "
+  std::cout << "rsim (kernel path " << nn::KernelPathName(nn::ActiveKernelPath())
+            << ") against lerobot over " << states.dim(0) << " steps: max relative error "
             << worst / largest << "\n";
-  EXPECT_LE(worst / largest, 1e-4);  // the importer's tolerance
+  error = worst / largest;
+}
+
+// On every kernel path this CPU offers: each has convolution and Gemm kernels of its own.
+TEST(LerobotDiffusionFixtureTest, RsimSamplesLerobotsActionsStepForStep) {
+  const nn::KernelPath before = nn::ActiveKernelPath();
+  for (nn::KernelPath path : nn::SupportedKernelPaths()) {
+    nn::SetKernelPath(path);
+    double error = INFINITY;
+    RelativeErrorOnThisPath(error);
+    EXPECT_LE(error, 1e-4) << nn::KernelPathName(path);  // the importer's tolerance
+  }
+  nn::SetKernelPath(before);
 }
 
 }  // namespace
