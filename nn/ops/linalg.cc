@@ -318,7 +318,9 @@ std::unique_ptr<Kernel> CreateGemm(const NodeInfo& node) {
     const bool bias_ok =
         !node.HasInput(2) || (bias != nullptr && bias->dtype() == DType::kFloat32 &&
                               bias->size() == n && bias->shape().back() == n && bias->rank() <= 2);
-    if (n >= kMinSgemmColumns && bias_ok) {
+    // (any width: a narrow Gemm is rare, and the fingerprint probe's is 12 wide, so that this
+    // path's fingerprint tells its bits from avx2's)
+    if (bias_ok) {
       return std::make_unique<ConstantWeightMatMulKernel>(
           weight->data<float>(), k, n, trans_b, bias == nullptr ? nullptr : bias->data<float>());
     }
