@@ -402,6 +402,11 @@ class ConvKernel final : public Kernel {
     }
     if (w_.stride[1] != 1 || w_.stride[2] != 1) return false;
     const std::int64_t pitch = w_.in[2] + w_.pad_begin[2] + w_.pad_end[2];
+    const std::int64_t height = w_.in[1] + w_.pad_begin[1] + w_.pad_end[1];
+    // B's row offsets are 32-bit: a group's padded planes must stay below 2^31 floats
+    if (packs_[0].k() / w_.kernel_size() * height * pitch >= (std::int64_t{1} << 31) - 64) {
+      return false;
+    }
     const std::int64_t strips = (w_.out[1] * w_.out[2] + 31) / 32;
     const std::int64_t padded_strips = (w_.out[1] * pitch + 31) / 32;
     return padded_strips * 20 <= strips * 21;  // at most 5% more tiles
