@@ -63,6 +63,47 @@ void StoreTile(const float* tile, std::int64_t stride, const Epilogue& e, float*
   }
 }
 
+// StoreTile for a full AVX2 tile (16 columns): the same steps in the same order on 8 lanes at a
+// time, so the same bits. Scalar, the fused batch norm, residual and ReLU of lerobot's ResNet
+// made its convolutions about 10 % slower than the separate ops on this path.
+__attribute__((target("avx2,fma"))) void StoreFullTileAvx2(const float* tile, const Epilogue& e,
+                                                           float* c, std::int64_t ldc,
+                                                           std::int64_t rows) {
+  const __m256 zero = _mm256_setzero_ps();
+  for (std::int64_t i = 0; i < rows; ++i) {
+    const __m256 add = _mm256_set1_ps(e.row_bias == nullptr ? 0.0f : e.row_bias[i]);
+    __m256 v0 = _mm256_add_ps(_mm256_loadu_ps(tile + i * kCols), add);
+    __m256 v1 = _mm256_add_ps(_mm256_loadu_ps(tile + i * kCols + 8), add);
+    if (e.column_bias != nullptr) {
+      v0 = _mm256_add_ps(v0, _mm256_loadu_ps(e.column_bias));
+      v1 = _mm256_add_ps(v1, _mm256_loadu_ps(e.column_bias + 8));
+    }
+    if (e.row_scale != nullptr) {
+      const __m256 scale = _mm256_set1_ps(e.row_scale[i]);
+      v0 = _mm256_mul_ps(v0, scale);
+      v1 = _mm256_mul_ps(v1, scale);
+    }
+    if (e.row_shift != nullptr) {
+      const __m256 shift = _mm256_set1_ps(e.row_shift[i]);
+      v0 = _mm256_add_ps(v0, shift);
+      v1 = _mm256_add_ps(v1, shift);
+    }
+    if (e.addend != nullptr) {
+      const float* addend = e.addend + i * e.addend_ld;
+      const __m256 a0 = _mm256_loadu_ps(addend), a1 = _mm256_loadu_ps(addend + 8);
+      v0 = e.addend_first ? _mm256_add_ps(a0, v0) : _mm256_add_ps(v0, a0);
+      v1 = e.addend_first ? _mm256_add_ps(a1, v1) : _mm256_add_ps(v1, a1);
+    }
+    if (e.relu) {  // max(0, v) returns v when v is NaN or -0, as the Relu op does
+      v0 = _mm256_max_ps(zero, v0);
+      v1 = _mm256_max_ps(zero, v1);
+    }
+    _mm256_storeu_ps(c + i * ldc, v0);
+    _mm256_storeu_ps(c + i * ldc + 8, v1);
+  }
+  _mm256_zeroupper();  // the caller's callers run SSE code (see Tile)
+}
+
 // C tile [rows, cols] = A [6 rows][k] * B strip [k][16] with the epilogue, rows <= 6, cols <= 16.
 // Row i of A is a[i][0], a[i][step], ...: a packed panel (step 6) or a row-major matrix (step 1).
 __attribute__((target("avx2,fma"))) void Tile(const float* const* a_rows, std::int64_t step,
@@ -112,11 +153,15 @@ __attribute__((target("avx2,fma"))) void Tile(const float* const* a_rows, std::i
   _mm256_store_ps(tile[4] + 8, c41);
   _mm256_store_ps(tile[5], c50);
   _mm256_store_ps(tile[5] + 8, c51);
-  // StoreTile is SSE code: clear the upper register state first. GCC 12 emits no vzeroupper
-  // before this call or the return after it, and the dirty state then made every later SSE
-  // instruction slow (libm's log1pf in diffusion-pusht's Softplus ran 10x slower).
-  _mm256_zeroupper();
-  StoreTile(tile[0], kCols, e, c, ldc, rows, cols);
+  if (cols == kCols) {
+    StoreFullTileAvx2(tile[0], e, c, ldc, rows);
+  } else {
+    // StoreTile is SSE code: clear the upper register state first. GCC 12 emits no vzeroupper
+    // before this call or the return after it, and the dirty state then made every later SSE
+    // instruction slow (libm's log1pf in diffusion-pusht's Softplus ran 10x slower).
+    _mm256_zeroupper();
+    StoreTile(tile[0], kCols, e, c, ldc, rows, cols);
+  }
 }
 
 // The epilogue's steps that are the same along a row (the row bias, added as 0 where there is
