@@ -66,12 +66,13 @@ def sample_inputs(model_file: pathlib.Path, folder: pathlib.Path, seed: int) -> 
     return inputs
 
 
-def lerobot_skill(work: pathlib.Path, name: str, *checkpoint_args: str) -> pathlib.Path:
+def lerobot_skill(work: pathlib.Path, name: str, embodiment: str, *checkpoint_args: str):
+    """A checkpoint lerobot itself makes, imported as an rSkill for `embodiment`."""
     checkpoint = work / (name + "_checkpoint")
     skill = work / (name + "_skill")
     run(PYTHON, str(ROOT / "scripts/lerobot/make_checkpoint.py"), str(checkpoint), *checkpoint_args)
     run(PYTHON, str(ROOT / "policies/export/import_lerobot.py"), str(checkpoint),
-        "--embodiment", "aloha" if "--type" not in checkpoint_args else "pusht", "--out", str(skill))
+        "--embodiment", embodiment, "--out", str(skill))
     return skill
 
 
@@ -104,19 +105,19 @@ def main() -> None:
     work.mkdir(parents=True)
     models = []
 
-    def add(name: str, onnx_file: pathlib.Path, calls: int, made_by: str, seed: int,
-            inputs: dict = None):
+    def add(name: str, onnx_file: pathlib.Path, calls: int, made_by: str, seed: int):
         folder = out / name
         folder.mkdir()
         shutil.copy(onnx_file, folder / "model.onnx")
         models.append({"name": name, "model": f"{name}/model.onnx",
-                       "inputs": inputs or sample_inputs(folder / "model.onnx", folder, seed),
+                       "inputs": sample_inputs(folder / "model.onnx", folder, seed),
                        "calls": calls, "made_by": made_by})
 
     act = ("--chunk-size", "100", "--n-action-steps", "100", "--full-size")
     for height, width, calls in ((480, 640, 10), (240, 320, 20)):
         name = f"lerobot_act_{height}x{width}"
-        skill = lerobot_skill(work, name, "--height", str(height), "--width", str(width), *act)
+        skill = lerobot_skill(work, name, "aloha", "--height", str(height), "--width", str(width),
+                              *act)
         add(name, skill / "model.onnx", calls,
             f"make_checkpoint.py --height {height} --width {width} {' '.join(act)}; "
             "import_lerobot.py --embodiment aloha", seed=height)
@@ -125,7 +126,7 @@ def main() -> None:
             export_backbone(work / (name + "_checkpoint"), backbone, height, width)
             add("resnet18_480x640", backbone, 10,
                 "the backbone of lerobot_act_480x640's checkpoint, torch.onnx opset 17", seed=1)
-    skill = lerobot_skill(work, "lerobot_diffusion", "--type", "diffusion", "--height", "96",
+    skill = lerobot_skill(work, "lerobot_diffusion", "pusht", "--type", "diffusion", "--height", "96",
                           "--width", "96", "--down-dims", "512,1024,2048", "--state-dim", "2",
                           "--chunk-size", "16", "--n-action-steps", "8", "--camera",
                           "observation.image")
