@@ -59,9 +59,8 @@ std::string UtcIsoStamp() {
   return stamp;
 }
 
-// What was measured and on what: the run's identity and sizes.
-json Header(const Workspace& ws, const BenchOptions& options, const Session& session,
-            const bench::Sizes& sizes) {
+// Every report's identity: schema, date, command, build, machine.
+json Identity(const Workspace& ws, const BenchOptions& options) {
   json report;
   report["schema"] = "rsim-bench/1";
   report["date"] = UtcIsoStamp();
@@ -69,8 +68,26 @@ json Header(const Workspace& ws, const BenchOptions& options, const Session& ses
   report["quick"] = options.quick;
   report["rsim_version"] = RsimVersion();
   report["revision"] = bench::Revision(ws);
-  report["mujoco_version"] = sim::MujocoVersion();
   report["machine"] = bench::Machine();
+  return report;
+}
+
+// Writes the report to --json, or prints it when none was given.
+void Emit(const json& report, const BenchOptions& options, std::ostream& out, std::ostream& err) {
+  if (!options.json.empty()) {
+    WriteJsonAtomically(options.json, report);
+    out << "wrote " << options.json << '\n';
+  } else {
+    err << "rsim bench: no --json FILE given; the report was printed only\n";
+    out << report.dump(2) << '\n';
+  }
+}
+
+// What was measured and on what: the run's identity and sizes.
+json Header(const Workspace& ws, const BenchOptions& options, const Session& session,
+            const bench::Sizes& sizes) {
+  json report = Identity(ws, options);
+  report["mujoco_version"] = sim::MujocoVersion();
   report["setup"] = {{"embodiment", "aloha"},
                      {"task", "transfer_cube"},
                      {"policy", "hold"},
@@ -163,14 +180,7 @@ int OnnxOnly(const Workspace& ws, const BenchOptions& options, const bench::Size
              std::ostream& out, std::ostream& err) {
   out << "rsim bench --onnx-only" << (options.quick ? " --quick" : "") << ": kernel path "
       << nn::KernelPathName(nn::ActiveKernelPath()) << ", " << sizes.repeats << " repeats\n";
-  json report;
-  report["schema"] = "rsim-bench/1";
-  report["date"] = UtcIsoStamp();
-  report["command"] = options.command_line;
-  report["quick"] = options.quick;
-  report["rsim_version"] = RsimVersion();
-  report["revision"] = bench::Revision(ws);
-  report["machine"] = bench::Machine();
+  json report = Identity(ws, options);
   report["kernel_path"] = nn::KernelPathName(nn::ActiveKernelPath());
   const bench::OnnxComparison onnx = bench::CompareOnnx(ws, options.peer_python, sizes, out);
   report["ratios"] = {{"onnx_vs_onnxruntime", onnx.ratio}};
@@ -182,13 +192,7 @@ int OnnxOnly(const Workspace& ws, const BenchOptions& options, const bench::Size
   report["raw"] = {{"onnx_policy_call", onnx.raw}};
   AddModelSet(report, bench::CompareOnnxModelSet(ws, options.peer_python, sizes, out));
   out << "ratios (median of " << sizes.repeats << "): " << report["ratios"].dump() << '\n';
-  if (!options.json.empty()) {
-    WriteJsonAtomically(options.json, report);
-    out << "wrote " << options.json << '\n';
-  } else {
-    err << "rsim bench: no --json FILE given; the report was printed only\n";
-    out << report.dump(2) << '\n';
-  }
+  Emit(report, options, out, err);
   return 0;
 }
 
@@ -267,13 +271,7 @@ int BenchCommand(const Workspace& ws, const BenchOptions& options, std::ostream&
         << " %): the host was busy, so rollout_vs_bare_step and the scaling ratios are noise of "
            "that order; rerun on a quiet machine\n";
   }
-  if (!options.json.empty()) {
-    WriteJsonAtomically(options.json, report);
-    out << "wrote " << options.json << '\n';
-  } else {
-    err << "rsim bench: no --json FILE given; the report was printed only\n";
-    out << report.dump(2) << '\n';
-  }
+  Emit(report, options, out, err);
   return 0;
 }
 
