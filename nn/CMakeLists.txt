@@ -32,3 +32,9 @@ add_library(rsim::nn ALIAS rsim_nn)
 rsim_target_defaults(rsim_nn)
 target_link_libraries(rsim_nn PUBLIC rsim::core onnx_proto PRIVATE Eigen3::Eigen onnx
                                      protobuf::libprotobuf)
+# GCC 12's -O2 vectorises only loops that need no run-time checks. A kernel's output may alias its
+# input (elementwise ops run in place), so most of their loops stayed scalar: act-aloha's
+# broadcast Mul over 16 x 12288 floats took 85 us, 21 with this. The dynamic cost model lets them
+# be vectorised behind an overlap check. GCC never reorders a float sum to vectorise it (no
+# -ffast-math), so each result keeps its bits: the executor's fingerprint is unchanged.
+target_compile_options(rsim_nn PRIVATE -fvect-cost-model=dynamic)
