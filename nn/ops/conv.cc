@@ -391,59 +391,110 @@ class ConvKernel final : public Kernel {
     }
   }
 
-  // Whether this call's product reads B from a zero-padded copy of the input (PaddedRowsB)
-  // rather than im2col strips: a stride-1 window over at most two dimensions, on the AVX-512
-  // path, where the padded grid's extra columns (the pads, computed and dropped) cost less than
-  // building the strips. At 480x640, lerobot's ResNet-18 spent a sixth of layer 1's time there.
+  // Whether this call's product reads B from zero-padded copies of the input (PaddedRowsB)
+  // rather than im2col strips: a window over at most two dimensions on the AVX-512 path, where
+  // the padded grid's extra columns (computed and dropped) cost less than building the strips.
+  // At 480x640, lerobot's ResNet-18 spent a sixth of layer 1's time there. A strided window reads
+  // its input's phase planes (PreparePadded): a stride-2 convolution over a small output, as
+  // act-aloha's stem and head have, spent more time gathering strips than multiplying.
   bool ReadsPaddedRows(bool pointwise) const {
     if (pointwise || packs_.empty() || !packs_[0].PaddedAvailable()) return false;
     if (w_.in[0] != 1 || w_.kernel[0] != 1 || w_.pad_begin[0] != 0 || w_.pad_end[0] != 0) {
       return false;
     }
-    if (w_.stride[1] != 1 || w_.stride[2] != 1) return false;
-    const std::int64_t pitch = w_.in[2] + w_.pad_begin[2] + w_.pad_end[2];
-    const std::int64_t height = w_.in[1] + w_.pad_begin[1] + w_.pad_end[1];
-    // B's row offsets are 32-bit: a group's padded planes must stay below 2^31 floats
-    if (packs_[0].k() / w_.kernel_size() * height * pitch >= (std::int64_t{1} << 31) - 64) {
+    const PhaseGeometry phases = PhasesOf(w_);
+    // B's row offsets are 32-bit: a group's planes must stay below 2^31 floats
+    if (packs_[0].k() / w_.kernel_size() * phases.count * phases.plane() >=
+        (std::int64_t{1} << 31) - 64) {
       return false;
     }
+    const bool strided = w_.stride[1] != 1 || w_.stride[2] != 1;
     const std::int64_t strips = (w_.out[1] * w_.out[2] + 31) / 32;
-    const std::int64_t padded_strips = (w_.out[1] * pitch + 31) / 32;
-    return padded_strips * 20 <= strips * 21;  // at most 5% more tiles
+    const std::int64_t padded_strips = (w_.out[1] * phases.pitch + 31) / 32;
+    // at most 5% more tiles; a strided 1x1 window keeps its strips (its B rows, one per input
+    // channel, are as many streams through memory: 10% slower on lerobot's downsampling convs)
+    if (w_.kernel_size() == 1 && strided) return false;
+    return padded_strips * 20 <= strips * 21;
   }
 
-  // Sizes the padded copy of one group's cg input planes and B's row offsets for this call's
-  // window: zeros where the pads are (written once: later calls overwrite the interior only).
+  // The zero-padded input split into stride[1] x stride[2] phase planes: phase (a, b) holds the
+  // padded input's rows a, a + s1, ... and columns b, b + s2, ..., so that a strided tap reads a
+  // phase plane at unit stride (a stride-1 window has the one phase, the padded input itself).
+  struct PhaseGeometry {
+    std::int64_t count, height, pitch;  // phases, and each plane's rows and row length
+    std::int64_t plane() const { return height * pitch; }
+  };
+  static PhaseGeometry PhasesOf(const Window& w) {
+    const std::int64_t height = w.in[1] + w.pad_begin[1] + w.pad_end[1];
+    const std::int64_t width = w.in[2] + w.pad_begin[2] + w.pad_end[2];
+    return {w.stride[1] * w.stride[2], (height + w.stride[1] - 1) / w.stride[1],
+            (width + w.stride[2] - 1) / w.stride[2]};
+  }
+
+  // Sizes the phase planes of one group's cg input planes and B's row offsets for this call's
+  // window: tap (kh, kw) of channel c reads phase (kh d1 % s1, kw d2 % s2) of c from row
+  // kh d1 / s1 and column kw d2 / s2 on. Zeros where the pads are (written once: later calls
+  // overwrite the interior only). Notes which phases a tap reads, for FillPadded.
   void PreparePadded(std::int64_t cg) {
-    pitch_ = w_.in[2] + w_.pad_begin[2] + w_.pad_end[2];
-    const std::int64_t height = w_.in[1] + w_.pad_begin[1] + w_.pad_end[1];
-    plane_ = height * pitch_;
-    // reads run to cg * plane + (kw - 1) * dilation + 32 (PaddedRowsB's bound)
+    const PhaseGeometry phases = PhasesOf(w_);
+    pitch_ = phases.pitch;
+    plane_ = phases.plane();
+    const std::int64_t s1 = w_.stride[1], s2 = w_.stride[2];
+    const std::int64_t channel = phases.count * plane_;
+    // reads run to the last plane's end + (kw - 1) * dilation / s2 + 32 (PaddedRowsB's bound)
     const std::size_t size =
-        static_cast<std::size_t>(cg * plane_ + (w_.kernel[2] - 1) * w_.dilation[2] + 32);
-    if (padded_.size() != size || padded_geometry_ != std::array{pitch_, height, cg}) {
+        static_cast<std::size_t>(cg * channel + (w_.kernel[2] - 1) * w_.dilation[2] / s2 + 32);
+    // the interior's place too: two inputs with the same padded size can pad differently
+    const std::array<std::int64_t, 8> geometry{
+        pitch_,   phases.height, phases.count,    cg,
+        w_.in[1], w_.in[2],      w_.pad_begin[1], w_.pad_begin[2]};
+    if (padded_.size() != size || padded_geometry_ != geometry) {
       padded_.assign(size, 0.0f);
-      padded_geometry_ = {pitch_, height, cg};
+      padded_geometry_ = geometry;
     }
+    phase_read_.assign(static_cast<std::size_t>(phases.count), false);
     offsets_.clear();
     for (std::int64_t c = 0; c < cg; ++c) {
       for (std::int64_t i = 0; i < w_.kernel[1]; ++i) {
         for (std::int64_t j = 0; j < w_.kernel[2]; ++j) {
-          offsets_.push_back(static_cast<std::int32_t>(c * plane_ + i * w_.dilation[1] * pitch_ +
-                                                       j * w_.dilation[2]));
+          const std::int64_t r = i * w_.dilation[1], t = j * w_.dilation[2];
+          const std::int64_t phase = r % s1 * s2 + t % s2;
+          phase_read_[static_cast<std::size_t>(phase)] = true;
+          offsets_.push_back(
+              static_cast<std::int32_t>(c * channel + phase * plane_ + r / s1 * pitch_ + t / s2));
         }
       }
     }
   }
 
-  // Copies one group's cg input planes into the padded buffer's interior.
+  // Copies one group's cg input planes into the interiors of the phase planes a tap reads.
   void FillPadded(const float* x, std::int64_t cg) {
     const std::int64_t in_h = w_.in[1], in_w = w_.in[2];
+    const std::int64_t s1 = w_.stride[1], s2 = w_.stride[2];
+    const std::int64_t channel = s1 * s2 * plane_;
     for (std::int64_t c = 0; c < cg; ++c) {
-      float* dst = padded_.data() + c * plane_ + w_.pad_begin[1] * pitch_ + w_.pad_begin[2];
       const float* src = x + c * in_h * in_w;
-      for (std::int64_t h = 0; h < in_h; ++h)
-        std::copy(src + h * in_w, src + (h + 1) * in_w, dst + h * pitch_);
+      for (std::int64_t h = 0; h < in_h; ++h) {
+        const std::int64_t row = h + w_.pad_begin[1];  // in the padded input
+        for (std::int64_t b = 0; b < s2; ++b) {
+          const std::int64_t phase = row % s1 * s2 + b;
+          if (!phase_read_[static_cast<std::size_t>(phase)]) continue;
+          // the input columns w whose padded column w + pad lands in phase column b
+          const std::int64_t w0 = ((b - w_.pad_begin[2]) % s2 + s2) % s2;
+          if (w0 >= in_w) continue;
+          const std::int64_t count = (in_w - w0 + s2 - 1) / s2;
+          const float* from = src + h * in_w + w0;
+          float* to = padded_.data() + c * channel + phase * plane_ + row / s1 * pitch_ +
+                      (w0 + w_.pad_begin[2]) / s2;
+          if (s2 == 1) {
+            std::copy(from, from + count, to);
+          } else if (s2 == 2) {
+            CopyEveryOther(from, to, count);
+          } else {
+            for (std::int64_t o = 0; o < count; ++o) to[o] = from[o * s2];
+          }
+        }
+      }
     }
   }
 
@@ -603,10 +654,12 @@ class ConvKernel final : public Kernel {
   Tensor conv_out_;                      // the convolution before such an Add
   std::vector<TapRange> taps_;
   std::vector<float> strip_;
-  // the padded copy of one group's input, its row pitch, plane size and geometry, B's offsets
+  // one group's input as phase planes (PreparePadded), their row pitch, plane size and geometry,
+  // which phases a tap reads, and B's row offsets
   std::vector<float> padded_;
   std::int64_t pitch_ = 0, plane_ = 0;
-  std::array<std::int64_t, 3> padded_geometry_{};
+  std::array<std::int64_t, 8> padded_geometry_{};
+  std::vector<bool> phase_read_;
   std::vector<std::int32_t> offsets_;
 };
 

@@ -53,11 +53,12 @@ class RowMajorStrips final : public StripSource {
   std::int64_t k_, ldb_;
 };
 
-// B of a stride-1 convolution read in place from its zero-padded input, with no im2col: B's
-// row p at column q is padded[offsets[p] + q], where q = oh * pitch + ow runs over the padded
-// grid (pitch: the padded row's length). Positions with ow >= out_w are computed and dropped;
+// B of a convolution read in place from its zero-padded input, with no im2col: B's row p at
+// column q is padded[offsets[p] + q], where q = oh * pitch + ow runs over the padded grid (pitch:
+// the padded row's length; a strided convolution's input is split into phase planes first, so
+// that each tap reads one at unit stride). Positions with ow >= out_w are computed and dropped;
 // the rest are C's column oh * out_w + ow. Every read stays below
-// padded + offsets[k - 1] + out_h * pitch + 32: the caller's buffer must reach that far.
+// padded + max over p of offsets[p] + out_h * pitch + 32: the caller's buffer must reach that far.
 struct PaddedRowsB {
   const float* padded;
   const std::int32_t* offsets;  // [k]

@@ -547,6 +547,97 @@ TEST(SpatialTest, DepthToSpaceAndBack) {
   EXPECT_THAT(Values(depth), ElementsAreArray({1.0f, 3.0f, 2.0f, 4.0f, 5.0f, 7.0f, 6.0f, 8.0f}));
 }
 
+// Values in [-1, 1) from integer arithmetic: sums of their products round differently in
+// different orders, so equal bits mean the same order.
+Tensor Pattern(std::vector<std::int64_t> shape, std::size_t seed) {
+  std::vector<float> v(static_cast<std::size_t>(ElementCount(shape)));
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    v[i] = static_cast<float>(static_cast<int>((i * 7919 + seed * 104729) % 2003) - 1001) / 1001.0f;
+  }
+  return F(std::move(shape), v);
+}
+
+void ExpectSameBits(const Tensor& a, const Tensor& b, const std::string& what) {
+  ASSERT_EQ(a.shape(), b.shape()) << what;
+  const std::span<const float> x = a.values<float>(), y = b.values<float>();
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    ASSERT_EQ(std::bit_cast<std::uint32_t>(x[i]), std::bit_cast<std::uint32_t>(y[i]))
+        << what << ", output " << i << ": " << x[i] << " vs " << y[i];
+  }
+}
+
+// On the AVX-512 path a strided convolution reads B from its input's phase planes (conv.cc's
+// PreparePadded) instead of gathering im2col strips, and must give their bits: the AVX2 path's
+// product (strips, another tile) sums each output in the same k order. Odd sizes, output
+// channels that leave a partial tile, mixed and odd strides, dilation, even and 1x1 kernels.
+TEST(ConvTest, PhasePlanesGiveTheBitsOfTheIm2colStrips) {
+  struct Geometry {
+    std::vector<std::int64_t> x, w, strides, pads, dilations;
+  };
+  const std::vector<Geometry> geometries = {
+      {{1, 5, 13, 70}, {9, 5, 3, 3}, {2, 2}, {1, 1, 1, 1}, {1, 1}},
+      {{1, 3, 20, 66}, {16, 3, 5, 5}, {2, 2}, {2, 2, 2, 2}, {1, 1}},
+      {{1, 3, 19, 64}, {8, 3, 7, 7}, {2, 2}, {3, 3, 3, 3}, {1, 1}},
+      {{2, 6, 10, 64}, {11, 6, 1, 1}, {2, 2}, {0, 0, 0, 0}, {1, 1}},
+      {{1, 4, 9, 40}, {8, 4, 3, 3}, {2, 1}, {1, 0, 1, 2}, {1, 1}},
+      {{1, 2, 12, 97}, {8, 2, 3, 3}, {3, 3}, {1, 1, 1, 1}, {1, 1}},
+      {{1, 3, 14, 68}, {8, 3, 3, 3}, {2, 2}, {2, 2, 2, 2}, {2, 2}},
+      {{1, 4, 10, 64}, {8, 4, 2, 2}, {2, 2}, {0, 0, 0, 0}, {1, 1}},
+  };
+  const KernelPath before = ActiveKernelPath();
+  for (const Geometry& g : geometries) {
+    NodeModel m = ConvModel(Pattern(g.x, 1), Pattern(g.w, 2), [&](onnx::NodeProto& n) {
+      SetInts(n, "strides", g.strides);
+      SetInts(n, "pads", g.pads);
+      SetInts(n, "dilations", g.dilations);
+    });
+    m.constants.push_back({"B", Pattern({g.w[0]}, 3)});
+    m.order.push_back("B");
+    const std::string what =
+        "x " + ShapeString(g.x) + ", w " + ShapeString(g.w) + ", strides " + ShapeString(g.strides);
+    SetKernelPath(KernelPath::kScalar);
+    const Tensor eigen = m.Run()[0];
+    if (!KernelPathSupported(KernelPath::kAvx2)) continue;
+    SetKernelPath(KernelPath::kAvx2);
+    const Tensor strips = m.Run()[0];
+    EXPECT_THAT(Values(strips), Pointwise(FloatNear(1e-5f), Values(eigen))) << what;
+    for (KernelPath path : SupportedKernelPaths()) {
+      if (path == KernelPath::kScalar) continue;
+      SetKernelPath(path);
+      ExpectSameBits(m.Run()[0], strips, what + " on " + std::string(KernelPathName(path)));
+    }
+    SetKernelPath(before);
+  }
+}
+
+// Inputs of 63 and 64 columns pad to the same 65 under SAME_UPPER at stride 2 (pads 1 + 1 and
+// 0 + 1): one executor fed both in turn must not keep the first one's values where the second
+// one pads.
+TEST(ConvTest, AnInputOfAnotherSizeWithTheSamePaddedSizeIsPaddedAfresh) {
+  auto model = [](std::int64_t width) {
+    return ConvModel(Pattern({1, 2, 40, width}, 4), Pattern({8, 2, 3, 3}, 5),
+                     [](onnx::NodeProto& n) {
+                       SetInts(n, "strides", {2, 2});
+                       SetString(n, "auto_pad", "SAME_UPPER");
+                     });
+  };
+  const NodeModel narrow = model(63), wide = model(64);
+  const Model shared = Model::FromBytes(wide.Bytes(), "inline.onnx");
+  const KernelPath before = ActiveKernelPath();
+  for (KernelPath path : SupportedKernelPaths()) {
+    SetKernelPath(path);
+    Executor executor(shared);
+    for (const NodeModel* m : {&wide, &narrow, &wide}) {
+      const Tensor* fed[] = {&m->inputs[0].tensor};
+      executor.Run(fed);
+      ExpectSameBits(executor.output(0), m->Run()[0],
+                     "width " + std::to_string(m->inputs[0].tensor.dim(3)) + " on " +
+                         std::string(KernelPathName(path)));
+    }
+  }
+  SetKernelPath(before);
+}
+
 TEST(ConvTest, RepeatedRunsReuseBuffersAndRepeatResults) {
   const NodeModel m = ConvModel(Iota({2, 3, 9, 11}), Iota({4, 3, 3, 3}), [](onnx::NodeProto& n) {
     SetInts(n, "pads", {1, 0, 1, 2});
