@@ -93,6 +93,77 @@ __attribute__((target("avx2,fma"))) void SoftmaxRowAvx2(const float* x, float* y
   for (std::int64_t i = full; i < n; ++i) y[i] *= inv;
 }
 
+// ExpNonPositive on 16 lanes: the same operations in the same order, lane by lane, so the same
+// bits. maskz_max keeps max_ps's NaN rule (GCC 12 may swap the operands of _mm512_max_ps); the
+// other maskz forms with a full mask avoid GCC 12's false uninitialised-value warnings.
+__attribute__((target("avx512f"))) inline __m512 ExpNonPositive512(__m512 x) {
+  x = _mm512_maskz_max_ps(0xFFFF, _mm512_set1_ps(-87.3f), x);
+  const __m512 m =
+      _mm512_maskz_roundscale_ps(0xFFFF, _mm512_mul_ps(x, _mm512_set1_ps(1.44269504088896341f)),
+                                 _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  __m512 r = _mm512_fnmadd_ps(m, _mm512_set1_ps(0.693359375f), x);
+  r = _mm512_fnmadd_ps(m, _mm512_set1_ps(-2.12194440e-4f), r);
+  __m512 p = _mm512_set1_ps(1.9875691500e-4f);
+  p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.3981999507e-3f));
+  p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(8.3334519073e-3f));
+  p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(4.1665795894e-2f));
+  p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.6666665459e-1f));
+  p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(5.0000001201e-1f));
+  p = _mm512_fmadd_ps(p, _mm512_mul_ps(r, r), _mm512_add_ps(r, _mm512_set1_ps(1.0f)));
+  const __m512i exponent = _mm512_maskz_slli_epi32(
+      0xFFFF, _mm512_add_epi32(_mm512_maskz_cvtps_epi32(0xFFFF, m), _mm512_set1_epi32(127)), 23);
+  return _mm512_mul_ps(p, _mm512_castsi512_ps(exponent));
+}
+
+// SoftmaxRowAvx2's bits at twice the width: the exponentials 16 at a time, their sum still in
+// the 8 lanes and the order SoftmaxRowAvx2 adds them in (each 16-block's low half, then its high
+// half), then the same tail. The max of a row is the same whatever the order it is taken in (and
+// a NaN reaches the sum either way). act-aloha's spatial softmax over 16 x 12288: 81 to 45 us.
+__attribute__((target("avx512f"))) void SoftmaxRowAvx512(const float* x, float* y, std::int64_t n) {
+  const std::int64_t full = n - n % 8, full16 = n - n % 16;
+  __m512 max16 = _mm512_set1_ps(-std::numeric_limits<float>::infinity());
+  for (std::int64_t i = 0; i < full16; i += 16) {
+    max16 = _mm512_maskz_max_ps(0xFFFF, max16, _mm512_loadu_ps(x + i));
+  }
+  alignas(64) float lanes[16];
+  _mm512_store_ps(lanes, max16);
+  float max = lanes[0];
+  for (float lane : lanes) max = std::max(max, lane);
+  for (std::int64_t i = full16; i < n; ++i) max = std::max(max, x[i]);
+  const __m512 shift = _mm512_set1_ps(max);
+  __m256 sum8 = _mm256_setzero_ps();
+  for (std::int64_t i = 0; i < full16; i += 16) {
+    const __m512 e = ExpNonPositive512(_mm512_sub_ps(_mm512_loadu_ps(x + i), shift));
+    _mm512_storeu_ps(y + i, e);
+    sum8 = _mm256_add_ps(
+        sum8, _mm256_castpd_ps(_mm512_maskz_extractf64x4_pd(0xFF, _mm512_castps_pd(e), 0)));
+    sum8 = _mm256_add_ps(
+        sum8, _mm256_castpd_ps(_mm512_maskz_extractf64x4_pd(0xFF, _mm512_castps_pd(e), 1)));
+  }
+  if (full16 < full) {  // one block of 8 left before the tail
+    const __m256 e =
+        ExpNonPositive(_mm256_sub_ps(_mm256_loadu_ps(x + full16), _mm256_set1_ps(max)));
+    _mm256_storeu_ps(y + full16, e);
+    sum8 = _mm256_add_ps(sum8, e);
+  }
+  float sum = HorizontalSum(sum8);
+  if (full < n) {
+    alignas(32) float tail[8];
+    for (std::int64_t i = 0; i < 8; ++i) tail[i] = full + i < n ? x[full + i] - max : -100.0f;
+    _mm256_store_ps(tail, ExpNonPositive(_mm256_load_ps(tail)));
+    for (std::int64_t i = full; i < n; ++i) {
+      y[i] = tail[i - full];
+      sum += y[i];
+    }
+  }
+  const __m512 scale = _mm512_set1_ps(1.0f / sum);
+  for (std::int64_t i = 0; i < full16; i += 16) {
+    _mm512_storeu_ps(y + i, _mm512_mul_ps(_mm512_loadu_ps(y + i), scale));
+  }
+  const float inv = 1.0f / sum;
+  for (std::int64_t i = full16; i < n; ++i) y[i] *= inv;
+}
+
 // Eight outputs per two loads: shuffle_ps keeps the even lanes of each 128-bit half of a and
 // b, the 64-bit permute puts the halves in order.
 __attribute__((target("avx2,fma"))) void CopyEveryOtherAvx2(const float* x, float* y,
@@ -157,6 +228,61 @@ __attribute__((target("avx2,fma"))) void LayerNormRowAvx2(const float* x, std::i
   }
 }
 
+// LayerNormRowAvx2 in 8 double lanes and two independent sums: AVX2's one chain of adds was
+// the row's time (about 7 us for act-aloha's [65, 128]). Another summation order, so other bits
+// than AVX2's: the AVX-512 kernel path's own.
+// (through memory: GCC 12's _mm512_reduce_* warn of an uninitialised value under -Werror)
+__attribute__((target("avx512f"))) double SumOfPair(__m512d a, __m512d b) {
+  alignas(64) double lanes[8];
+  _mm512_store_pd(lanes, _mm512_add_pd(a, b));
+  return ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) +
+         ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
+}
+
+__attribute__((target("avx512f"))) void LayerNormRowAvx512(const float* x, std::int64_t n,
+                                                           const double* scale, const double* bias,
+                                                           double epsilon, float* y, double& mean,
+                                                           double& inv) {
+  const std::int64_t full = n - n % 16;
+  __m512d s0 = _mm512_setzero_pd(), s1 = _mm512_setzero_pd();
+  for (std::int64_t i = 0; i < full; i += 16) {
+    s0 = _mm512_add_pd(s0, _mm512_maskz_cvtps_pd(0xFF, _mm256_loadu_ps(x + i)));
+    s1 = _mm512_add_pd(s1, _mm512_maskz_cvtps_pd(0xFF, _mm256_loadu_ps(x + i + 8)));
+  }
+  double sum = SumOfPair(s0, s1);
+  for (std::int64_t i = full; i < n; ++i) sum += static_cast<double>(x[i]);
+  mean = n > 0 ? sum / static_cast<double>(n) : 0.0;
+  const __m512d mean8 = _mm512_set1_pd(mean);
+  __m512d v0 = _mm512_setzero_pd(), v1 = _mm512_setzero_pd();
+  for (std::int64_t i = 0; i < full; i += 16) {
+    const __m512d d0 = _mm512_sub_pd(_mm512_maskz_cvtps_pd(0xFF, _mm256_loadu_ps(x + i)), mean8);
+    const __m512d d1 =
+        _mm512_sub_pd(_mm512_maskz_cvtps_pd(0xFF, _mm256_loadu_ps(x + i + 8)), mean8);
+    v0 = _mm512_add_pd(v0, _mm512_mul_pd(d0, d0));
+    v1 = _mm512_add_pd(v1, _mm512_mul_pd(d1, d1));
+  }
+  double var = SumOfPair(v0, v1);
+  for (std::int64_t i = full; i < n; ++i) {
+    const double d = static_cast<double>(x[i]) - mean;
+    var += d * d;
+  }
+  var = n > 0 ? var / static_cast<double>(n) : 0.0;
+  inv = 1.0 / std::sqrt(var + epsilon);
+  const __m512d inv8 = _mm512_set1_pd(inv);
+  const std::int64_t full8 = n - n % 8;
+  for (std::int64_t i = 0; i < full8; i += 8) {
+    const __m512d d = _mm512_sub_pd(_mm512_maskz_cvtps_pd(0xFF, _mm256_loadu_ps(x + i)), mean8);
+    __m512d v = _mm512_mul_pd(_mm512_mul_pd(d, inv8), _mm512_loadu_pd(scale + i));
+    if (bias != nullptr) v = _mm512_add_pd(v, _mm512_loadu_pd(bias + i));
+    _mm256_storeu_ps(y + i, _mm512_maskz_cvtpd_ps(0xFF, v));
+  }
+  for (std::int64_t i = full8; i < n; ++i) {
+    double v = (static_cast<double>(x[i]) - mean) * inv * scale[i];
+    if (bias != nullptr) v += bias[i];
+    y[i] = static_cast<float>(v);
+  }
+}
+
 template <int kColumns>
 __attribute__((target("avx2,fma"))) void DotProductsAvx2(const float* a, const float* b,
                                                          std::int64_t ldb, std::int64_t n,
@@ -204,6 +330,9 @@ void DotProducts(const float* a, const float* b, std::int64_t ldb, std::int64_t 
 void LayerNormRow(const float* x, std::int64_t n, const double* scale, const double* bias,
                   double epsilon, float* y, double& mean, double& inv) {
 #ifdef RSIM_VECTOR_MATH_AVX2
+  if (ActiveKernelPath() == KernelPath::kAvx512) {
+    return LayerNormRowAvx512(x, n, scale, bias, epsilon, y, mean, inv);
+  }
   LayerNormRowAvx2(x, n, scale, bias, epsilon, y, mean, inv);
 #else
   (void)x, (void)n, (void)scale, (void)bias, (void)epsilon, (void)y, (void)mean, (void)inv;
@@ -220,6 +349,7 @@ void CopyEveryOther(const float* x, float* y, std::int64_t n) {
 
 void SoftmaxRow(const float* x, float* y, std::int64_t n) {
 #ifdef RSIM_VECTOR_MATH_AVX2
+  if (ActiveKernelPath() == KernelPath::kAvx512) return SoftmaxRowAvx512(x, y, n);
   SoftmaxRowAvx2(x, y, n);
 #else
   (void)x, (void)y, (void)n;

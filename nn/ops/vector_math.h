@@ -17,13 +17,15 @@ bool VectorMathAvailable();
 // y = softmax(x) over n contiguous floats: exp(x - max) by a Cephes-style polynomial (relative
 // error below 2e-7 for arguments in [-87.3, 0]; smaller ones give exp(-87.3), about 1e-38), summed
 // in 8 lanes in a fixed order, times 1 / sum. x and y may alias. A NaN in x makes the row NaN.
-// Requires VectorMathAvailable().
+// The AVX-512 kernel path computes 16 lanes at a time and gives the same bits. Requires
+// VectorMathAvailable().
 void SoftmaxRow(const float* x, float* y, std::int64_t n);
 
 // LayerNormalization of one row of n floats, in double as the scalar kernel computes it: mean and
 // variance summed in 4 lanes in a fixed order (for floats of one row's range the mean's sum is
 // exact either way), y = (x - mean) * inv * scale + bias rounded to float, inv = 1 / sqrt(var +
-// epsilon). `bias` may be null. Requires VectorMathAvailable().
+// epsilon). `bias` may be null. The AVX-512 kernel path sums in 16 lanes (two 8-lane sums), so
+// its bits differ in the last places. Requires VectorMathAvailable().
 void LayerNormRow(const float* x, std::int64_t n, const double* scale, const double* bias,
                   double epsilon, float* y, double& mean, double& inv);
 
