@@ -206,26 +206,31 @@ __attribute__((target("avx512f"))) inline void FinalSteps512(const Epilogue& e, 
   }
 }
 
-__attribute__((target("avx512f"))) void Tile512(const float* const* a_rows, std::int64_t step,
-                                                const float* b, std::int64_t k, const Epilogue& e,
-                                                float* c, std::int64_t ldc, std::int64_t rows,
-                                                std::int64_t cols) {
-  __m512 acc[kRows512][2];
+// C tile [R, cols] = A [R rows][k] * B strip [k][32] with the epilogue, cols <= 32: R rows of
+// accumulators only, so a product whose row count is no multiple of 8 (the 65 and 50 tokens of
+// act-aloha's transformer) does not compute 8 rows for its last few. Every element is the same
+// k-ordered chain of FMAs whatever R is.
+template <int R>
+__attribute__((target("avx512f"))) void Tile512Rows(const float* const* a_rows, std::int64_t step,
+                                                    const float* b, std::int64_t k,
+                                                    const Epilogue& e, float* c, std::int64_t ldc,
+                                                    std::int64_t cols) {
+  __m512 acc[R][2];
   for (auto& row : acc) row[0] = row[1] = _mm512_setzero_ps();
-  const float* a[kRows512];
-  for (std::int64_t i = 0; i < kRows512; ++i) a[i] = a_rows[i];
+  const float* a[R];
+  for (int i = 0; i < R; ++i) a[i] = a_rows[i];
   for (std::int64_t p = 0, q = 0; p < k; ++p, q += step, b += kCols512) {
     const __m512 b0 = _mm512_loadu_ps(b);
     const __m512 b1 = _mm512_loadu_ps(b + 16);
 #pragma GCC unroll 8
-    for (std::int64_t i = 0; i < kRows512; ++i) {
+    for (int i = 0; i < R; ++i) {
       const __m512 s = _mm512_set1_ps(a[i][q]);
       acc[i][0] = _mm512_fmadd_ps(s, b0, acc[i][0]);
       acc[i][1] = _mm512_fmadd_ps(s, b1, acc[i][1]);
     }
   }
   if (cols == kCols512) {
-    for (std::int64_t i = 0; i < rows; ++i) {
+    for (int i = 0; i < R; ++i) {
       __m512 v0 = acc[i][0], v1 = acc[i][1];
       RowSteps512(e, i, v0, v1);
       const float* addend = e.addend == nullptr ? nullptr : e.addend + i * e.addend_ld;
@@ -235,13 +240,26 @@ __attribute__((target("avx512f"))) void Tile512(const float* const* a_rows, std:
     }
     return;
   }
-  alignas(64) float tile[kRows512][kCols512];
-  for (std::int64_t i = 0; i < kRows512; ++i) {
+  alignas(64) float tile[R][kCols512];
+  for (int i = 0; i < R; ++i) {
     _mm512_store_ps(tile[i], acc[i][0]);
     _mm512_store_ps(tile[i] + 16, acc[i][1]);
   }
   _mm256_zeroupper();  // as in Tile: StoreTile is SSE code
-  StoreTile(tile[0], kCols512, e, c, ldc, rows, cols);
+  StoreTile(tile[0], kCols512, e, c, ldc, R, cols);
+}
+
+// C tile [rows, cols] = A [rows][k] * B strip [k][32] with the epilogue, rows <= 8, cols <= 32.
+// Row i of A is a_rows[i][0], a_rows[i][step], ...: a packed panel (step 8) or a row-major
+// matrix (step 1).
+void Tile512(const float* const* a_rows, std::int64_t step, const float* b, std::int64_t k,
+             const Epilogue& e, float* c, std::int64_t ldc, std::int64_t rows, std::int64_t cols) {
+  using RowsTile = void (*)(const float* const*, std::int64_t, const float*, std::int64_t,
+                            const Epilogue&, float*, std::int64_t, std::int64_t);
+  static constexpr RowsTile kTiles[kRows512] = {&Tile512Rows<1>, &Tile512Rows<2>, &Tile512Rows<3>,
+                                                &Tile512Rows<4>, &Tile512Rows<5>, &Tile512Rows<6>,
+                                                &Tile512Rows<7>, &Tile512Rows<8>};
+  kTiles[rows - 1](a_rows, step, b, k, e, c, ldc, cols);
 }
 
 // A run of one tile's lanes that lands in one output row: lanes [lane, lane + len) go to C's

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -103,6 +104,44 @@ TEST(PackedSgemmTest, RightPackedMatchesANaiveProductWithEachEpilogue) {
       EXPECT_EQ(c.back(), 99.0f) << "wrote past the last row";
     }
   }
+}
+
+// Each element is one k-ordered chain of FMAs whatever the tile, so both products give the same
+// bits on every SIMD kernel path: AVX2's 6 x 16 tile, AVX-512's 8 x 32 and its shorter tiles for a
+// last panel of 1 to 7 rows (the sizes' m leave 7, 1, 4, 1, 2 and 0).
+TEST(PackedSgemmTest, EveryKernelPathGivesTheSameBits) {
+  if (!PackedSgemm::Available()) GTEST_SKIP() << "this CPU has no AVX2/FMA";
+  const KernelPath before = ActiveKernelPath();
+  std::mt19937 rng(9);
+  for (const auto& [m, k, n] : kSizes) {
+    const std::vector<float> a = Random(static_cast<std::size_t>(m * k), rng);
+    const std::vector<float> b = Random(static_cast<std::size_t>(k * n), rng);
+    const std::vector<float> column_bias = Random(static_cast<std::size_t>(n), rng);
+    const Epilogue e{nullptr, column_bias.data(), true};
+    std::vector<std::vector<float>> results;  // per path: the right-packed, then the left-packed C
+    for (KernelPath path : SupportedKernelPaths()) {
+      if (path == KernelPath::kScalar) continue;
+      SetKernelPath(path);
+      RightPackedSgemm right;
+      right.PackB(b.data(), k, n, n);
+      results.emplace_back(static_cast<std::size_t>(m * n), 99.0f);
+      right.Multiply(a.data(), m, k, e, results.back().data(), n);
+      PackedSgemm left;
+      left.PackA(a.data(), m, k, k);
+      std::vector<float> scratch;
+      results.emplace_back(static_cast<std::size_t>(m * n), 99.0f);
+      left.Multiply(RowMajorStrips(b.data(), k, n), n, e, results.back().data(), n, scratch);
+    }
+    for (std::size_t r = 2; r < results.size(); ++r) {
+      for (std::size_t i = 0; i < results[r].size(); ++i) {
+        ASSERT_EQ(std::bit_cast<std::uint32_t>(results[r][i]),
+                  std::bit_cast<std::uint32_t>(results[r % 2][i]))
+            << (r % 2 == 0 ? "right" : "left") << "-packed m=" << m << " k=" << k << " n=" << n
+            << " element " << i;
+      }
+    }
+  }
+  SetKernelPath(before);
 }
 
 // The fused ReLU must give what the Relu op gives: NaN stays NaN, negatives become +0. (A sum
