@@ -61,6 +61,24 @@ __attribute__((target("avx2,fma"))) float HorizontalSum(__m256 v) {
   return _mm_cvtss_f32(h);
 }
 
+// The sum of a softmax row whose first `full` (a multiple of 8) exponentials are in y and summed
+// in sum8: the 8 lanes added up, then the last n % 8 exponentials, written to y and added one by
+// one. The padding lanes of the tail are computed and dropped.
+__attribute__((target("avx2,fma"))) float SoftmaxSum(const float* x, float* y, std::int64_t full,
+                                                     std::int64_t n, float max, __m256 sum8) {
+  float sum = HorizontalSum(sum8);
+  if (full < n) {
+    alignas(32) float tail[8];
+    for (std::int64_t i = 0; i < 8; ++i) tail[i] = full + i < n ? x[full + i] - max : -100.0f;
+    _mm256_store_ps(tail, ExpNonPositive(_mm256_load_ps(tail)));
+    for (std::int64_t i = full; i < n; ++i) {
+      y[i] = tail[i - full];
+      sum += y[i];
+    }
+  }
+  return sum;
+}
+
 __attribute__((target("avx2,fma"))) void SoftmaxRowAvx2(const float* x, float* y, std::int64_t n) {
   const std::int64_t full = n - n % 8;
   __m256 max8 = _mm256_set1_ps(-std::numeric_limits<float>::infinity());
@@ -74,17 +92,7 @@ __attribute__((target("avx2,fma"))) void SoftmaxRowAvx2(const float* x, float* y
     _mm256_storeu_ps(y + i, e);
     sum8 = _mm256_add_ps(sum8, e);
   }
-  float sum = HorizontalSum(sum8);
-  if (full < n) {
-    // The last n % 8 through the same polynomial; the padding lanes are computed and dropped.
-    alignas(32) float tail[8];
-    for (std::int64_t i = 0; i < 8; ++i) tail[i] = full + i < n ? x[full + i] - max : -100.0f;
-    _mm256_store_ps(tail, ExpNonPositive(_mm256_load_ps(tail)));
-    for (std::int64_t i = full; i < n; ++i) {
-      y[i] = tail[i - full];
-      sum += y[i];
-    }
-  }
+  const float sum = SoftmaxSum(x, y, full, n, max, sum8);
   const __m256 scale = _mm256_set1_ps(1.0f / sum);
   for (std::int64_t i = 0; i < full; i += 8) {
     _mm256_storeu_ps(y + i, _mm256_mul_ps(_mm256_loadu_ps(y + i), scale));
@@ -146,16 +154,7 @@ __attribute__((target("avx512f"))) void SoftmaxRowAvx512(const float* x, float* 
     _mm256_storeu_ps(y + full16, e);
     sum8 = _mm256_add_ps(sum8, e);
   }
-  float sum = HorizontalSum(sum8);
-  if (full < n) {
-    alignas(32) float tail[8];
-    for (std::int64_t i = 0; i < 8; ++i) tail[i] = full + i < n ? x[full + i] - max : -100.0f;
-    _mm256_store_ps(tail, ExpNonPositive(_mm256_load_ps(tail)));
-    for (std::int64_t i = full; i < n; ++i) {
-      y[i] = tail[i - full];
-      sum += y[i];
-    }
-  }
+  const float sum = SoftmaxSum(x, y, full, n, max, sum8);
   const __m512 scale = _mm512_set1_ps(1.0f / sum);
   for (std::int64_t i = 0; i < full16; i += 16) {
     _mm512_storeu_ps(y + i, _mm512_mul_ps(_mm512_loadu_ps(y + i), scale));
