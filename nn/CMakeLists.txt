@@ -36,5 +36,8 @@ target_link_libraries(rsim_nn PUBLIC rsim::core onnx_proto PRIVATE Eigen3::Eigen
 # input (elementwise ops run in place), so most of their loops stayed scalar: act-aloha's
 # broadcast Mul over 16 x 12288 floats took 85 us, 21 with this. The dynamic cost model lets them
 # be vectorised behind an overlap check. GCC never reorders a float sum to vectorise it (no
-# -ffast-math), so each result keeps its bits: the executor's fingerprint is unchanged.
-target_compile_options(rsim_nn PRIVATE -fvect-cost-model=dynamic)
+# -ffast-math), so each result keeps its bits: the executor's fingerprint is unchanged. (Clang,
+# which the sanitizer build uses, vectorises behind such checks at -O2 already.)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(rsim_nn PRIVATE -fvect-cost-model=dynamic)
+endif()
