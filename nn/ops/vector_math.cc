@@ -227,10 +227,8 @@ __attribute__((target("avx2,fma"))) void LayerNormRowAvx2(const float* x, std::i
   }
 }
 
-// LayerNormRowAvx2 in 8 double lanes and two independent sums: AVX2's one chain of adds was
-// the row's time (about 7 us for act-aloha's [65, 128]). Another summation order, so other bits
-// than AVX2's: the AVX-512 kernel path's own.
-// (through memory: GCC 12's _mm512_reduce_* warn of an uninitialised value under -Werror)
+// The sum of a + b's 8 lanes, pairwise in a fixed order (through memory: GCC 12's
+// _mm512_reduce_add_pd warns of an uninitialised value under -Werror).
 __attribute__((target("avx512f"))) double SumOfPair(__m512d a, __m512d b) {
   alignas(64) double lanes[8];
   _mm512_store_pd(lanes, _mm512_add_pd(a, b));
@@ -238,6 +236,9 @@ __attribute__((target("avx512f"))) double SumOfPair(__m512d a, __m512d b) {
          ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
 }
 
+// LayerNormRowAvx2 in 8 double lanes and two independent sums: AVX2's one chain of adds was
+// the row's time (about 7 us for act-aloha's [65, 128]). Another summation order, so other bits
+// than AVX2's: the AVX-512 kernel path's own.
 __attribute__((target("avx512f"))) void LayerNormRowAvx512(const float* x, std::int64_t n,
                                                            const double* scale, const double* bias,
                                                            double epsilon, float* y, double& mean,
