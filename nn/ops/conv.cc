@@ -102,11 +102,14 @@ void ResolveTaps(const Window& w, std::vector<TapRange>& taps) {
 // longer than its product to a fraction of it.
 class Im2ColStrips final : public StripSource {
  public:
-  Im2ColStrips(const float* x, std::int64_t channels, const Window& w,
-               const std::vector<TapRange>& taps)
-      : x_(x), channels_(channels), w_(w), taps_(taps) {}
+  Im2ColStrips(const float* x, const Window& w, const std::vector<TapRange>& taps)
+      : x_(x), w_(w), taps_(taps) {}
 
-  void Fill(std::int64_t j0, std::int64_t cols, std::int64_t width, float* strip) const override {
+  // One row per (channel, tap): a block of rows is whole channels.
+  std::int64_t RowGroup() const override { return w_.kernel_size(); }
+
+  void Fill(std::int64_t j0, std::int64_t cols, std::int64_t width, std::int64_t p0,
+            std::int64_t rows, float* strip) const override {
     const Window& w = w_;
     const std::int64_t ow_n = w.out[2];
     const std::int64_t out_hw = w.out[1] * ow_n;
@@ -119,7 +122,8 @@ class Im2ColStrips final : public StripSource {
       const std::int64_t ow0 = j % ow_n;
       const std::int64_t len = std::min(ow_n - ow0, j0 + cols - j);
       float* dst = strip + (j - j0);
-      for (std::int64_t c = 0; c < channels_; ++c) {
+      const std::int64_t c0 = p0 / w.kernel_size(), c1 = (p0 + rows) / w.kernel_size();
+      for (std::int64_t c = c0; c < c1; ++c) {
         const float* xc = x_ + c * plane;
         for (std::int64_t kd = 0; kd < w.kernel[0]; ++kd) {
           const std::int64_t id = od * w.stride[0] - w.pad_begin[0] + kd * w.dilation[0];
@@ -153,8 +157,7 @@ class Im2ColStrips final : public StripSource {
       j += len;
     }
     if (cols < width) {
-      const std::int64_t depth = channels_ * w.kernel_size();
-      for (std::int64_t p = 0; p < depth; ++p) {
+      for (std::int64_t p = 0; p < rows; ++p) {
         std::fill(strip + p * width + cols, strip + (p + 1) * width, 0.0f);
       }
     }
@@ -162,7 +165,6 @@ class Im2ColStrips final : public StripSource {
 
  private:
   const float* x_;
-  std::int64_t channels_;
   const Window& w_;
   const std::vector<TapRange>& taps_;
 };
@@ -602,7 +604,7 @@ class ConvKernel final : public Kernel {
                                        w_.out[2]};
               pack.MultiplyPadded(rows_b, epilogue, yg, cols);
             } else {
-              pack.Multiply(Im2ColStrips(xg, cg, w_, taps_), cols, epilogue, yg, cols, strip_);
+              pack.Multiply(Im2ColStrips(xg, w_, taps_), cols, epilogue, yg, cols, strip_);
             }
           }
         }

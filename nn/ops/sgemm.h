@@ -31,12 +31,16 @@ struct Epilogue {
   bool addend_first = false;  // addend + v instead of v + addend (the Add's operand order)
 };
 
-// Produces B strip by strip for PackedSgemm: Fill writes columns [j0, j0 + cols) of B, k rows of
-// `width` floats each, into `strip`, zero in the columns past `cols`. Lets a caller build B as it
-// is read (Conv's im2col) instead of materialising it.
+// Produces B strip by strip for PackedSgemm: Fill writes rows [p0, p0 + rows) of columns
+// [j0, j0 + cols) of B, `width` floats a row, into `strip`, zero in the columns past `cols`.
+// Lets a caller build B as it is read (Conv's im2col) instead of materialising it. p0 and rows
+// are multiples of RowGroup(), or run to B's last row (a deep product fills a block of rows at
+// a time: PackedSgemm::Multiply).
 class StripSource {
  public:
-  virtual void Fill(std::int64_t j0, std::int64_t cols, std::int64_t width, float* strip) const = 0;
+  virtual void Fill(std::int64_t j0, std::int64_t cols, std::int64_t width, std::int64_t p0,
+                    std::int64_t rows, float* strip) const = 0;
+  virtual std::int64_t RowGroup() const { return 1; }
 
  protected:
   ~StripSource() = default;
@@ -46,7 +50,8 @@ class StripSource {
 class RowMajorStrips final : public StripSource {
  public:
   RowMajorStrips(const float* b, std::int64_t k, std::int64_t ldb) : b_(b), k_(k), ldb_(ldb) {}
-  void Fill(std::int64_t j0, std::int64_t cols, std::int64_t width, float* strip) const override;
+  void Fill(std::int64_t j0, std::int64_t cols, std::int64_t width, std::int64_t p0,
+            std::int64_t rows, float* strip) const override;
 
  private:
   const float* b_;
@@ -80,7 +85,9 @@ class PackedSgemm {
   std::int64_t k() const { return k_; }
 
   // C [m, n] (leading dimension ldc) = A * B with `epilogue`, B given by `b` (k rows).
-  // `scratch` holds one strip between calls (allocated once). Requires Available() and a packed A.
+  // `scratch` holds one strip between calls (allocated once). On the AVX-512 path a product
+  // deeper than 1024 runs in blocks of k, its partial sums kept in C: the same bits. Requires
+  // Available() and a packed A.
   void Multiply(const StripSource& b, std::int64_t n, const Epilogue& epilogue, float* c,
                 std::int64_t ldc, std::vector<float>& scratch) const;
 
@@ -94,6 +101,9 @@ class PackedSgemm {
                       std::int64_t ldc) const;
 
  private:
+  void MultiplyBlocked(const StripSource& b, std::int64_t n, const Epilogue& epilogue, float* c,
+                       std::int64_t ldc, std::vector<float>& scratch) const;
+
   std::int64_t m_ = 0;
   std::int64_t k_ = 0;
   bool wide_ = false;          // the AVX-512 tile (8 x 32) instead of the AVX2 one (6 x 16)

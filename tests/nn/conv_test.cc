@@ -584,6 +584,7 @@ TEST(ConvTest, PhasePlanesGiveTheBitsOfTheIm2colStrips) {
       {{1, 3, 14, 68}, {8, 3, 3, 3}, {2, 2}, {2, 2, 2, 2}, {2, 2}},
       {{1, 4, 10, 64}, {8, 4, 2, 2}, {2, 2}, {0, 0, 0, 0}, {1, 1}},
   };
+  if (!KernelPathSupported(KernelPath::kAvx2)) GTEST_SKIP() << "this CPU has no AVX2/FMA";
   const KernelPath before = ActiveKernelPath();
   for (const Geometry& g : geometries) {
     NodeModel m = ConvModel(Pattern(g.x, 1), Pattern(g.w, 2), [&](onnx::NodeProto& n) {
@@ -597,7 +598,6 @@ TEST(ConvTest, PhasePlanesGiveTheBitsOfTheIm2colStrips) {
         "x " + ShapeString(g.x) + ", w " + ShapeString(g.w) + ", strides " + ShapeString(g.strides);
     SetKernelPath(KernelPath::kScalar);
     const Tensor eigen = m.Run()[0];
-    if (!KernelPathSupported(KernelPath::kAvx2)) continue;
     SetKernelPath(KernelPath::kAvx2);
     const Tensor strips = m.Run()[0];
     EXPECT_THAT(Values(strips), Pointwise(FloatNear(1e-5f), Values(eigen))) << what;
@@ -608,6 +608,32 @@ TEST(ConvTest, PhasePlanesGiveTheBitsOfTheIm2colStrips) {
     }
     SetKernelPath(before);
   }
+}
+
+// A convolution deeper than two of the AVX-512 product's blocks of k (120 channels x 9 taps)
+// fills its im2col strips a block of whole channels at a time and sums in blocks
+// (PackedSgemm::MultiplyBlocked): the bits of AVX2's unblocked product. Rows of 20 outputs make
+// the padded grid 10 % wider, so both take the strips.
+TEST(ConvTest, ADeepConvolutionGivesTheSameBitsOnEveryKernelPath) {
+  NodeModel m =
+      ConvModel(Pattern({1, 120, 9, 20}, 6), Pattern({13, 120, 3, 3}, 7), [](onnx::NodeProto& n) {
+        SetInts(n, "pads", {1, 1, 1, 1});
+      });
+  m.constants.push_back({"B", Pattern({13}, 8)});
+  m.order.push_back("B");
+  if (!KernelPathSupported(KernelPath::kAvx2)) GTEST_SKIP() << "this CPU has no AVX2/FMA";
+  const KernelPath before = ActiveKernelPath();
+  SetKernelPath(KernelPath::kScalar);
+  const Tensor eigen = m.Run()[0];
+  SetKernelPath(KernelPath::kAvx2);
+  const Tensor avx2 = m.Run()[0];
+  EXPECT_THAT(Values(avx2), Pointwise(FloatNear(1e-4f), Values(eigen)));
+  for (KernelPath path : SupportedKernelPaths()) {
+    if (path == KernelPath::kScalar) continue;
+    SetKernelPath(path);
+    ExpectSameBits(m.Run()[0], avx2, "on " + std::string(KernelPathName(path)));
+  }
+  SetKernelPath(before);
 }
 
 // Inputs of 63 and 64 columns pad to the same 65 under SAME_UPPER at stride 2 (pads 1 + 1 and

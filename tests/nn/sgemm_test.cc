@@ -144,6 +144,53 @@ TEST(PackedSgemmTest, EveryKernelPathGivesTheSameBits) {
   SetKernelPath(before);
 }
 
+// A product deeper than two blocks runs in blocks of k on the AVX-512 path, its partial sums
+// kept in C between them (PackedSgemm::MultiplyBlocked): the same bits as AVX2's unblocked
+// product, with the whole epilogue applied once, after the last block, through a strip of each
+// width (n = 45: one full strip and one of 13 columns), with row counts that leave 5 and 0 over.
+TEST(PackedSgemmTest, ABlockedDeepProductGivesTheUnblockedBits) {
+  if (!KernelPathSupported(KernelPath::kAvx512)) GTEST_SKIP() << "this CPU has no AVX-512";
+  const KernelPath before = ActiveKernelPath();
+  std::mt19937 rng(17);
+  for (const auto& [m, k, n] :
+       std::vector<std::array<std::int64_t, 3>>{{13, 2100, 45}, {16, 1537, 32}}) {
+    const std::vector<float> a = Random(static_cast<std::size_t>(m * k), rng);
+    const std::vector<float> b = Random(static_cast<std::size_t>(k * n), rng);
+    const std::vector<float> bias = Random(static_cast<std::size_t>(m), rng);
+    const std::vector<float> scale = Random(static_cast<std::size_t>(m), rng);
+    const std::vector<float> shift = Random(static_cast<std::size_t>(m), rng);
+    const std::vector<float> addend = Random(static_cast<std::size_t>(m * n), rng);
+    const Epilogue e{bias.data(),  nullptr,       true, scale.data(),
+                     shift.data(), addend.data(), n,    false};
+    std::vector<std::vector<float>> results;
+    for (KernelPath path : {KernelPath::kAvx2, KernelPath::kAvx512}) {
+      SetKernelPath(path);
+      PackedSgemm gemm;
+      gemm.PackA(a.data(), m, k, k);
+      std::vector<float> scratch;
+      results.emplace_back(static_cast<std::size_t>(m * n), 99.0f);
+      gemm.Multiply(RowMajorStrips(b.data(), k, n), n, e, results.back().data(), n, scratch);
+    }
+    for (std::size_t i = 0; i < results[0].size(); ++i) {
+      ASSERT_EQ(std::bit_cast<std::uint32_t>(results[1][i]),
+                std::bit_cast<std::uint32_t>(results[0][i]))
+          << "m=" << m << " k=" << k << " element " << i << ": " << results[1][i] << " vs "
+          << results[0][i];
+    }
+    // and the product itself is right (a sum of k terms: a tolerance that grows with k)
+    for (std::int64_t i = 0; i < m; ++i) {
+      for (std::int64_t j = 0; j < n; ++j) {
+        double v = Reference(a, k, b, n, k, i, j, Epilogue{bias.data(), nullptr, false});
+        v = v * scale[static_cast<std::size_t>(i)] + shift[static_cast<std::size_t>(i)] +
+            addend[static_cast<std::size_t>(i * n + j)];
+        ASSERT_NEAR(results[1][static_cast<std::size_t>(i * n + j)], v < 0 ? 0.0 : v, 2e-3)
+            << "m=" << m << " k=" << k << " at " << i << "," << j;
+      }
+    }
+  }
+  SetKernelPath(before);
+}
+
 // The fused ReLU must give what the Relu op gives: NaN stays NaN, negatives become +0. (A sum
 // that starts at +0 is never -0.) A 1 x 1 x n product, on a full AVX-512 tile (32 columns) and a
 // partial one.
