@@ -6,8 +6,8 @@
 //   scalar  Eigen and plain loops only (every CPU, every architecture).
 //   avx2    the AVX2/FMA sgemm and vector loops (nn/ops/sgemm.h, nn/ops/vector_math.h).
 //   avx512  as avx2, with the sgemm's 8 x 32 AVX-512 register tile and kernels of its own
-//           (padded-row and phase-plane, and transposed convolutions, Gemm on the sgemm, vector
-//           MaxPool rows, 16-lane softmax and LayerNorm rows).
+//           (padded-row, phase-plane, channel-tiled and transposed convolutions, Gemm on the
+//           sgemm, vector MaxPool rows, 16-lane softmax and LayerNorm rows).
 //
 // The default is avx2 where the CPU has AVX2 and FMA, else scalar: rsim's records are made on
 // avx2, and a faster path that changed bits from one machine to the next would make "replays

@@ -384,6 +384,15 @@ class ConvKernel final : public Kernel {
         });
   }
 
+  // Packs each group's [m / group, rows] block of the weight for ChannelTiledConv.
+  void PackChannels(const float* weight, std::int64_t m, std::int64_t rows) {
+    const std::int64_t mg = m / group_;
+    channel_packs_.resize(static_cast<std::size_t>(group_));
+    for (std::int64_t g = 0; g < group_; ++g) {
+      channel_packs_[static_cast<std::size_t>(g)].Pack(weight + g * mg * rows, mg, rows);
+    }
+  }
+
   // Packs each group's [m / group, rows] block of the weight for PackedSgemm.
   void PackWeight(const float* weight, std::int64_t m, std::int64_t rows) {
     const std::int64_t mg = m / group_;
@@ -393,30 +402,43 @@ class ConvKernel final : public Kernel {
     }
   }
 
-  // Whether this call's product reads B from zero-padded copies of the input (PaddedRowsB)
-  // rather than im2col strips: a window over at most two dimensions on the AVX-512 path, where
-  // the padded grid's extra columns (computed and dropped) cost less than building the strips.
-  // At 480x640, lerobot's ResNet-18 spent a sixth of layer 1's time there. A strided window reads
-  // its input's phase planes (PreparePadded): a stride-2 convolution over a small output, as
-  // act-aloha's stem and head have, spent more time gathering strips than multiplying.
-  bool ReadsPaddedRows(bool pointwise) const {
-    if (pointwise || packs_.empty() || !packs_[0].PaddedAvailable()) return false;
+  // The product of a float32 call on the packed path, for this call's window:
+  // - kPaddedRows and kChannelTiles read B from zero-padded copies of the input (PaddedRowsB), a
+  //   window over at most two dimensions on the AVX-512 path, instead of building im2col strips:
+  //   at 480x640, lerobot's ResNet-18 spent a sixth of layer 1's time there. A strided window
+  //   reads its input's phase planes (PreparePadded): a stride-2 convolution over a small
+  //   output, as act-aloha's stem and head have, spent more time gathering strips than
+  //   multiplying. A strided 1x1 window keeps its strips (its B rows, one per input channel, are
+  //   as many streams through memory: 10 % slower on lerobot's downsampling convolutions).
+  // - kPaddedRows computes the padded grid's extra columns and drops them: allowed up to 5 % more
+  //   tiles.
+  // - kChannelTiles (ChannelTiledConv: the output channels across the vector, no extra columns)
+  //   where the padded grid is wider than that (rows of 40 outputs and fewer: ResNet's layers 3
+  //   and 4, 9 to 24 % faster than their strips) and for a shallow product of 32 channels or
+  //   more (lerobot's 7x7 stem, k = 147: 6 % faster). Elsewhere the trip of its raw sums through
+  //   a buffer cost what it saved (layers 1 and 2: within 2 %), and act-aloha's 16-channel stem,
+  //   one vector of channels a tile, ran 25 % slower.
+  enum class Product { kStrips, kPaddedRows, kChannelTiles };
+  Product ChooseProduct(bool pointwise, std::int64_t rows, std::int64_t mg) const {
+    if (pointwise || !ChannelTiledConv::Available()) return Product::kStrips;
     if (w_.in[0] != 1 || w_.kernel[0] != 1 || w_.pad_begin[0] != 0 || w_.pad_end[0] != 0) {
-      return false;
+      return Product::kStrips;
     }
     const PhaseGeometry phases = PhasesOf(w_);
     // B's row offsets are 32-bit: a group's planes must stay below 2^31 floats
-    if (packs_[0].k() / w_.kernel_size() * phases.count * phases.plane() >=
-        (std::int64_t{1} << 31) - 64) {
-      return false;
+    if (rows / w_.kernel_size() * phases.count * phases.plane() >= (std::int64_t{1} << 31) - 64) {
+      return Product::kStrips;
     }
     const bool strided = w_.stride[1] != 1 || w_.stride[2] != 1;
+    if (w_.kernel_size() == 1 && strided) return Product::kStrips;
     const std::int64_t strips = (w_.out[1] * w_.out[2] + 31) / 32;
     const std::int64_t padded_strips = (w_.out[1] * phases.pitch + 31) / 32;
-    // at most 5% more tiles; a strided 1x1 window keeps its strips (its B rows, one per input
-    // channel, are as many streams through memory: 10% slower on lerobot's downsampling convs)
-    if (w_.kernel_size() == 1 && strided) return false;
-    return padded_strips * 20 <= strips * 21;
+    if (padded_strips * 20 > strips * 21 || (rows < 256 && mg >= 32)) {
+      return Product::kChannelTiles;
+    }
+    // PaddedRowsB needs the AVX-512 panels: a pack made at load on another path has AVX2's
+    const bool wide_pack = packs_.empty() || packs_[0].PaddedAvailable();
+    return wide_pack ? Product::kPaddedRows : Product::kStrips;
   }
 
   // The zero-padded input split into stride[1] x stride[2] phase planes: phase (a, b) holds the
@@ -524,6 +546,7 @@ class ConvKernel final : public Kernel {
         transposed_packs_[static_cast<std::size_t>(g)].PackB(transposed.data(), rows, mg, mg);
       }
       packs_.clear();  // one layout of the weight at a time
+      channel_packs_.clear();
     }
     const std::array<std::int64_t, 2> col_shape = {rows, cols};
     col_.Reset(DType::kFloat32, col_shape);
@@ -577,11 +600,18 @@ class ConvKernel final : public Kernel {
         return;
       }
       if (PackedSgemm::Available()) {
-        if (!packed_at_load_ || packs_.empty()) PackWeight(weight, m, rows);
-        transposed_packs_.clear();  // one layout of the weight at a time
+        const Product product = ChooseProduct(pointwise, rows, mg);
+        // one layout of the weight at a time
+        if (product == Product::kChannelTiles) {
+          if (!packed_at_load_ || channel_packs_.empty()) PackChannels(weight, m, rows);
+          packs_.clear();
+        } else {
+          if (!packed_at_load_ || packs_.empty()) PackWeight(weight, m, rows);
+          channel_packs_.clear();
+        }
+        transposed_packs_.clear();
         ResolveTaps(w_, taps_);
-        const bool padded = ReadsPaddedRows(pointwise);
-        if (padded) PreparePadded(cg);
+        if (product != Product::kStrips) PreparePadded(cg);
         for (std::int64_t b = 0; b < n; ++b) {
           for (std::int64_t g = 0; g < group_; ++g) {
             const float* xg = x + (b * group_ + g) * cg * in_plane;
@@ -595,16 +625,17 @@ class ConvKernel final : public Kernel {
               epilogue.addend_first = residual_first_;
             }
             float* yg = y + first * cols;
-            const PackedSgemm& pack = packs_[static_cast<std::size_t>(g)];
-            if (pointwise) {  // a 1x1 kernel with unit stride reads the input as it is
-              pack.Multiply(RowMajorStrips(xg, rows, cols), cols, epilogue, yg, cols, strip_);
-            } else if (padded) {
-              FillPadded(xg, cg);
-              const PaddedRowsB rows_b{padded_.data(), offsets_.data(), pitch_, w_.out[1],
-                                       w_.out[2]};
-              pack.MultiplyPadded(rows_b, epilogue, yg, cols);
+            const std::size_t gi = static_cast<std::size_t>(g);
+            if (product != Product::kStrips) FillPadded(xg, cg);
+            const PaddedRowsB rows_b{padded_.data(), offsets_.data(), pitch_, w_.out[1], w_.out[2]};
+            if (product == Product::kChannelTiles) {
+              channel_packs_[gi].Multiply(rows_b, epilogue, yg, cols, strip_);
+            } else if (product == Product::kPaddedRows) {
+              packs_[gi].MultiplyPadded(rows_b, epilogue, yg, cols);
+            } else if (pointwise) {  // a 1x1 kernel with unit stride reads the input as it is
+              packs_[gi].Multiply(RowMajorStrips(xg, rows, cols), cols, epilogue, yg, cols, strip_);
             } else {
-              pack.Multiply(Im2ColStrips(xg, w_, taps_), cols, epilogue, yg, cols, strip_);
+              packs_[gi].Multiply(Im2ColStrips(xg, w_, taps_), cols, epilogue, yg, cols, strip_);
             }
           }
         }
@@ -640,6 +671,9 @@ class ConvKernel final : public Kernel {
   std::vector<std::int64_t> out_shape_;
   // float32 on AVX2: the weight packed per group (at load when it is a constant), B's strips
   std::vector<PackedSgemm> packs_;
+  // or for ChannelTiledConv (the AVX-512 path, ChooseProduct), packed from the weight by the
+  // first call that takes it, packs_ then freed
+  std::vector<ChannelTiledConv> channel_packs_;
   bool packed_at_load_ = false;
   // the AVX-512 path's narrow outputs: W^T packed per group, im2row of one group, C^T
   std::vector<RightPackedSgemm> transposed_packs_;

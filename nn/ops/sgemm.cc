@@ -1,6 +1,8 @@
 #include "nn/ops/sgemm.h"
 
 #include <algorithm>
+#include <array>
+#include <utility>
 
 #include "nn/kernel_path.h"
 #include "nn/ops/vector_math.h"
@@ -21,6 +23,12 @@ constexpr std::int64_t kRows512 = 8;
 // The rows of k in one block of a deep product (PackedSgemm::MultiplyBlocked).
 constexpr std::int64_t kBlockDepth512 = 512;
 constexpr std::int64_t kCols512 = 32;
+// ChannelTiledConv's tile (positions by vectors of 16 channels), the channels of one group, the
+// rows of k in one block (the group's weight block, 256 KiB, stays in L2 from tile to tile) and
+// the output positions in one band of raw sums (256 KiB of scratch).
+constexpr std::int64_t kChannelGroup = 64;
+constexpr std::int64_t kChannelDepth = 1024;
+constexpr std::int64_t kChannelBand = 1024;
 
 bool HasAvx512() {
 #ifdef RSIM_SGEMM_AVX2
@@ -367,6 +375,83 @@ __attribute__((target("avx512f"))) void TilePadded512(const float* a, const Padd
     }
   }
 }
+
+// raw [P][kChannelGroup] = (resume ? raw : 0) + the tile's P positions of B times W [k][NB * 16]:
+// B's row p at the tile's positions is x[offsets[p]], x[offsets[p] + 1], ...
+template <int NB, int P>
+__attribute__((target("avx512f"))) void ChannelTile(const float* w, const float* x,
+                                                    const std::int32_t* offsets, std::int64_t k,
+                                                    float* raw, bool resume) {
+  __m512 acc[P][NB];
+#pragma GCC unroll 12
+  for (int j = 0; j < P; ++j) {
+#pragma GCC unroll 4
+    for (int o = 0; o < NB; ++o) {
+      acc[j][o] = resume ? _mm512_loadu_ps(raw + j * kChannelGroup + o * 16) : _mm512_setzero_ps();
+    }
+  }
+  for (std::int64_t p = 0; p < k; ++p, w += NB * 16) {
+    const float* row = x + offsets[p];
+    __m512 weight[NB];
+#pragma GCC unroll 4
+    for (int o = 0; o < NB; ++o) weight[o] = _mm512_loadu_ps(w + o * 16);
+#pragma GCC unroll 12
+    for (int j = 0; j < P; ++j) {
+      const __m512 s = _mm512_set1_ps(row[j]);
+#pragma GCC unroll 4
+      for (int o = 0; o < NB; ++o) acc[j][o] = _mm512_fmadd_ps(s, weight[o], acc[j][o]);
+    }
+  }
+#pragma GCC unroll 12
+  for (int j = 0; j < P; ++j) {
+#pragma GCC unroll 4
+    for (int o = 0; o < NB; ++o) _mm512_storeu_ps(raw + j * kChannelGroup + o * 16, acc[j][o]);
+  }
+}
+
+using ChannelTileFn = void (*)(const float*, const float*, const std::int32_t*, std::int64_t,
+                               float*, bool);
+template <int NB, std::size_t... P>
+constexpr std::array<ChannelTileFn, sizeof...(P)> ChannelTilesOf(std::index_sequence<P...>) {
+  return {&ChannelTile<NB, static_cast<int>(P) + 1>...};
+}
+// [vectors - 1][positions - 1], and the tile's positions by its vectors: at least 12
+// accumulators (FMA latency) and at most 24
+constexpr std::array<std::int64_t, 4> kChannelTilePositionsOf = {12, 12, 8, 6};
+constexpr std::array<std::array<ChannelTileFn, 12>, 4> kChannelTiles = {
+    ChannelTilesOf<1>(std::make_index_sequence<12>()),
+    ChannelTilesOf<2>(std::make_index_sequence<12>()),
+    ChannelTilesOf<3>(std::make_index_sequence<12>()),
+    ChannelTilesOf<4>(std::make_index_sequence<12>())};
+
+// C rows [0, lanes) at columns [0, count) = a band's raw sums (position-major, kChannelGroup
+// floats a position) with the epilogue, 32 columns at a time as TilePadded512 stores them, each
+// row's 32 floats gathered from the band. (16 x 16 transposes in registers instead, through an
+// L1 buffer, were 1 to 15 % slower on this CPU, 15 % on lerobot's stem.)
+__attribute__((target("avx512f"))) void StoreChannelBand(const float* raw, std::int64_t lanes,
+                                                         std::int64_t count, const Epilogue& e,
+                                                         float* c, std::int64_t ldc) {
+  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const __m512i across = _mm512_mullo_epi32(iota, _mm512_set1_epi32(kChannelGroup));
+  for (std::int64_t q = 0; q < count; q += kCols512) {
+    const std::int64_t len = std::min(kCols512, count - q);
+    const std::uint32_t mask = len >= 32 ? 0xFFFFFFFFu : (1u << len) - 1u;
+    const __mmask16 m0 = static_cast<__mmask16>(mask), m1 = static_cast<__mmask16>(mask >> 16);
+    const Epilogue t = AtTile(e, 0, q);
+    const float* first = raw + q * kChannelGroup;
+    for (std::int64_t i = 0; i < lanes; ++i) {
+      __m512 v0 = _mm512_mask_i32gather_ps(_mm512_setzero_ps(), m0, across, first + i, 4);
+      __m512 v1 = len <= 16 ? _mm512_setzero_ps()
+                            : _mm512_mask_i32gather_ps(_mm512_setzero_ps(), m1, across,
+                                                       first + 16 * kChannelGroup + i, 4);
+      RowSteps512(t, i, v0, v1);
+      FinalSteps512(t, t.addend == nullptr ? nullptr : t.addend + i * t.addend_ld, m0, m1, v0, v1);
+      _mm512_mask_storeu_ps(c + i * ldc + q, m0, v0);
+      _mm512_mask_storeu_ps(c + i * ldc + q + 16, m1, v1);
+    }
+  }
+}
+
 #endif
 
 }  // namespace
@@ -471,6 +556,65 @@ void PackedSgemm::MultiplyPadded(const PaddedRowsB& b, const Epilogue& epilogue,
   }
 #else
   (void)b, (void)epilogue, (void)c, (void)ldc;
+#endif
+}
+
+// The first 64-byte boundary at or after `p` (a buffer allocated 16 floats longer).
+template <typename T>
+T* Aligned64(T* p) {
+  const auto address = reinterpret_cast<std::uintptr_t>(p);
+  return reinterpret_cast<T*>((address + 63) & ~std::uintptr_t{63});
+}
+
+bool ChannelTiledConv::Available() { return HasAvx512(); }
+
+void ChannelTiledConv::Pack(const float* w, std::int64_t m, std::int64_t k) {
+  m_ = m;
+  k_ = k;
+  packed_.resize(static_cast<std::size_t>((m + 15) / 16 * 16 * k + 16));
+  float* dst = Aligned64(packed_.data());
+  for (std::int64_t g0 = 0; g0 < m; g0 += kChannelGroup) {
+    const std::int64_t lanes = std::min(kChannelGroup, (m - g0 + 15) / 16 * 16);
+    for (std::int64_t p = 0; p < k; ++p) {
+      for (std::int64_t l = 0; l < lanes; ++l) *dst++ = g0 + l < m ? w[(g0 + l) * k + p] : 0.0f;
+    }
+  }
+}
+
+void ChannelTiledConv::Multiply(const PaddedRowsB& b, const Epilogue& epilogue, float* c,
+                                std::int64_t ldc, std::vector<float>& scratch) const {
+#ifdef RSIM_SGEMM_AVX2
+  if (b.out_h <= 0 || b.out_w <= 0) return;
+  const std::int64_t band_rows = std::clamp<std::int64_t>(kChannelBand / b.out_w, 1, b.out_h);
+  scratch.resize(static_cast<std::size_t>(band_rows * b.out_w * kChannelGroup + 16));
+  float* raw = Aligned64(scratch.data());
+  for (std::int64_t g0 = 0; g0 < m_; g0 += kChannelGroup) {
+    const std::int64_t lanes = std::min(kChannelGroup, m_ - g0);
+    const std::int64_t vectors = (lanes + 15) / 16;
+    const auto& tiles = kChannelTiles[static_cast<std::size_t>(vectors - 1)];
+    const std::int64_t tile_positions =
+        kChannelTilePositionsOf[static_cast<std::size_t>(vectors - 1)];
+    const float* w = Aligned64(packed_.data()) + g0 * k_;  // earlier groups: kChannelGroup lanes
+    for (std::int64_t oh0 = 0; oh0 < b.out_h; oh0 += band_rows) {
+      const std::int64_t rows = std::min(band_rows, b.out_h - oh0);
+      // (one block even for k = 0, a convolution of no input channels: its sums are 0)
+      for (std::int64_t p0 = 0; p0 == 0 || p0 < k_; p0 += kChannelDepth) {
+        const std::int64_t depth = std::min(kChannelDepth, k_ - p0);
+        for (std::int64_t oh = 0; oh < rows; ++oh) {
+          for (std::int64_t ow = 0; ow < b.out_w; ow += tile_positions) {
+            const std::int64_t positions = std::min(tile_positions, b.out_w - ow);
+            tiles[static_cast<std::size_t>(positions - 1)](
+                w + p0 * vectors * 16, b.padded + (oh0 + oh) * b.pitch + ow, b.offsets + p0, depth,
+                raw + (oh * b.out_w + ow) * kChannelGroup, p0 > 0);
+          }
+        }
+      }
+      StoreChannelBand(raw, lanes, rows * b.out_w, AtTile(epilogue, g0, oh0 * b.out_w),
+                       c + g0 * ldc + oh0 * b.out_w, ldc);
+    }
+  }
+#else
+  (void)b, (void)epilogue, (void)c, (void)ldc, (void)scratch;
 #endif
 }
 

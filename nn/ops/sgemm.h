@@ -6,8 +6,8 @@
 // and the transformers' linear layers 2.5x. Under the scalar kernel path PackedSgemm::Available()
 // is false and callers use Eigen.
 //
-// Both products run a register tile over B in column strips of the tile's width, and store each
-// C element as one dot product summed in k order plus the Epilogue, so results do not depend on
+// Every product here (two sgemms and a convolution's ChannelTiledConv) stores each C element as
+// one dot product summed in k order plus the Epilogue, so results do not depend on the tile, on
 // how many threads the program runs, and a fused bias or ReLU gives the bits the separate op
 // would. Single-threaded.
 
@@ -108,6 +108,37 @@ class PackedSgemm {
   std::int64_t k_ = 0;
   bool wide_ = false;          // the AVX-512 tile (8 x 32) instead of the AVX2 one (6 x 16)
   std::vector<float> packed_;  // [ceil(m / rows)][k][rows], rows past m zero
+};
+
+// A convolution's product on the AVX-512 path with the output channels across the vector lanes
+// (a direct convolution). A register tile is 6 output positions of one row by 64 channels (24
+// accumulators; a last group of 48, 32 or 16 channels takes 8, 12 or 12 positions): per tap it
+// loads the weight's channels as vectors and broadcasts each position's input, read in place
+// from the padded (phase) planes as PaddedRowsB says, so no position past a row's end is
+// computed. The raw sums of a band of output rows wait in a scratch buffer, position-major (k in
+// blocks of 1024, the sums resumed from there), and are then moved into C's layout with the
+// epilogue. Each element is the same k-ordered chain of FMAs as PackedSgemm's (a product is the
+// same float whichever operand is broadcast), with the same epilogue steps: the same bits.
+class ChannelTiledConv {
+ public:
+  // Whether this product runs: on the AVX-512 path.
+  static bool Available();
+  // Packs row-major W [m, k] (leading dimension k): per group of 64 output channels, k rows of
+  // that group's channels (16, 32, 48 or 64 lanes for the last group; lanes past m zero).
+  void Pack(const float* w, std::int64_t m, std::int64_t k);
+  std::int64_t m() const { return m_; }
+  std::int64_t k() const { return k_; }
+  // C [m, out_h * out_w] (leading dimension ldc) = W * B with `epilogue` (no column bias; the
+  // addend in C's layout). Reads B only at the output's own positions (none past out_w).
+  // `scratch` holds one band's raw sums between calls (allocated once). Requires Available()
+  // and a packed W.
+  void Multiply(const PaddedRowsB& b, const Epilogue& epilogue, float* c, std::int64_t ldc,
+                std::vector<float>& scratch) const;
+
+ private:
+  std::int64_t m_ = 0;
+  std::int64_t k_ = 0;
+  std::vector<float> packed_;  // per group of 64 channels: [k][its lanes]
 };
 
 // C = A * B with B packed once ahead of time (a MatMul's constant weight) and A read in place,

@@ -569,10 +569,13 @@ void ExpectSameBits(const Tensor& a, const Tensor& b, const std::string& what) {
 // On the AVX-512 path a strided convolution reads B from its input's phase planes (conv.cc's
 // PreparePadded) instead of gathering im2col strips, and must give their bits: the AVX2 path's
 // product (strips, another tile) sums each output in the same k order. Odd sizes, output
-// channels that leave a partial tile, mixed and odd strides, dilation, even and 1x1 kernels.
+// channels that leave a partial tile, mixed and odd strides, dilation, even and 1x1 kernels. The
+// last three take the channel tiles (conv.cc's ChooseProduct): a shallow 7x7 stem of 40
+// channels, and two whose padded grid is more than 5 % wider, one of them in 2 groups of 32.
 TEST(ConvTest, PhasePlanesGiveTheBitsOfTheIm2colStrips) {
   struct Geometry {
     std::vector<std::int64_t> x, w, strides, pads, dilations;
+    std::int64_t group = 1;
   };
   const std::vector<Geometry> geometries = {
       {{1, 5, 13, 70}, {9, 5, 3, 3}, {2, 2}, {1, 1, 1, 1}, {1, 1}},
@@ -583,6 +586,9 @@ TEST(ConvTest, PhasePlanesGiveTheBitsOfTheIm2colStrips) {
       {{1, 2, 12, 97}, {8, 2, 3, 3}, {3, 3}, {1, 1, 1, 1}, {1, 1}},
       {{1, 3, 14, 68}, {8, 3, 3, 3}, {2, 2}, {2, 2, 2, 2}, {2, 2}},
       {{1, 4, 10, 64}, {8, 4, 2, 2}, {2, 2}, {0, 0, 0, 0}, {1, 1}},
+      {{1, 3, 24, 130}, {40, 3, 7, 7}, {2, 2}, {3, 3, 3, 3}, {1, 1}},
+      {{1, 16, 14, 18}, {24, 16, 3, 3}, {2, 2}, {1, 1, 1, 1}, {1, 1}},
+      {{1, 8, 10, 12}, {64, 4, 3, 3}, {1, 1}, {1, 1, 1, 1}, {1, 1}, 2},
   };
   if (!KernelPathSupported(KernelPath::kAvx2)) GTEST_SKIP() << "this CPU has no AVX2/FMA";
   const KernelPath before = ActiveKernelPath();
@@ -591,11 +597,12 @@ TEST(ConvTest, PhasePlanesGiveTheBitsOfTheIm2colStrips) {
       SetInts(n, "strides", g.strides);
       SetInts(n, "pads", g.pads);
       SetInts(n, "dilations", g.dilations);
+      if (g.group != 1) SetInt(n, "group", g.group);
     });
     m.constants.push_back({"B", Pattern({g.w[0]}, 3)});
     m.order.push_back("B");
-    const std::string what =
-        "x " + ShapeString(g.x) + ", w " + ShapeString(g.w) + ", strides " + ShapeString(g.strides);
+    const std::string what = "x " + ShapeString(g.x) + ", w " + ShapeString(g.w) + ", strides " +
+                             ShapeString(g.strides) + ", group " + std::to_string(g.group);
     SetKernelPath(KernelPath::kScalar);
     const Tensor eigen = m.Run()[0];
     SetKernelPath(KernelPath::kAvx2);
@@ -610,10 +617,10 @@ TEST(ConvTest, PhasePlanesGiveTheBitsOfTheIm2colStrips) {
   }
 }
 
-// A convolution deeper than two of the AVX-512 product's blocks of k (120 channels x 9 taps)
-// fills its im2col strips a block of whole channels at a time and sums in blocks
-// (PackedSgemm::MultiplyBlocked): the bits of AVX2's unblocked product. Rows of 20 outputs make
-// the padded grid 10 % wider, so both take the strips.
+// A convolution deeper than one block of k of the AVX-512 channel tiles (120 channels x 9 taps
+// > 1024) sums in two blocks, its partial sums kept between them (ChannelTiledConv): the bits of
+// AVX2's unblocked product. Rows of 20 outputs make the padded grid 10 % wider, so the AVX-512
+// path takes the channel tiles.
 TEST(ConvTest, ADeepConvolutionGivesTheSameBitsOnEveryKernelPath) {
   NodeModel m =
       ConvModel(Pattern({1, 120, 9, 20}, 6), Pattern({13, 120, 3, 3}, 7), [](onnx::NodeProto& n) {

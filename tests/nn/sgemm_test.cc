@@ -257,10 +257,13 @@ TEST(PackedSgemmTest, ScaleShiftAddendAndReluAreTheSeparateOpsBits) {
   SetKernelPath(before);
 }
 
-// A stride-1 convolution's B read in place from its padded input (MultiplyPadded) gives the bits
-// of the same B written out as an im2col matrix and multiplied strip by strip (Multiply), with
-// the whole epilogue: output rows narrower and wider than a tile, dilation, uneven pads.
-TEST(PackedSgemmTest, PaddedRowsGiveTheBitsOfTheIm2colProduct) {
+// A stride-1 convolution's B read in place from its padded input (MultiplyPadded, and
+// ChannelTiledConv with the channels across the vector) gives the bits of the same B written out
+// as an im2col matrix and multiplied strip by strip (Multiply), with the whole epilogue: output
+// rows narrower and wider than a tile, dilation, uneven pads; for the channel tiles, 1 to 4
+// vectors of channels (m = 10, 16, 33, 48, 80: a last group of 16 after a full 64), rows that
+// leave a shorter last tile, and k = 1080, two blocks of k.
+TEST(PackedSgemmTest, PaddedRowsAndChannelTilesGiveTheBitsOfTheIm2colProduct) {
   if (!KernelPathSupported(KernelPath::kAvx512)) GTEST_SKIP() << "this CPU has no AVX-512";
   const KernelPath before = ActiveKernelPath();
   SetKernelPath(KernelPath::kAvx512);
@@ -271,7 +274,9 @@ TEST(PackedSgemmTest, PaddedRowsGiveTheBitsOfTheIm2colProduct) {
   std::mt19937 rng(13);
   for (const Geometry& g :
        {Geometry{3, 10, 7, 5, 3, 3, 1, 1, 1, 1, 1}, Geometry{4, 16, 6, 45, 3, 3, 1, 1, 1, 1, 1},
-        Geometry{2, 9, 9, 11, 3, 2, 2, 2, 0, 1, 3}, Geometry{5, 8, 4, 70, 1, 5, 1, 0, 2, 0, 2}}) {
+        Geometry{2, 9, 9, 11, 3, 2, 2, 2, 0, 1, 3}, Geometry{5, 8, 4, 70, 1, 5, 1, 0, 2, 0, 2},
+        Geometry{120, 80, 5, 11, 3, 3, 1, 1, 1, 1, 1}, Geometry{16, 48, 6, 21, 3, 3, 1, 1, 1, 1, 1},
+        Geometry{3, 33, 8, 30, 5, 5, 1, 2, 2, 2, 2}}) {
     const std::int64_t pitch = g.in_w + g.pad_left + g.pad_right;
     const std::int64_t height = g.in_h + g.pad_top + g.pad_bottom;
     const std::int64_t out_h = height - (g.kh - 1) * g.dilation;
@@ -316,18 +321,26 @@ TEST(PackedSgemmTest, PaddedRowsGiveTheBitsOfTheIm2colProduct) {
     PackedSgemm gemm;
     gemm.PackA(a.data(), g.m, k, k);
     ASSERT_TRUE(gemm.PaddedAvailable());
+    ChannelTiledConv channels;
+    channels.Pack(a.data(), g.m, k);
+    ASSERT_TRUE(ChannelTiledConv::Available());
     for (bool whole : {false, true}) {
       Epilogue e{bias.data(), nullptr, whole};
       if (whole)
         e = {bias.data(), nullptr, true, scale.data(), shift.data(), addend.data(), ldc, true};
-      std::vector<float> want(static_cast<std::size_t>(g.m * ldc), 99.0f), got = want, scratch;
+      std::vector<float> want(static_cast<std::size_t>(g.m * ldc), 99.0f), got = want, tiled = want,
+                                                                           scratch;
       gemm.Multiply(RowMajorStrips(im2col.data(), k, n), n, e, want.data(), ldc, scratch);
-      gemm.MultiplyPadded(PaddedRowsB{padded.data(), offsets.data(), pitch, out_h, out_w}, e,
-                          got.data(), ldc);
+      const PaddedRowsB b{padded.data(), offsets.data(), pitch, out_h, out_w};
+      gemm.MultiplyPadded(b, e, got.data(), ldc);
+      channels.Multiply(b, e, tiled.data(), ldc, scratch);
       for (std::size_t i = 0; i < want.size(); ++i) {
         ASSERT_EQ(std::memcmp(&got[i], &want[i], sizeof(float)), 0)
-            << "element " << i << " of [" << g.m << ", " << ldc << "] (out " << out_h << "x"
-            << out_w << "): " << got[i] << " vs " << want[i];
+            << "padded rows, element " << i << " of [" << g.m << ", " << ldc << "] (out " << out_h
+            << "x" << out_w << "): " << got[i] << " vs " << want[i];
+        ASSERT_EQ(std::memcmp(&tiled[i], &want[i], sizeof(float)), 0)
+            << "channel tiles, element " << i << " of [" << g.m << ", " << ldc << "] (out " << out_h
+            << "x" << out_w << "): " << tiled[i] << " vs " << want[i];
       }
     }
   }
