@@ -13,6 +13,7 @@
 #include "nn/kernel_path.h"
 #include "nn/ops/common.h"
 #include "nn/ops/ops.h"
+#include "nn/ops/pool.h"
 #include "nn/ops/sgemm.h"
 #include "nn/ops/vector_math.h"
 #include "nn/ops/window.h"
@@ -261,6 +262,22 @@ std::vector<float> PerChannel(const Tensor* t, std::size_t rank, std::int64_t ch
 // Outputs with fewer positions than the AVX-512 tile's 32 columns take ComputeNarrow there.
 constexpr std::int64_t kNarrowColumns = 32;
 
+// Columns [offset, offset + n) of another strip source, as columns [0, n): a band of a
+// convolution's output rows (ConvKernel::ComputePooled).
+class ColumnsFrom final : public StripSource {
+ public:
+  ColumnsFrom(const StripSource& b, std::int64_t offset) : b_(b), offset_(offset) {}
+  void Fill(std::int64_t j0, std::int64_t cols, std::int64_t width, std::int64_t p0,
+            std::int64_t rows, float* strip) const override {
+    b_.Fill(j0 + offset_, cols, width, p0, rows, strip);
+  }
+  std::int64_t RowGroup() const override { return b_.RowGroup(); }
+
+ private:
+  const StripSource& b_;
+  std::int64_t offset_;
+};
+
 class ConvKernel final : public Kernel {
  public:
   explicit ConvKernel(const NodeInfo& node)
@@ -284,9 +301,16 @@ class ConvKernel final : public Kernel {
   // What follows the convolution and the product can apply as it stores its output (float32 on
   // the sgemm only), in the epilogue's order: a per-channel constant Mul, then a per-channel
   // constant Add (a frozen batch norm that was not folded into the weights), then an Add of a
-  // value computed earlier (a residual), then a Relu.
+  // value computed earlier (a residual), then a Relu; and last, without a residual, a 2-D
+  // MaxPool (RunPooled).
   bool Absorb(const NodeInfo& next, std::size_t input) override {
-    if (!packed_at_load_ || relu_) return false;
+    if (!packed_at_load_ || pool_) return false;
+    if (next.op == "MaxPool") {  // the last step: RunPooled
+      if (out_rank_ != 4 || residual_) return false;
+      pool_attrs_ = ReadMaxPoolWindow(next);
+      return pool_ = true;
+    }
+    if (relu_) return false;
     if (next.op == "Relu") return relu_ = true;
     if ((next.op != "Mul" && next.op != "Add") || next.inputs.size() != 2 || residual_) {
       return false;
@@ -334,6 +358,10 @@ class ConvKernel final : public Kernel {
     out_shape_.assign({n, m});
     for (std::size_t i = 0; i < w_.spatial; ++i)
       out_shape_.push_back(w_.out[kMaxSpatial - w_.spatial + i]);
+    if (pool_) {
+      RunPooled(x, weight, bias, n, cg, m, *out[0]);
+      return;
+    }
     if (residual_) {
       RunWithResidual(x, weight, bias, RequireInput(in, own_inputs_), n, cg, m, *out[0]);
       return;
@@ -382,6 +410,95 @@ class ConvKernel final : public Kernel {
           const float sum = residual_first_ ? a[off[1]] + v[off[0]] : v[off[0]] + a[off[1]];
           out[o] = relu && sum < 0.0f ? 0.0f : sum;
         });
+  }
+
+  // With an absorbed MaxPool: y = the pool of the convolution and the steps absorbed before it.
+  void RunPooled(const Tensor& x, const Tensor& weight, const Tensor* bias, std::int64_t n,
+                 std::int64_t cg, std::int64_t m, Tensor& y) {
+    if (x.dtype() != DType::kFloat32 || weight.dtype() != DType::kFloat32 ||
+        (bias != nullptr && bias->dtype() != x.dtype())) {
+      throw Error("input X is " + std::string(DTypeName(x.dtype())) +
+                  " and a MaxPool is absorbed; expected float32 throughout");
+    }
+    ResolveMaxPoolWindow(pool_attrs_, out_shape_, pool_w_, pool_shape_);
+    y.Reset(DType::kFloat32, pool_shape_);
+    ComputePooled(x.data<float>(), weight.data<float>(),
+                  bias == nullptr ? nullptr : bias->data<float>(), n, cg, m, y.data<float>());
+  }
+
+  // ComputePooled's band: the rows one pooled row reads plus a stride, and at least this many
+  // bytes of a group's channels (with the channel tiles' scratch, it stays in L2).
+  static constexpr std::int64_t kPoolBandBytes = 256 * 1024;
+
+  // y = the absorbed MaxPool of the convolution. On the packed path the convolution's rows are
+  // computed a band at a time into band_ (a few rows of each of a group's channels, the rows the
+  // next pooled row reads moved to its front) and pooled while they are in cache: lerobot's stem
+  // wrote 20 MB that the MaxPool then read back from memory (4 ms of its ResNet's 135 on a busy
+  // host, against under 1 in cache). Otherwise the whole convolution, then the pool. The same
+  // values either way, so the bits of the two ops apart.
+  void ComputePooled(const float* x, const float* weight, const float* bias, std::int64_t n,
+                     std::int64_t cg, std::int64_t m, float* y) {
+    const std::int64_t mg = m / group_;
+    const std::int64_t rows = cg * w_.kernel_size();
+    const std::int64_t cols = w_.out_size();
+    const std::int64_t out_h = w_.out[1], out_w = w_.out[2];
+    const std::int64_t pooled_h = pool_w_.out[1], pooled_plane = pool_w_.out_size();
+    const bool pointwise = w_.kernel_size() == 1 && w_.in == w_.out &&
+                           w_.pad_begin == std::array<std::int64_t, kMaxSpatial>{};
+    if (!PackedSgemm::Available() || out_w == 0 ||
+        (cols < kNarrowColumns && ActiveKernelPath() == KernelPath::kAvx512)) {
+      pool_input_.Reset(DType::kFloat32, out_shape_);
+      Compute<float>(x, weight, bias, n, cg, m, pool_input_.data<float>());
+      for (std::int64_t p = 0; p < n * m; ++p) {
+        MaxPoolPlaneRows(pool_w_, pool_input_.data<float>() + p * cols, 0, y + p * pooled_plane, 0,
+                         pooled_h);
+      }
+      return;
+    }
+    const Product product = PreparePacked(weight, m, rows, cg, pointwise);
+    const std::int64_t band_rows =
+        std::max(pool_w_.kernel[1] + pool_w_.stride[1],
+                 kPoolBandBytes / std::max<std::int64_t>(1, mg * out_w * 4));
+    const std::int64_t ldc = band_rows * out_w;  // a channel's rows in band_
+    band_.resize(static_cast<std::size_t>(mg * ldc));
+    for (std::int64_t b = 0; b < n; ++b) {
+      for (std::int64_t g = 0; g < group_; ++g) {
+        const float* xg = x + (b * group_ + g) * cg * w_.in_size();
+        Epilogue epilogue{bias == nullptr ? nullptr : bias + g * mg, nullptr, relu_};
+        if (!scale_.empty()) epilogue.row_scale = scale_.data() + g * mg;
+        if (!shift_.empty()) epilogue.row_shift = shift_.data() + g * mg;
+        if (product != Product::kStrips) FillPadded(xg, cg);
+        float* yg = y + (b * m + g * mg) * pooled_plane;
+        // band_ holds the convolution's rows [base, done); rows [0, pooled) are pooled
+        std::int64_t base = 0, done = 0, pooled = 0;
+        while (pooled < pooled_h) {
+          const std::int64_t until = std::min(out_h, base + band_rows);
+          if (until > done) {
+            MultiplyColumns(product, g, xg, done * out_w, (until - done) * out_w, epilogue,
+                            band_.data() + (done - base) * out_w, ldc, pointwise, rows, cols);
+            done = until;
+          }
+          std::int64_t end = pooled;
+          while (end < pooled_h && MaxPoolRowsNeeded(pool_w_, end)[1] <= done) ++end;
+          if (end == pooled && done == out_h) {  // cannot happen: each row is within out_h
+            throw Error("internal: a pooled row reads past the convolution's rows");
+          }
+          for (std::int64_t i = 0; i < mg; ++i) {
+            MaxPoolPlaneRows(pool_w_, band_.data() + i * ldc, base, yg + i * pooled_plane, pooled,
+                             end);
+          }
+          pooled = end;
+          if (pooled == pooled_h) break;
+          // the next pooled row reads fewer rows than the band holds, so each turn computes more
+          const std::int64_t keep = std::clamp(MaxPoolRowsNeeded(pool_w_, pooled)[0], base, done);
+          for (std::int64_t i = 0; i < mg; ++i) {
+            float* channel = band_.data() + i * ldc;
+            std::copy(channel + (keep - base) * out_w, channel + (done - base) * out_w, channel);
+          }
+          base = keep;
+        }
+      }
+    }
   }
 
   // Packs each group's [m / group, rows] block of the weight for ChannelTiledConv.
@@ -522,6 +639,51 @@ class ConvKernel final : public Kernel {
     }
   }
 
+  // The packed path's product for this call (ChooseProduct), with the weight packed for it (one
+  // layout at a time), the taps resolved and the padded planes sized.
+  Product PreparePacked(const float* weight, std::int64_t m, std::int64_t rows, std::int64_t cg,
+                        bool pointwise) {
+    const Product product = ChooseProduct(pointwise, rows, m / group_);
+    if (product == Product::kChannelTiles) {
+      if (!packed_at_load_ || channel_packs_.empty()) PackChannels(weight, m, rows);
+      packs_.clear();
+    } else {
+      if (!packed_at_load_ || packs_.empty()) PackWeight(weight, m, rows);
+      channel_packs_.clear();
+    }
+    transposed_packs_.clear();
+    ResolveTaps(w_, taps_);
+    if (product != Product::kStrips) PreparePadded(cg);
+    return product;
+  }
+
+  // Output columns [j0, j0 + count) of group g's product, whole output rows unless the product
+  // is kStrips, into c (column j0 first, channels ldc apart) with `e` (an addend in the
+  // output's layout). B comes from xg, a group of `rows` / taps input channels, or from the
+  // planes FillPadded filled from it.
+  void MultiplyColumns(Product product, std::int64_t g, const float* xg, std::int64_t j0,
+                       std::int64_t count, const Epilogue& e, float* c, std::int64_t ldc,
+                       bool pointwise, std::int64_t rows, std::int64_t cols) {
+    const std::size_t gi = static_cast<std::size_t>(g);
+    Epilogue at = e;
+    if (at.addend != nullptr) at.addend += j0;
+    if (product != Product::kStrips) {
+      const std::int64_t out_w = w_.out[2];
+      const PaddedRowsB b{padded_.data() + j0 / out_w * pitch_, offsets_.data(), pitch_,
+                          count / out_w, out_w};
+      if (product == Product::kChannelTiles) {
+        channel_packs_[gi].Multiply(b, at, c, ldc, strip_);
+      } else {
+        packs_[gi].MultiplyPadded(b, at, c, ldc);
+      }
+    } else if (pointwise) {  // a 1x1 kernel with unit stride reads the input as it is
+      packs_[gi].Multiply(ColumnsFrom(RowMajorStrips(xg, rows, cols), j0), count, at, c, ldc,
+                          strip_);
+    } else {
+      packs_[gi].Multiply(ColumnsFrom(Im2ColStrips(xg, w_, taps_), j0), count, at, c, ldc, strip_);
+    }
+  }
+
   // Compute for an output narrower than a tile (kNarrowColumns) on the AVX-512 path: C^T =
   // im2row(x) * W^T on the right-packed sgemm, one tile row per output position and the output
   // channels across the tile, then transposed into y with the epilogue's later steps. lerobot's
@@ -600,18 +762,7 @@ class ConvKernel final : public Kernel {
         return;
       }
       if (PackedSgemm::Available()) {
-        const Product product = ChooseProduct(pointwise, rows, mg);
-        // one layout of the weight at a time
-        if (product == Product::kChannelTiles) {
-          if (!packed_at_load_ || channel_packs_.empty()) PackChannels(weight, m, rows);
-          packs_.clear();
-        } else {
-          if (!packed_at_load_ || packs_.empty()) PackWeight(weight, m, rows);
-          channel_packs_.clear();
-        }
-        transposed_packs_.clear();
-        ResolveTaps(w_, taps_);
-        if (product != Product::kStrips) PreparePadded(cg);
+        const Product product = PreparePacked(weight, m, rows, cg, pointwise);
         for (std::int64_t b = 0; b < n; ++b) {
           for (std::int64_t g = 0; g < group_; ++g) {
             const float* xg = x + (b * group_ + g) * cg * in_plane;
@@ -624,19 +775,9 @@ class ConvKernel final : public Kernel {
               epilogue.addend_ld = cols;
               epilogue.addend_first = residual_first_;
             }
-            float* yg = y + first * cols;
-            const std::size_t gi = static_cast<std::size_t>(g);
             if (product != Product::kStrips) FillPadded(xg, cg);
-            const PaddedRowsB rows_b{padded_.data(), offsets_.data(), pitch_, w_.out[1], w_.out[2]};
-            if (product == Product::kChannelTiles) {
-              channel_packs_[gi].Multiply(rows_b, epilogue, yg, cols, strip_);
-            } else if (product == Product::kPaddedRows) {
-              packs_[gi].MultiplyPadded(rows_b, epilogue, yg, cols);
-            } else if (pointwise) {  // a 1x1 kernel with unit stride reads the input as it is
-              packs_[gi].Multiply(RowMajorStrips(xg, rows, cols), cols, epilogue, yg, cols, strip_);
-            } else {
-              packs_[gi].Multiply(Im2ColStrips(xg, w_, taps_), cols, epilogue, yg, cols, strip_);
-            }
+            MultiplyColumns(product, g, xg, 0, cols, epilogue, y + first * cols, cols, pointwise,
+                            rows, cols);
           }
         }
         return;
@@ -683,8 +824,16 @@ class ConvKernel final : public Kernel {
   std::size_t out_rank_ = 0;  // the output's rank and channels (from the constant weight)
   std::int64_t out_channels_ = 0;
   std::vector<float> scale_, shift_;  // a per-channel Mul, then Add, or empty
-  bool residual_ = false;             // an Add of an earlier step's value
-  bool residual_first_ = false;       // the residual is the Add's first operand
+  // an absorbed MaxPool: its attributes, this call's window and output shape, ComputePooled's
+  // band of the convolution's rows, or its whole output off the packed path
+  bool pool_ = false;
+  WindowAttributes pool_attrs_;
+  Window pool_w_;
+  std::vector<std::int64_t> pool_shape_;
+  std::vector<float> band_;
+  Tensor pool_input_;
+  bool residual_ = false;        // an Add of an earlier step's value
+  bool residual_first_ = false;  // the residual is the Add's first operand
   bool relu_ = false;
   std::vector<std::int64_t> sum_shape_;  // a broadcasting residual Add's output shape
   Tensor conv_out_;                      // the convolution before such an Add

@@ -12,6 +12,7 @@
 #include "nn/kernel_path.h"
 #include "nn/ops/common.h"
 #include "nn/ops/ops.h"
+#include "nn/ops/pool.h"
 #include "nn/ops/window.h"
 
 namespace rsim::nn::ops {
@@ -99,9 +100,13 @@ __attribute__((target("avx512f"))) void MaxPoolRowStride2Avx512(const float* fir
 }
 #endif
 
+// Output rows [oh_begin, oh_end) of one plane; x points at the plane's input row x_row0, and
+// no row above it is read (PlaneRowsNeeded), y at the output plane's first row.
 template <typename T>
-void MaxPool2dPlane(const Window& w, const T* x, T* y) {
-  const std::int64_t in_h = w.in[1], in_w = w.in[2], out_h = w.out[1], out_w = w.out[2];
+void MaxPool2dRows(const Window& w, const T* x, std::int64_t x_row0, T* y, std::int64_t oh_begin,
+                   std::int64_t oh_end) {
+  x -= x_row0 * w.in[2];  // rows are addressed from the plane's first row below
+  const std::int64_t in_h = w.in[1], in_w = w.in[2], out_w = w.out[2];
   const std::int64_t kh = w.kernel[1], kw = w.kernel[2], sh = w.stride[1], sw = w.stride[2];
   const std::int64_t pad_w = w.pad_begin[2];
   // Output columns whose window lies inside [0, in_w): [col_lo, col_hi).
@@ -109,7 +114,7 @@ void MaxPool2dPlane(const Window& w, const T* x, T* y) {
   while (col_lo < out_w && col_lo * sw - pad_w < 0) ++col_lo;
   std::int64_t col_hi = col_lo;
   while (col_hi < out_w && col_hi * sw - pad_w + kw <= in_w) ++col_hi;
-  for (std::int64_t oh = 0; oh < out_h; ++oh) {
+  for (std::int64_t oh = oh_begin; oh < oh_end; ++oh) {
     const std::int64_t h0 = oh * sh - w.pad_begin[1];
     const std::int64_t r_lo = std::max<std::int64_t>(0, -h0);
     const std::int64_t r_hi = std::min(kh, in_h - h0);
@@ -190,7 +195,7 @@ class MaxPoolKernel final : public Kernel {
       for (std::int64_t p = 0; p < planes; ++p) {
         const T* xp = px + p * in_plane;
         if (plain_2d) {
-          MaxPool2dPlane(w_, xp, py + p * out_plane);
+          MaxPool2dRows(w_, xp, 0, py + p * out_plane, 0, w_.out[1]);
           continue;
         }
         ForEachWindow(w_, [&](std::int64_t o, const std::array<std::int64_t, kMaxSpatial>& s) {
@@ -336,6 +341,36 @@ std::unique_ptr<Kernel> GlobalPool() {
 }
 
 }  // namespace
+
+WindowAttributes ReadMaxPoolWindow(const NodeInfo& node) {
+  const std::int64_t order = node.attributes.Int("storage_order", 0);  // only orders Indices
+  if (order != 0 && order != 1) throw Error("attribute 'storage_order' is not 0 or 1");
+  WindowAttributes w = ReadPoolAttributes(node);
+  if (w.kernel_shape.size() != 2) throw Error("kernel_shape is not 2-D");
+  for (std::int64_t d : w.dilations) {
+    if (d != 1) throw Error("a dilation is not 1");
+  }
+  return w;
+}
+
+void ResolveMaxPoolWindow(const WindowAttributes& attrs, std::span<const std::int64_t> shape,
+                          Window& w, std::vector<std::int64_t>& out_shape) {
+  ResolveWindow(attrs, shape.subspan(2), attrs.kernel_shape, w);
+  out_shape.assign({shape[0], shape[1]});
+  for (std::size_t i = 0; i < w.spatial; ++i)
+    out_shape.push_back(w.out[kMaxSpatial - w.spatial + i]);
+}
+
+std::array<std::int64_t, 2> MaxPoolRowsNeeded(const Window& w, std::int64_t oh) {
+  const std::int64_t h0 = oh * w.stride[1] - w.pad_begin[1];
+  const std::int64_t first = std::clamp<std::int64_t>(h0, 0, w.in[1]);
+  return {first, std::clamp<std::int64_t>(h0 + w.kernel[1], first, w.in[1])};
+}
+
+void MaxPoolPlaneRows(const Window& w, const float* x, std::int64_t x_row0, float* y,
+                      std::int64_t oh_begin, std::int64_t oh_end) {
+  MaxPool2dRows(w, x, x_row0, y, oh_begin, oh_end);
+}
 
 std::unique_ptr<Kernel> CreateMaxPool(const NodeInfo& node) {
   return std::make_unique<MaxPoolKernel>(node);

@@ -19,6 +19,7 @@
 #include "nn/executor.h"
 #include "nn/graph_builder.h"
 #include "nn/kernel.h"
+#include "nn/kernel_path.h"
 #include "nn/model.h"
 #include "nn/ops/sgemm.h"
 
@@ -714,6 +715,79 @@ TEST(ExecutorTest, FusesABatchNormTheResidualAndReluIntoTheConvolution) {
   std::vector<std::string> ops;
   EXPECT_EQ(FusedAndUnfused(block({1, 1, 1, 11}, false), x, &ops), Steps(6, 6));
   EXPECT_EQ(ops, (std::vector<std::string>{"Conv", "Conv", "Mul", "Add", "Add", "Relu"}));
+}
+
+// A MaxPool that only the convolution feeds (ResNet's stem: Conv, frozen batch norm, Relu,
+// MaxPool) is absorbed too: the convolution's rows are computed a band at a time and pooled
+// while in cache (conv.cc's ComputePooled). The same bits as the separate ops on every kernel
+// path: 64 channels over rows of 64 make bands of 16 of its 40 rows (the channel tiles on
+// AVX-512), 16 channels at stride 1 bands of 64 of 160 (the padded rows), and 2 groups with
+// ceil_mode a last pooled row partly in padding. A pool with dilations or an Indices output
+// stays a node of its own.
+TEST(ExecutorTest, FusesAMaxPoolIntoTheConvolutionThatFeedsIt) {
+  if (!ops::PackedSgemm::Available()) GTEST_SKIP() << "fusion rides on the AVX2/FMA sgemm";
+  struct Stem {
+    std::int64_t in_channels, out_channels, height, width, kernel, stride, group;
+    std::vector<std::int64_t> pool_kernel, pool_strides, pool_pads;
+    std::int64_t ceil_mode = 0;
+  };
+  auto model = [](const Stem& s, bool dilated, bool indices) {
+    const std::int64_t pad = s.kernel / 2;
+    GraphBuilder b;
+    b.Input("x", onnx::TensorProto::FLOAT, {1, s.in_channels, s.height, s.width})
+        .FloatInitializer("w", {s.out_channels, s.in_channels / s.group, s.kernel, s.kernel},
+                          Wave(static_cast<std::size_t>(s.out_channels * s.in_channels / s.group *
+                                                        s.kernel * s.kernel),
+                               0.3f))
+        .FloatInitializer("bias", {s.out_channels}, Wave(s.out_channels, 1.0f))
+        .FloatInitializer("scale", {1, s.out_channels, 1, 1}, Wave(s.out_channels, 2.0f))
+        .FloatInitializer("shift", {1, s.out_channels, 1, 1}, Wave(s.out_channels, 4.0f))
+        .Output("y");
+    onnx::NodeProto& conv = b.Node("Conv", {"x", "w", "bias"}, {"c"});
+    GraphBuilder::SetInts(conv, "strides", {s.stride, s.stride});
+    GraphBuilder::SetInts(conv, "pads", {pad, pad, pad, pad});
+    GraphBuilder::SetInt(conv, "group", s.group);
+    b.Node("Mul", {"c", "scale"}, {"scaled"});
+    b.Node("Add", {"scaled", "shift"}, {"shifted"});
+    b.Node("Relu", {"shifted"}, {"r"});
+    onnx::NodeProto& pool =
+        b.Node("MaxPool", {"r"},
+               indices ? std::vector<std::string>{"y", "at"} : std::vector<std::string>{"y"});
+    GraphBuilder::SetInts(pool, "kernel_shape", s.pool_kernel);
+    GraphBuilder::SetInts(pool, "strides", s.pool_strides);
+    GraphBuilder::SetInts(pool, "pads", s.pool_pads);
+    GraphBuilder::SetInt(pool, "ceil_mode", s.ceil_mode);
+    if (dilated) GraphBuilder::SetInts(pool, "dilations", {2, 2});
+    return b.Build("test.onnx");
+  };
+  const std::vector<Stem> stems = {
+      {3, 64, 80, 128, 7, 2, 1, {3, 3}, {2, 2}, {1, 1, 1, 1}},
+      {16, 16, 160, 64, 3, 1, 1, {3, 3}, {2, 2}, {1, 1, 1, 1}},
+      {4, 8, 23, 19, 3, 1, 2, {2, 2}, {2, 2}, {0, 0, 0, 0}, 1},
+  };
+  using Steps = std::pair<std::size_t, std::size_t>;
+  const KernelPath before = ActiveKernelPath();
+  for (KernelPath path : SupportedKernelPaths()) {
+    if (path == KernelPath::kScalar) continue;  // nothing is absorbed off the sgemm
+    SetKernelPath(path);
+    for (const Stem& s : stems) {
+      const std::string what = std::string(KernelPathName(path)) + ", " +
+                               std::to_string(s.out_channels) + " channels of " +
+                               std::to_string(s.height) + "x" + std::to_string(s.width);
+      const Tensor x = Tensor::From<float>(
+          {1, s.in_channels, s.height, s.width},
+          Wave(static_cast<std::size_t>(s.in_channels * s.height * s.width), 1.5f));
+      std::vector<std::string> ops;
+      EXPECT_EQ(FusedAndUnfused(model(s, false, false), x, &ops), Steps(1, 5)) << what;
+      EXPECT_EQ(ops, std::vector<std::string>{"Conv+Mul+Add+Relu+MaxPool"}) << what;
+      EXPECT_EQ(FusedAndUnfused(model(s, true, false), x), Steps(2, 5)) << what << ", dilated";
+    }
+  }
+  // with Indices, the pool's second output: the fused step would have two
+  const Stem& s = stems[0];
+  const Tensor x = Tensor::From<float>({1, 3, 80, 128}, Wave(3 * 80 * 128, 1.5f));
+  EXPECT_EQ(FusedAndUnfused(model(s, false, true), x), Steps(2, 5));
+  SetKernelPath(before);
 }
 
 // A residual that broadcasts ([1, C, 1, 1], or one that makes the sum larger than the
