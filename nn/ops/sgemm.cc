@@ -595,14 +595,22 @@ void ChannelTiledConv::Multiply(const PaddedRowsB& b, const Epilogue& epilogue, 
     const std::int64_t tile_positions =
         kChannelTilePositionsOf[static_cast<std::size_t>(vectors - 1)];
     const float* w = Aligned64(packed_.data()) + g0 * k_;  // earlier groups: kChannelGroup lanes
+    // A row's tiles: full ones and a shorter last one, or, where that one would have under half
+    // the positions (fewer accumulators than the FMA latency wants), all of about equal size:
+    // layer 4's rows of 20 as 4 x 5 instead of 6, 6, 6, 2 ran 5 % faster, while rows of 40 as
+    // 6 x 6 + 4 ran as fast as 5 x 6 + 2 x 5 or up to 2 % faster.
+    const std::int64_t row_tiles = (b.out_w + tile_positions - 1) / tile_positions;
+    const std::int64_t short_tile = b.out_w % tile_positions;
+    const bool even = short_tile != 0 && short_tile < (tile_positions + 1) / 2;
     for (std::int64_t oh0 = 0; oh0 < b.out_h; oh0 += band_rows) {
       const std::int64_t rows = std::min(band_rows, b.out_h - oh0);
       // (one block even for k = 0, a convolution of no input channels: its sums are 0)
       for (std::int64_t p0 = 0; p0 == 0 || p0 < k_; p0 += kChannelDepth) {
         const std::int64_t depth = std::min(kChannelDepth, k_ - p0);
         for (std::int64_t oh = 0; oh < rows; ++oh) {
-          for (std::int64_t ow = 0; ow < b.out_w; ow += tile_positions) {
-            const std::int64_t positions = std::min(tile_positions, b.out_w - ow);
+          for (std::int64_t t = 0, ow = 0, positions = 0; t < row_tiles; ++t, ow += positions) {
+            positions = even ? b.out_w / row_tiles + (t < b.out_w % row_tiles ? 1 : 0)
+                             : std::min(tile_positions, b.out_w - ow);
             tiles[static_cast<std::size_t>(positions - 1)](
                 w + p0 * vectors * 16, b.padded + (oh0 + oh) * b.pitch + ow, b.offsets + p0, depth,
                 raw + (oh * b.out_w + ow) * kChannelGroup, p0 > 0);
