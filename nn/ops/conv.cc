@@ -527,14 +527,16 @@ class ConvKernel final : public Kernel {
   //   output, as act-aloha's stem and head have, spent more time gathering strips than
   //   multiplying. A strided 1x1 window keeps its strips (its B rows, one per input channel, are
   //   as many streams through memory: 10 % slower on lerobot's downsampling convolutions).
-  // - kPaddedRows computes the padded grid's extra columns and drops them: allowed up to 5 % more
-  //   tiles.
+  // - kPaddedRows, for fewer than 32 channels, computes the padded grid's extra columns and
+  //   drops them: taken while that is at most 5 % more tiles.
   // - kChannelTiles (ChannelTiledConv: the output channels across the vector, no extra columns)
-  //   where the padded grid is wider than that (rows of 40 outputs and fewer: ResNet's layers 3
-  //   and 4, 9 to 24 % faster than their strips) and for a shallow product of 32 channels or
-  //   more (lerobot's 7x7 stem, k = 147: 6 % faster). Elsewhere the trip of its raw sums through
-  //   a buffer cost what it saved (layers 1 and 2: within 2 %), and act-aloha's 16-channel stem,
-  //   one vector of channels a tile, ran 25 % slower.
+  //   for 32 channels or more, and wherever the padded grid is wider than that. Against padded
+  //   rows, paired in one process on this project's EPYC VM: ResNet's layers 3 and 4 (rows of 40
+  //   and 20, where the padded grid is 5 to 10 % wider) 9 to 24 % faster, lerobot's 7x7 stem 6 %;
+  //   layers 1 and 2 within 2 % on a quiet host and faster on a busy one (its memory shared with
+  //   neighbours), where the whole ResNet-18 ran 1 to 6 % faster and lerobot's ACT at 240x320
+  //   12 %. Act-aloha's 16-channel stem, one vector of channels a tile, ran 25 % slower than on
+  //   padded rows: it keeps them.
   enum class Product { kStrips, kPaddedRows, kChannelTiles };
   Product ChooseProduct(bool pointwise, std::int64_t rows, std::int64_t mg) const {
     if (pointwise || !ChannelTiledConv::Available()) return Product::kStrips;
@@ -550,9 +552,7 @@ class ConvKernel final : public Kernel {
     if (w_.kernel_size() == 1 && strided) return Product::kStrips;
     const std::int64_t strips = (w_.out[1] * w_.out[2] + 31) / 32;
     const std::int64_t padded_strips = (w_.out[1] * phases.pitch + 31) / 32;
-    if (padded_strips * 20 > strips * 21 || (rows < 256 && mg >= 32)) {
-      return Product::kChannelTiles;
-    }
+    if (padded_strips * 20 > strips * 21 || mg >= 32) return Product::kChannelTiles;
     // PaddedRowsB needs the AVX-512 panels: a pack made at load on another path has AVX2's
     const bool wide_pack = packs_.empty() || packs_[0].PaddedAvailable();
     return wide_pack ? Product::kPaddedRows : Product::kStrips;

@@ -570,8 +570,8 @@ void ExpectSameBits(const Tensor& a, const Tensor& b, const std::string& what) {
 // PreparePadded) instead of gathering im2col strips, and must give their bits: the AVX2 path's
 // product (strips, another tile) sums each output in the same k order. Odd sizes, output
 // channels that leave a partial tile, mixed and odd strides, dilation, even and 1x1 kernels. The
-// last three take the channel tiles (conv.cc's ChooseProduct): a shallow 7x7 stem of 40
-// channels, and two whose padded grid is more than 5 % wider, one of them in 2 groups of 32.
+// last three take the channel tiles (conv.cc's ChooseProduct): a 7x7 stem of 40 channels, one
+// of 24 whose padded grid is more than 5 % wider, and 2 groups of 32.
 TEST(ConvTest, PhasePlanesGiveTheBitsOfTheIm2colStrips) {
   struct Geometry {
     std::vector<std::int64_t> x, w, strides, pads, dilations;
