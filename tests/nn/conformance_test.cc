@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "nn/kernel_path.h"
+#include "tests/nn/kernel_path_guard.h"
 
 namespace rsim::nn {
 
@@ -82,7 +83,7 @@ TEST_P(ConformanceTest, Passes) {
   if (skip != Skips().end()) GTEST_SKIP() << skip->second;
   // on every kernel path this CPU offers: each has kernels of its own (AVX-512's padded-row
   // convolution, its Gemm on the sgemm)
-  const KernelPath before = ActiveKernelPath();
+  const rsim::testing::KernelPathGuard restore;  // the path this test found
   for (KernelPath path : SupportedKernelPaths()) {
     SetKernelPath(path);
     const CaseOutcome outcome = RunConformanceCase(c);
@@ -90,7 +91,6 @@ TEST_P(ConformanceTest, Passes) {
                                 << ": " << outcome.detail;
     EXPECT_GT(outcome.data_sets, 0);
   }
-  SetKernelPath(before);
 }
 
 INSTANTIATE_TEST_SUITE_P(Onnx, ConformanceTest, ::testing::ValuesIn(Cases()),

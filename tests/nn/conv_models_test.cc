@@ -15,6 +15,7 @@
 #include "nn/kernel_path.h"
 #include "nn/model.h"
 #include "nn/npy.h"
+#include "tests/nn/kernel_path_guard.h"
 
 namespace rsim::nn {
 namespace {
@@ -71,13 +72,12 @@ void ExpectMatchesTorchOnThisPath(const std::string& model_file,
 void ExpectMatchesTorch(const std::string& model_file,
                         const std::map<std::string, std::string>& inputs,
                         const std::string& expected_file) {
-  const KernelPath before = ActiveKernelPath();
+  const rsim::testing::KernelPathGuard restore;  // the path this test found
   for (KernelPath path : SupportedKernelPaths()) {
     SCOPED_TRACE("kernel path " + std::string(KernelPathName(path)));
     SetKernelPath(path);
     ExpectMatchesTorchOnThisPath(model_file, inputs, expected_file);
   }
-  SetKernelPath(before);
 }
 
 TEST(ConvModelsTest, SmallCnnMatchesPyTorch) {

@@ -15,6 +15,7 @@
 #include "nn/executor.h"
 #include "nn/kernel_path.h"
 #include "nn/model.h"
+#include "tests/nn/kernel_path_guard.h"
 
 namespace rsim::nn {
 namespace {
@@ -330,7 +331,6 @@ TEST(PoolTest, MaxPoolPlaneLoopEqualsTheGeneralLoopBitForBit) {
   for (std::size_t i = 41; i < v.size(); i += 97) v[i] = -0.0f;
   for (std::size_t i = 42; i < v.size(); i += 97) v[i] = 0.0f;
   const Tensor x = F({2, 3, 9, 75}, v);
-  const KernelPath before = ActiveKernelPath();
   struct Geometry {
     std::vector<std::int64_t> kernel, strides, pads;
     int ceil = 0;
@@ -340,6 +340,7 @@ TEST(PoolTest, MaxPoolPlaneLoopEqualsTheGeneralLoopBitForBit) {
       {{2, 3}, {2, 1}, {1, 0, 0, 2}},    {{3, 2}, {3, 2}, {2, 1, 2, 1}, 1},
       {{2, 2}, {2, 2}, {0, 0, 0, 0}, 1}, {{5, 5}, {2, 3}, {2, 2, 2, 2}}};
   for (const Geometry& g : geometries) {
+    const rsim::testing::KernelPathGuard restore;  // each turn's path undone
     auto model = [&](int outputs) {
       NodeModel m = Unary("MaxPool", x, [&](onnx::NodeProto& n) {
         SetInts(n, "kernel_shape", g.kernel);
@@ -363,7 +364,6 @@ TEST(PoolTest, MaxPoolPlaneLoopEqualsTheGeneralLoopBitForBit) {
             << " on kernel path " << KernelPathName(path);
       }
     }
-    SetKernelPath(before);
   }
 }
 
@@ -591,8 +591,8 @@ TEST(ConvTest, PhasePlanesGiveTheBitsOfTheIm2colStrips) {
       {{1, 8, 10, 12}, {64, 4, 3, 3}, {1, 1}, {1, 1, 1, 1}, {1, 1}, 2},
   };
   if (!KernelPathSupported(KernelPath::kAvx2)) GTEST_SKIP() << "this CPU has no AVX2/FMA";
-  const KernelPath before = ActiveKernelPath();
   for (const Geometry& g : geometries) {
+    const rsim::testing::KernelPathGuard restore;  // each turn's path undone
     NodeModel m = ConvModel(Pattern(g.x, 1), Pattern(g.w, 2), [&](onnx::NodeProto& n) {
       SetInts(n, "strides", g.strides);
       SetInts(n, "pads", g.pads);
@@ -613,7 +613,6 @@ TEST(ConvTest, PhasePlanesGiveTheBitsOfTheIm2colStrips) {
       SetKernelPath(path);
       ExpectSameBits(m.Run()[0], strips, what + " on " + std::string(KernelPathName(path)));
     }
-    SetKernelPath(before);
   }
 }
 
@@ -629,7 +628,7 @@ TEST(ConvTest, ADeepConvolutionGivesTheSameBitsOnEveryKernelPath) {
   m.constants.push_back({"B", Pattern({13}, 8)});
   m.order.push_back("B");
   if (!KernelPathSupported(KernelPath::kAvx2)) GTEST_SKIP() << "this CPU has no AVX2/FMA";
-  const KernelPath before = ActiveKernelPath();
+  const rsim::testing::KernelPathGuard restore;  // the path this test found
   SetKernelPath(KernelPath::kScalar);
   const Tensor eigen = m.Run()[0];
   SetKernelPath(KernelPath::kAvx2);
@@ -640,7 +639,6 @@ TEST(ConvTest, ADeepConvolutionGivesTheSameBitsOnEveryKernelPath) {
     SetKernelPath(path);
     ExpectSameBits(m.Run()[0], avx2, "on " + std::string(KernelPathName(path)));
   }
-  SetKernelPath(before);
 }
 
 // Inputs of 63 and 64 columns pad to the same 65 under SAME_UPPER at stride 2 (pads 1 + 1 and
@@ -656,7 +654,7 @@ TEST(ConvTest, AnInputOfAnotherSizeWithTheSamePaddedSizeIsPaddedAfresh) {
   };
   const NodeModel narrow = model(63), wide = model(64);
   const Model shared = Model::FromBytes(wide.Bytes(), "inline.onnx");
-  const KernelPath before = ActiveKernelPath();
+  const rsim::testing::KernelPathGuard restore;  // the path this test found
   for (KernelPath path : SupportedKernelPaths()) {
     SetKernelPath(path);
     Executor executor(shared);
@@ -668,7 +666,6 @@ TEST(ConvTest, AnInputOfAnotherSizeWithTheSamePaddedSizeIsPaddedAfresh) {
                          std::string(KernelPathName(path)));
     }
   }
-  SetKernelPath(before);
 }
 
 TEST(ConvTest, RepeatedRunsReuseBuffersAndRepeatResults) {

@@ -22,6 +22,7 @@
 #include "nn/kernel_path.h"
 #include "nn/model.h"
 #include "nn/ops/sgemm.h"
+#include "tests/nn/kernel_path_guard.h"
 
 namespace rsim::nn {
 namespace {
@@ -766,7 +767,7 @@ TEST(ExecutorTest, FusesAMaxPoolIntoTheConvolutionThatFeedsIt) {
       {4, 8, 23, 19, 3, 1, 2, {2, 2}, {2, 2}, {0, 0, 0, 0}, 1},
   };
   using Steps = std::pair<std::size_t, std::size_t>;
-  const KernelPath before = ActiveKernelPath();
+  const rsim::testing::KernelPathGuard restore;  // the path this test found
   for (KernelPath path : SupportedKernelPaths()) {
     if (path == KernelPath::kScalar) continue;  // nothing is absorbed off the sgemm
     SetKernelPath(path);
@@ -787,7 +788,6 @@ TEST(ExecutorTest, FusesAMaxPoolIntoTheConvolutionThatFeedsIt) {
   const Stem& s = stems[0];
   const Tensor x = Tensor::From<float>({1, 3, 80, 128}, Wave(3 * 80 * 128, 1.5f));
   EXPECT_EQ(FusedAndUnfused(model(s, false, true), x), Steps(2, 5));
-  SetKernelPath(before);
 }
 
 // A residual that broadcasts ([1, C, 1, 1], or one that makes the sum larger than the

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "nn/kernel_path.h"
+#include "tests/nn/kernel_path_guard.h"
 
 namespace rsim::nn::ops {
 namespace {
@@ -111,7 +112,7 @@ TEST(PackedSgemmTest, RightPackedMatchesANaiveProductWithEachEpilogue) {
 // last panel of 1 to 7 rows (the sizes' m leave 7, 1, 4, 1, 2 and 0).
 TEST(PackedSgemmTest, EveryKernelPathGivesTheSameBits) {
   if (!PackedSgemm::Available()) GTEST_SKIP() << "this CPU has no AVX2/FMA";
-  const KernelPath before = ActiveKernelPath();
+  const rsim::testing::KernelPathGuard restore;  // the path this test found
   std::mt19937 rng(9);
   for (const auto& [m, k, n] : kSizes) {
     const std::vector<float> a = Random(static_cast<std::size_t>(m * k), rng);
@@ -141,7 +142,6 @@ TEST(PackedSgemmTest, EveryKernelPathGivesTheSameBits) {
       }
     }
   }
-  SetKernelPath(before);
 }
 
 // A product deeper than two blocks runs in blocks of k on the AVX-512 path, its partial sums
@@ -150,7 +150,7 @@ TEST(PackedSgemmTest, EveryKernelPathGivesTheSameBits) {
 // width (n = 45: one full strip and one of 13 columns), with row counts that leave 5 and 0 over.
 TEST(PackedSgemmTest, ABlockedDeepProductGivesTheUnblockedBits) {
   if (!KernelPathSupported(KernelPath::kAvx512)) GTEST_SKIP() << "this CPU has no AVX-512";
-  const KernelPath before = ActiveKernelPath();
+  const rsim::testing::KernelPathGuard restore;  // the path this test found
   std::mt19937 rng(17);
   for (const auto& [m, k, n] :
        std::vector<std::array<std::int64_t, 3>>{{13, 2100, 45}, {16, 1537, 32}}) {
@@ -188,7 +188,6 @@ TEST(PackedSgemmTest, ABlockedDeepProductGivesTheUnblockedBits) {
       }
     }
   }
-  SetKernelPath(before);
 }
 
 // The fused ReLU must give what the Relu op gives: NaN stays NaN, negatives become +0. (A sum
@@ -218,7 +217,7 @@ TEST(PackedSgemmTest, FusedReluKeepsNanAsTheReluOpDoes) {
 // Mul, Add and Relu ops compute them: on every SIMD kernel path, full tiles and ragged ones.
 TEST(PackedSgemmTest, ScaleShiftAddendAndReluAreTheSeparateOpsBits) {
   if (!PackedSgemm::Available()) GTEST_SKIP() << "this CPU has no AVX2/FMA";
-  const KernelPath before = ActiveKernelPath();
+  const rsim::testing::KernelPathGuard restore;  // the path this test found
   std::mt19937 rng(11);
   for (KernelPath path : SupportedKernelPaths()) {
     if (path == KernelPath::kScalar) continue;
@@ -254,7 +253,6 @@ TEST(PackedSgemmTest, ScaleShiftAddendAndReluAreTheSeparateOpsBits) {
       }
     }
   }
-  SetKernelPath(before);
 }
 
 // A stride-1 convolution's B read in place from its padded input (MultiplyPadded, and
@@ -265,7 +263,7 @@ TEST(PackedSgemmTest, ScaleShiftAddendAndReluAreTheSeparateOpsBits) {
 // that leave a shorter last tile or split evenly (20 as 4 x 5), and k = 1080, two blocks of k.
 TEST(PackedSgemmTest, PaddedRowsAndChannelTilesGiveTheBitsOfTheIm2colProduct) {
   if (!KernelPathSupported(KernelPath::kAvx512)) GTEST_SKIP() << "this CPU has no AVX-512";
-  const KernelPath before = ActiveKernelPath();
+  const rsim::testing::KernelPathGuard restore;  // the path this test found
   SetKernelPath(KernelPath::kAvx512);
   struct Geometry {
     std::int64_t channels, m, in_h, in_w, kh, kw, dilation, pad_top, pad_left, pad_bottom,
@@ -344,7 +342,6 @@ TEST(PackedSgemmTest, PaddedRowsAndChannelTilesGiveTheBitsOfTheIm2colProduct) {
       }
     }
   }
-  SetKernelPath(before);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "nn/model.h"
 #include "nn/npy.h"
 #include "tests/counting_allocator.h"
+#include "tests/nn/kernel_path_guard.h"
 
 namespace rsim::nn {
 namespace {
@@ -104,13 +105,12 @@ TEST_P(ShippedActTest, MatchesPyTorch) {
   const Model model = Model::Load(skill / "act.onnx");
   EXPECT_EQ(model.metadata().at("rsim.policy"), "act");
   EXPECT_EQ(model.metadata().at("rsim.chunk_size"), "50");
-  const KernelPath before = ActiveKernelPath();
+  const rsim::testing::KernelPathGuard restore;     // the path this test found
   for (KernelPath path : SupportedKernelPaths()) {  // each path has kernels of its own
     SCOPED_TRACE("kernel path " + std::string(KernelPathName(path)));
     SetKernelPath(path);
     ExpectShippedActMatches(model, skill);
   }
-  SetKernelPath(before);
 }
 
 void ExpectShippedActMatches(const Model& model, const std::filesystem::path& skill) {

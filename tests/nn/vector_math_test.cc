@@ -14,19 +14,19 @@
 #include <vector>
 
 #include "nn/kernel_path.h"
+#include "tests/nn/kernel_path_guard.h"
 
 namespace rsim::nn::ops {
 namespace {
 
 // Runs `body` once on each kernel path of this CPU that runs the vector loops, with its name.
 void ForEachVectorPath(const std::function<void(const std::string&)>& body) {
-  const KernelPath before = ActiveKernelPath();
+  const rsim::testing::KernelPathGuard restore;  // the path this test found
   for (KernelPath path : SupportedKernelPaths()) {
     if (path == KernelPath::kScalar) continue;
     SetKernelPath(path);
     body(std::string(KernelPathName(path)));
   }
-  SetKernelPath(before);
 }
 
 // x - max is rounded to float first, as any float softmax does (that rounding alone is a relative
