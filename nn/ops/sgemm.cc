@@ -465,7 +465,8 @@ void PackedSgemm::PackA(const float* a, std::int64_t m, std::int64_t k, std::int
   wide_ = HasAvx512();
   const std::int64_t rows = wide_ ? kRows512 : kRows;
   const std::int64_t panels = (m + rows - 1) / rows;
-  packed_.resize(static_cast<std::size_t>(panels * k * rows));
+  // (one panel's worth at least: with k = 0 the tiles' row pointers still point into it)
+  packed_.resize(static_cast<std::size_t>(std::max<std::int64_t>(panels * k, 1) * rows));
   float* dst = packed_.data();
   for (std::int64_t panel = 0; panel < panels; ++panel) {
     const std::int64_t i0 = panel * rows;

@@ -76,8 +76,9 @@ TEST(PackedSgemmTest, LeftPackedMatchesANaiveProductWithEachEpilogue) {
                               Epilogue{row_bias.data(), column_bias.data(), true}}) {
       std::vector<float> c(static_cast<std::size_t>(m * ldc), 99.0f), scratch;
       gemm.Multiply(RowMajorStrips(b.data(), k, ldb), n, e, c.data(), ldc, scratch);
-      ExpectProduct(c, m, k, n, ldc, e, [&](std::int64_t i, std::int64_t j) {
-        return Reference(a, k, b, ldb, k, i, j, e);
+      // (the depth by value: clang 14 cannot capture a structured binding)
+      ExpectProduct(c, m, k, n, ldc, e, [&, depth = k](std::int64_t i, std::int64_t j) {
+        return Reference(a, depth, b, ldb, depth, i, j, e);
       });
     }
   }
@@ -99,8 +100,8 @@ TEST(PackedSgemmTest, RightPackedMatchesANaiveProductWithEachEpilogue) {
                               Epilogue{nullptr, column_bias.data(), true}}) {
       std::vector<float> c(static_cast<std::size_t>(m * ldc + 1), 99.0f);
       gemm.Multiply(a.data(), m, lda, e, c.data(), ldc);
-      ExpectProduct(c, m, k, n, ldc, e, [&](std::int64_t i, std::int64_t j) {
-        return Reference(a, lda, b, n, k, i, j, e);
+      ExpectProduct(c, m, k, n, ldc, e, [&, depth = k, width = n](std::int64_t i, std::int64_t j) {
+        return Reference(a, lda, b, width, depth, i, j, e);
       });
       EXPECT_EQ(c.back(), 99.0f) << "wrote past the last row";
     }
