@@ -4,7 +4,7 @@
 #      ONNX layer (npy_fuzzer, onnx_model_fuzzer) and the msgpack-numpy decoder (msgpack_fuzzer), each for RSIM_FUZZ_SECONDS (default 45) from
 #      the committed seeds (tests/fuzz/corpus/<target>), with libFuzzer seed RSIM_FUZZ_SEED
 #      (default 1, so that a commit's CI run repeats; 0 draws a new one, as nightly does);
-#   2. the manifest unit tests under ASan+UBSan (same clang tree as the fuzzers), and with
+#   2. the manifest and nn unit tests under ASan+UBSan (same clang tree as the fuzzers), and with
 #      RSIM_HARDENING_FULL=1 (nightly) the whole ctest suite (benchmarks aside): that needs the
 #      whole project built with ASan, too slow for every commit on a 2-core runner;
 #   3. with RSIM_HARDENING_FULL=1 (nightly) or RSIM_HARDENING_TSAN=1: the parallel evaluator
@@ -33,9 +33,12 @@ common=(-G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRSIM_WERROR=ON -DRSIM_BUILD
         "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only"
         "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only")
 
-manifest_tests=(manifest/yaml_document_test manifest/manifest_test manifest/robot_description_test
-                manifest/suite_test manifest/compatibility_test core/confined_folder_test
-                core/error_test)
+# The manifest layer's unit tests, and the executor's products and convolutions: hand-written
+# AVX2/AVX-512 kernels and pointer arithmetic, where UBSan found a product of depth 0 offsetting
+# a null pointer (nn/ops/sgemm.cc) once they ran here.
+unit_tests=(manifest/yaml_document_test manifest/manifest_test manifest/robot_description_test
+            manifest/suite_test manifest/compatibility_test core/confined_folder_test
+            core/error_test nn/nn_sgemm_test nn/nn_conv_test nn/nn_executor_test)
 fuzzers=(manifest robot suite npy onnx_model msgpack)
 full=${RSIM_HARDENING_FULL:-0}
 
@@ -44,10 +47,10 @@ if [ "$full" = 1 ]; then
   step "configure + build the whole ASan+UBSan tree ($asan)"
   cmake --build "$asan" -j "$jobs"
 else
-  step "configure + build the ASan+UBSan tree ($asan: fuzzers and ${#manifest_tests[@]} unit tests)"
+  step "configure + build the ASan+UBSan tree ($asan: fuzzers and ${#unit_tests[@]} unit tests)"
   targets=()
   for f in "${fuzzers[@]}"; do targets+=("${f}_fuzzer"); done
-  for t in "${manifest_tests[@]}"; do targets+=("$(basename "$t")"); done
+  for t in "${unit_tests[@]}"; do targets+=("$(basename "$t")"); done
   cmake --build "$asan" -j "$jobs" --target "${targets[@]}"
 fi
 
@@ -84,7 +87,7 @@ if [ "$full" = 1 ]; then
   grep -E "tests passed" "$asan/ctest.log" | sed "s/^/  /"
 else
   step "ASan+UBSan unit tests"
-  for t in "${manifest_tests[@]}"; do
+  for t in "${unit_tests[@]}"; do
     echo "  $t"
     "$asan/tests/$t" --gtest_brief=1 >"$asan/$(basename "$t").log" 2>&1 || {
       tail -n 80 "$asan/$(basename "$t").log"
