@@ -29,6 +29,8 @@ constexpr std::int64_t kCols512 = 32;
 constexpr std::int64_t kChannelGroup = 64;
 constexpr std::int64_t kChannelDepth = 1024;
 constexpr std::int64_t kChannelBand = 1024;
+// L1 data cache per core (AMD Zen 4 and 5, Intel since Ice Lake: 48 KiB).
+constexpr std::int64_t kL1Bytes = 48 * 1024;
 
 bool HasAvx512() {
 #ifdef RSIM_SGEMM_AVX2
@@ -381,7 +383,7 @@ __attribute__((target("avx512f"))) void TilePadded512(const float* a, const Padd
 template <int NB, int P>
 __attribute__((target("avx512f"))) void ChannelTile(const float* w, const float* x,
                                                     const std::int32_t* offsets, std::int64_t k,
-                                                    float* raw, bool resume) {
+                                                    std::int64_t step, float* raw, bool resume) {
   __m512 acc[P][NB];
 #pragma GCC unroll 12
   for (int j = 0; j < P; ++j) {
@@ -390,7 +392,7 @@ __attribute__((target("avx512f"))) void ChannelTile(const float* w, const float*
       acc[j][o] = resume ? _mm512_loadu_ps(raw + j * kChannelGroup + o * 16) : _mm512_setzero_ps();
     }
   }
-  for (std::int64_t p = 0; p < k; ++p, w += NB * 16) {
+  for (std::int64_t p = 0; p < k; ++p, w += step) {
     const float* row = x + offsets[p];
     __m512 weight[NB];
 #pragma GCC unroll 4
@@ -410,7 +412,7 @@ __attribute__((target("avx512f"))) void ChannelTile(const float* w, const float*
 }
 
 using ChannelTileFn = void (*)(const float*, const float*, const std::int32_t*, std::int64_t,
-                               float*, bool);
+                               std::int64_t, float*, bool);
 template <int NB, std::size_t... P>
 constexpr std::array<ChannelTileFn, sizeof...(P)> ChannelTilesOf(std::index_sequence<P...>) {
   return {&ChannelTile<NB, static_cast<int>(P) + 1>...};
@@ -592,9 +594,18 @@ void ChannelTiledConv::Multiply(const PaddedRowsB& b, const Epilogue& epilogue, 
   for (std::int64_t g0 = 0; g0 < m_; g0 += kChannelGroup) {
     const std::int64_t lanes = std::min(kChannelGroup, m_ - g0);
     const std::int64_t vectors = (lanes + 15) / 16;
-    const auto& tiles = kChannelTiles[static_cast<std::size_t>(vectors - 1)];
+    // A full group runs as two halves of 32 channels by 12 positions where its block of weights
+    // is larger than L1 (they stream from L2 for every tile, and a 12-position tile uses each
+    // weight vector twice as often) and a row holds two such tiles. Paired in one process on
+    // ResNet-18 at 480x640: the strided conv1s of layers 2 and 3 ran 3 to 10 % faster, the other
+    // 3x3 convolutions within 1.5 %, the whole network 4 to 9 % faster. Halves everywhere made
+    // layer 4 (rows of 20) 4 to 6 % slower and the stem (37 KiB of weights) no faster.
+    const bool halves = vectors == 4 && b.out_w >= 2 * kChannelTilePositionsOf[1] &&
+                        std::min(kChannelDepth, k_) * kChannelGroup * 4 > kL1Bytes;
+    const std::int64_t tile_vectors = halves ? 2 : vectors;
+    const auto& tiles = kChannelTiles[static_cast<std::size_t>(tile_vectors - 1)];
     const std::int64_t tile_positions =
-        kChannelTilePositionsOf[static_cast<std::size_t>(vectors - 1)];
+        kChannelTilePositionsOf[static_cast<std::size_t>(tile_vectors - 1)];
     const float* w = Aligned64(packed_.data()) + g0 * k_;  // earlier groups: kChannelGroup lanes
     // A row's tiles: full ones and a shorter last one, or, where that one would have under half
     // the positions (fewer accumulators than the FMA latency wants), all of about equal size:
@@ -609,12 +620,15 @@ void ChannelTiledConv::Multiply(const PaddedRowsB& b, const Epilogue& epilogue, 
       for (std::int64_t p0 = 0; p0 == 0 || p0 < k_; p0 += kChannelDepth) {
         const std::int64_t depth = std::min(kChannelDepth, k_ - p0);
         for (std::int64_t oh = 0; oh < rows; ++oh) {
-          for (std::int64_t t = 0, ow = 0, positions = 0; t < row_tiles; ++t, ow += positions) {
-            positions = even ? b.out_w / row_tiles + (t < b.out_w % row_tiles ? 1 : 0)
-                             : std::min(tile_positions, b.out_w - ow);
-            tiles[static_cast<std::size_t>(positions - 1)](
-                w + p0 * vectors * 16, b.padded + (oh0 + oh) * b.pitch + ow, b.offsets + p0, depth,
-                raw + (oh * b.out_w + ow) * kChannelGroup, p0 > 0);
+          for (std::int64_t half = 0; half < (halves ? 2 : 1); ++half) {
+            for (std::int64_t t = 0, ow = 0, positions = 0; t < row_tiles; ++t, ow += positions) {
+              positions = even ? b.out_w / row_tiles + (t < b.out_w % row_tiles ? 1 : 0)
+                               : std::min(tile_positions, b.out_w - ow);
+              tiles[static_cast<std::size_t>(positions - 1)](
+                  w + p0 * vectors * 16 + half * 32, b.padded + (oh0 + oh) * b.pitch + ow,
+                  b.offsets + p0, depth, vectors * 16,
+                  raw + (oh * b.out_w + ow) * kChannelGroup + half * 32, p0 > 0);
+            }
           }
         }
       }

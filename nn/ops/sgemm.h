@@ -112,7 +112,8 @@ class PackedSgemm {
 
 // A convolution's product on the AVX-512 path with the output channels across the vector lanes
 // (a direct convolution). A register tile is 6 output positions of one row by 64 channels (24
-// accumulators; a last group of 48, 32 or 16 channels takes 8, 12 or 12 positions): per tap it
+// accumulators; a last group of 48, 32 or 16 channels takes 8, 12 or 12 positions, and a group
+// whose weights stream from L2 runs as two halves of 32 by 12 over wide rows): per tap it
 // loads the weight's channels as vectors and broadcasts each position's input, read in place
 // from the padded (phase) planes as PaddedRowsB says, so no position past a row's end is
 // computed. The raw sums of a band of output rows wait in a scratch buffer, position-major (k in
@@ -126,8 +127,6 @@ class ChannelTiledConv {
   // Packs row-major W [m, k] (leading dimension k): per group of 64 output channels, k rows of
   // that group's channels (16, 32, 48 or 64 lanes for the last group; lanes past m zero).
   void Pack(const float* w, std::int64_t m, std::int64_t k);
-  std::int64_t m() const { return m_; }
-  std::int64_t k() const { return k_; }
   // C [m, out_h * out_w] (leading dimension ldc) = W * B with `epilogue` (no column bias; the
   // addend in C's layout). Reads B only at the output's own positions (none past out_w).
   // `scratch` holds one band's raw sums between calls (allocated once). Requires Available()

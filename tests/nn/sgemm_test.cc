@@ -261,7 +261,8 @@ TEST(PackedSgemmTest, ScaleShiftAddendAndReluAreTheSeparateOpsBits) {
 // as an im2col matrix and multiplied strip by strip (Multiply), with the whole epilogue: output
 // rows narrower and wider than a tile, dilation, uneven pads; for the channel tiles, 1 to 4
 // vectors of channels (m = 10, 16, 33, 48, 64, 80: a last group of 16 after a full 64), rows
-// that leave a shorter last tile or split evenly (20 as 4 x 5), and k = 1080, two blocks of k.
+// that leave a shorter last tile or split evenly (20 as 4 x 5), k = 1080 (two blocks of k), and
+// 64 channels as two halves of 32 (rows of 30 and 26, weights larger than L1).
 TEST(PackedSgemmTest, PaddedRowsAndChannelTilesGiveTheBitsOfTheIm2colProduct) {
   if (!KernelPathSupported(KernelPath::kAvx512)) GTEST_SKIP() << "this CPU has no AVX-512";
   const rsim::testing::KernelPathGuard restore;  // the path this test found
@@ -275,7 +276,9 @@ TEST(PackedSgemmTest, PaddedRowsAndChannelTilesGiveTheBitsOfTheIm2colProduct) {
        {Geometry{3, 10, 7, 5, 3, 3, 1, 1, 1, 1, 1}, Geometry{4, 16, 6, 45, 3, 3, 1, 1, 1, 1, 1},
         Geometry{2, 9, 9, 11, 3, 2, 2, 2, 0, 1, 3}, Geometry{5, 8, 4, 70, 1, 5, 1, 0, 2, 0, 2},
         Geometry{120, 80, 5, 11, 3, 3, 1, 1, 1, 1, 1}, Geometry{16, 48, 6, 21, 3, 3, 1, 1, 1, 1, 1},
-        Geometry{3, 33, 8, 30, 5, 5, 1, 2, 2, 2, 2}, Geometry{8, 64, 3, 20, 3, 3, 1, 1, 1, 1, 1}}) {
+        Geometry{3, 33, 8, 30, 5, 5, 1, 2, 2, 2, 2}, Geometry{8, 64, 3, 20, 3, 3, 1, 1, 1, 1, 1},
+        Geometry{32, 64, 4, 30, 3, 3, 1, 1, 1, 1, 1},
+        Geometry{120, 64, 3, 26, 3, 3, 1, 1, 1, 1, 1}}) {
     const std::int64_t pitch = g.in_w + g.pad_left + g.pad_right;
     const std::int64_t height = g.in_h + g.pad_top + g.pad_bottom;
     const std::int64_t out_h = height - (g.kh - 1) * g.dilation;
