@@ -443,8 +443,7 @@ class ConvKernel final : public Kernel {
     const std::int64_t cols = w_.out_size();
     const std::int64_t out_h = w_.out[1], out_w = w_.out[2];
     const std::int64_t pooled_h = pool_w_.out[1], pooled_plane = pool_w_.out_size();
-    const bool pointwise = w_.kernel_size() == 1 && w_.in == w_.out &&
-                           w_.pad_begin == std::array<std::int64_t, kMaxSpatial>{};
+    const bool pointwise = Pointwise();
     if (!PackedSgemm::Available() || out_w == 0 ||
         (cols < kNarrowColumns && ActiveKernelPath() == KernelPath::kAvx512)) {
       pool_input_.Reset(DType::kFloat32, out_shape_);
@@ -464,9 +463,7 @@ class ConvKernel final : public Kernel {
     for (std::int64_t b = 0; b < n; ++b) {
       for (std::int64_t g = 0; g < group_; ++g) {
         const float* xg = x + (b * group_ + g) * cg * w_.in_size();
-        Epilogue epilogue{bias == nullptr ? nullptr : bias + g * mg, nullptr, relu_};
-        if (!scale_.empty()) epilogue.row_scale = scale_.data() + g * mg;
-        if (!shift_.empty()) epilogue.row_shift = shift_.data() + g * mg;
+        Epilogue epilogue = GroupEpilogue(bias, g, mg);
         if (product != Product::kStrips) FillPadded(xg, cg);
         float* yg = y + (b * m + g * mg) * pooled_plane;
         // band_ holds the convolution's rows [base, done); rows [0, pooled) are pooled
@@ -639,6 +636,22 @@ class ConvKernel final : public Kernel {
     }
   }
 
+  // Whether this call's window is a 1x1 kernel with unit stride and no pads: the product then
+  // reads the input as it is.
+  bool Pointwise() const {
+    return w_.kernel_size() == 1 && w_.in == w_.out &&
+           w_.pad_begin == std::array<std::int64_t, kMaxSpatial>{};
+  }
+
+  // The epilogue of group g's product (mg channels from channel g * mg): its bias, the absorbed
+  // per-channel scale and shift, and Relu; the caller adds a residual.
+  Epilogue GroupEpilogue(const float* bias, std::int64_t g, std::int64_t mg) const {
+    Epilogue e{bias == nullptr ? nullptr : bias + g * mg, nullptr, relu_};
+    if (!scale_.empty()) e.row_scale = scale_.data() + g * mg;
+    if (!shift_.empty()) e.row_shift = shift_.data() + g * mg;
+    return e;
+  }
+
   // The packed path's product for this call (ChooseProduct), with the weight packed for it (one
   // layout at a time), the taps resolved and the padded planes sized.
   Product PreparePacked(const float* weight, std::int64_t m, std::int64_t rows, std::int64_t cg,
@@ -752,8 +765,7 @@ class ConvKernel final : public Kernel {
     const std::int64_t mg = m / group_;
     const std::int64_t rows = cg * w_.kernel_size();  // GEMM depth
     const std::int64_t cols = w_.out_size();
-    const bool pointwise = w_.kernel_size() == 1 && w_.in == w_.out &&
-                           w_.pad_begin == std::array<std::int64_t, kMaxSpatial>{};
+    const bool pointwise = Pointwise();
     const std::int64_t in_plane = w_.in_size();
     if constexpr (std::is_same_v<T, float>) {
       if (PackedSgemm::Available() && cols < kNarrowColumns &&
@@ -767,9 +779,7 @@ class ConvKernel final : public Kernel {
           for (std::int64_t g = 0; g < group_; ++g) {
             const float* xg = x + (b * group_ + g) * cg * in_plane;
             const std::int64_t first = b * m + g * mg;  // the group's first output channel
-            Epilogue epilogue{bias == nullptr ? nullptr : bias + g * mg, nullptr, relu_};
-            if (!scale_.empty()) epilogue.row_scale = scale_.data() + g * mg;
-            if (!shift_.empty()) epilogue.row_shift = shift_.data() + g * mg;
+            Epilogue epilogue = GroupEpilogue(bias, g, mg);
             if (addend != nullptr) {
               epilogue.addend = addend + first * cols;
               epilogue.addend_ld = cols;
