@@ -426,30 +426,83 @@ constexpr std::array<std::array<ChannelTileFn, 12>, 4> kChannelTiles = {
     ChannelTilesOf<3>(std::make_index_sequence<12>()),
     ChannelTilesOf<4>(std::make_index_sequence<12>())};
 
+// rows[r] = channel r of the 16 positions from `first`, for r < 4 (kChannelGroup floats a
+// position): 16 loads of four channels each, then a 4 x 4 transpose within every 128-bit lane.
+__attribute__((target("avx512f"))) inline void LoadFourChannels(const float* first,
+                                                                __m512 rows[4]) {
+  __m512 z[4];
+#pragma GCC unroll 4
+  for (int a = 0; a < 4; ++a) {
+    // lane l of z[a] is position 4 l + a
+    z[a] = _mm512_zextps128_ps512(_mm_loadu_ps(first + a * kChannelGroup));
+    z[a] = _mm512_insertf32x4(z[a], _mm_loadu_ps(first + (4 + a) * kChannelGroup), 1);
+    z[a] = _mm512_insertf32x4(z[a], _mm_loadu_ps(first + (8 + a) * kChannelGroup), 2);
+    z[a] = _mm512_insertf32x4(z[a], _mm_loadu_ps(first + (12 + a) * kChannelGroup), 3);
+  }
+  const __m512 t0 = _mm512_maskz_unpacklo_ps(0xFFFF, z[0], z[1]);
+  const __m512 t1 = _mm512_maskz_unpackhi_ps(0xFFFF, z[0], z[1]);
+  const __m512 t2 = _mm512_maskz_unpacklo_ps(0xFFFF, z[2], z[3]);
+  const __m512 t3 = _mm512_maskz_unpackhi_ps(0xFFFF, z[2], z[3]);
+  rows[0] = _mm512_maskz_shuffle_ps(0xFFFF, t0, t2, 0x44);
+  rows[1] = _mm512_maskz_shuffle_ps(0xFFFF, t0, t2, 0xEE);
+  rows[2] = _mm512_maskz_shuffle_ps(0xFFFF, t1, t3, 0x44);
+  rows[3] = _mm512_maskz_shuffle_ps(0xFFFF, t1, t3, 0xEE);
+}
+
+// C row i's 32 columns from q = [v0 v1] with the epilogue, under the masks.
+__attribute__((target("avx512f"))) inline void StoreBandRow(const Epilogue& t, std::int64_t i,
+                                                            std::int64_t q, __mmask16 m0,
+                                                            __mmask16 m1, __m512 v0, __m512 v1,
+                                                            float* c, std::int64_t ldc) {
+  RowSteps512(t, i, v0, v1);
+  FinalSteps512(t, t.addend == nullptr ? nullptr : t.addend + i * t.addend_ld, m0, m1, v0, v1);
+  _mm512_mask_storeu_ps(c + i * ldc + q, m0, v0);
+  _mm512_mask_storeu_ps(c + i * ldc + q + 16, m1, v1);
+}
+
+// The rows of C that StoreChannelBand writes in one pass over a band. Each C row (and residual
+// row) is a stream of its own, and the hardware prefetcher follows a few at once. ResNet-18 at
+// 480x640, paired against all 64 rows per 32 columns as before: 4 rows 0.924 and 0.930 with
+// gathers; with the transposes 8, 16, 32 and 64 rows 0.95 of 4 rows, within 0.5 % of each other.
+constexpr std::int64_t kStoreRows = 16;
+
 // C rows [0, lanes) at columns [0, count) = a band's raw sums (position-major, kChannelGroup
-// floats a position) with the epilogue, 32 columns at a time as TilePadded512 stores them, each
-// row's 32 floats gathered from the band. (16 x 16 transposes in registers instead, through an
-// L1 buffer, were 1 to 15 % slower on this CPU, 15 % on lerobot's stem.)
+// floats a position) with the epilogue, 32 columns at a time as TilePadded512 stores them: four
+// rows at a time transposed out of the band, and a last short block of columns gathered. (Whole
+// 16 x 16 transposes through an L1 buffer were 1 to 15 % slower than gathers; these 4 x 4 ones,
+// which need no buffer, made ResNet-18 3 % faster than gathers.)
 __attribute__((target("avx512f"))) void StoreChannelBand(const float* raw, std::int64_t lanes,
                                                          std::int64_t count, const Epilogue& e,
                                                          float* c, std::int64_t ldc) {
   const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   const __m512i across = _mm512_mullo_epi32(iota, _mm512_set1_epi32(kChannelGroup));
-  for (std::int64_t q = 0; q < count; q += kCols512) {
-    const std::int64_t len = std::min(kCols512, count - q);
-    const std::uint32_t mask = len >= 32 ? 0xFFFFFFFFu : (1u << len) - 1u;
-    const __mmask16 m0 = static_cast<__mmask16>(mask), m1 = static_cast<__mmask16>(mask >> 16);
-    const Epilogue t = AtTile(e, 0, q);
-    const float* first = raw + q * kChannelGroup;
-    for (std::int64_t i = 0; i < lanes; ++i) {
-      __m512 v0 = _mm512_mask_i32gather_ps(_mm512_setzero_ps(), m0, across, first + i, 4);
-      __m512 v1 = len <= 16 ? _mm512_setzero_ps()
-                            : _mm512_mask_i32gather_ps(_mm512_setzero_ps(), m1, across,
-                                                       first + 16 * kChannelGroup + i, 4);
-      RowSteps512(t, i, v0, v1);
-      FinalSteps512(t, t.addend == nullptr ? nullptr : t.addend + i * t.addend_ld, m0, m1, v0, v1);
-      _mm512_mask_storeu_ps(c + i * ldc + q, m0, v0);
-      _mm512_mask_storeu_ps(c + i * ldc + q + 16, m1, v1);
+  for (std::int64_t r0 = 0; r0 < lanes; r0 += kStoreRows) {
+    const std::int64_t r1 = std::min(lanes, r0 + kStoreRows);
+    for (std::int64_t q = 0; q < count; q += kCols512) {
+      const std::int64_t len = std::min(kCols512, count - q);
+      const Epilogue t = AtTile(e, 0, q);
+      const float* first = raw + q * kChannelGroup;
+      if (len == kCols512) {
+        // (channels past `lanes` are read from the band's 64 and never stored)
+        for (std::int64_t i0 = r0; i0 < r1; i0 += 4) {
+          __m512 low[4], high[4];
+          LoadFourChannels(first + i0, low);
+          LoadFourChannels(first + 16 * kChannelGroup + i0, high);
+          for (std::int64_t i = i0; i < std::min(r1, i0 + 4); ++i) {
+            StoreBandRow(t, i, q, 0xFFFF, 0xFFFF, low[i - i0], high[i - i0], c, ldc);
+          }
+        }
+        continue;
+      }
+      const std::uint32_t mask = (1u << len) - 1u;
+      const __mmask16 m0 = static_cast<__mmask16>(mask), m1 = static_cast<__mmask16>(mask >> 16);
+      for (std::int64_t i = r0; i < r1; ++i) {
+        const __m512 v0 = _mm512_mask_i32gather_ps(_mm512_setzero_ps(), m0, across, first + i, 4);
+        const __m512 v1 = len <= 16 ? _mm512_setzero_ps()
+                                    : _mm512_mask_i32gather_ps(_mm512_setzero_ps(), m1, across,
+                                                               first + 16 * kChannelGroup + i, 4);
+        StoreBandRow(t, i, q, m0, m1, v0, v1, c, ldc);
+      }
     }
   }
 }
