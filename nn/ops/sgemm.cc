@@ -29,6 +29,7 @@ constexpr std::int64_t kCols512 = 32;
 constexpr std::int64_t kChannelGroup = 64;
 constexpr std::int64_t kChannelDepth = 1024;
 constexpr std::int64_t kChannelBand = 1024;
+constexpr std::int64_t kChannelPrefetch = 32;  // floats ahead of a tile's first position
 // L1 data cache per core (AMD Zen 4 and 5, Intel since Ice Lake: 48 KiB).
 constexpr std::int64_t kL1Bytes = 48 * 1024;
 
@@ -394,6 +395,12 @@ __attribute__((target("avx512f"))) void ChannelTile(const float* w, const float*
   }
   for (std::int64_t p = 0; p < k; ++p, w += step) {
     const float* row = x + offsets[p];
+    // The input line two or three tiles ahead on this row. A strided convolution reads each of
+    // its phase planes' rows for fewer output rows than a stride-1 one reads its input's, so more
+    // of them come from L3; ahead of time they cost no wait. Paired in one process: ResNet-18's
+    // strided conv1s 0.69 to 0.77 (layer 2) and 0.86 to 0.95 (layer 3), its 7x7 stem 0.97, its
+    // stride-1 convolutions within 1 %; 64 or 96 floats ahead did about the same.
+    _mm_prefetch(reinterpret_cast<const char*>(row + kChannelPrefetch), _MM_HINT_T0);
     __m512 weight[NB];
 #pragma GCC unroll 4
     for (int o = 0; o < NB; ++o) weight[o] = _mm512_loadu_ps(w + o * 16);
