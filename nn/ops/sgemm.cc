@@ -30,6 +30,8 @@ constexpr std::int64_t kChannelGroup = 64;
 constexpr std::int64_t kChannelDepth = 1024;
 constexpr std::int64_t kChannelBand = 1024;
 constexpr std::int64_t kChannelPrefetch = 32;  // floats ahead of a tile's first position
+// The bytes of RightPackedSgemm's B that one pass over A's row panels reads (half of a 1 MiB L2).
+constexpr std::int64_t kRightBlockBytes = 256 * 1024;
 // L1 data cache per core (AMD Zen 4 and 5, Intel since Ice Lake: 48 KiB).
 constexpr std::int64_t kL1Bytes = 48 * 1024;
 
@@ -731,14 +733,24 @@ void RightPackedSgemm::Multiply(const float* a, std::int64_t m, std::int64_t lda
   const std::int64_t rows = wide_ ? kRows512 : kRows;
   const std::int64_t width = wide_ ? kCols512 : kCols;
   const auto tile = wide_ ? &Tile512 : &Tile;
-  for (std::int64_t i0 = 0; i0 < m; i0 += rows) {
-    // Rows past m repeat the last one: read, never stored.
-    const float* a_rows[kRows512];
-    for (std::int64_t i = 0; i < rows; ++i) a_rows[i] = a + std::min(i0 + i, m - 1) * lda;
-    for (std::int64_t j0 = 0, strip = 0; j0 < n_; j0 += width, ++strip) {
-      const Epilogue e = AtTile(epilogue, i0, j0);
-      tile(a_rows, 1, packed_.data() + strip * k_ * width, k_, e, c + i0 * ldc + j0, ldc,
-           std::min(rows, m - i0), std::min(width, n_ - j0));
+  // B's columns a block at a time, every row panel of A across one block before the next: the
+  // block stays in L2 while A's panels pass it. Panel by panel across all of B, as before, read
+  // the whole of B (6.5 MB for lerobot's ACT's 512 x 3200 feed-forward weight) from L3 for
+  // every 8 rows. Paired in one process: lerobot's ACT at 240x320 0.955, at 480x640 0.965;
+  // blocks of 512 or 768 KiB the same.
+  const std::int64_t block =
+      std::max(width, kRightBlockBytes / (std::max<std::int64_t>(k_, 1) * 4) / width * width);
+  for (std::int64_t b0 = 0; b0 < n_; b0 += block) {
+    const std::int64_t b1 = std::min(n_, b0 + block);
+    for (std::int64_t i0 = 0; i0 < m; i0 += rows) {
+      // Rows past m repeat the last one: read, never stored.
+      const float* a_rows[kRows512];
+      for (std::int64_t i = 0; i < rows; ++i) a_rows[i] = a + std::min(i0 + i, m - 1) * lda;
+      for (std::int64_t j0 = b0; j0 < b1; j0 += width) {
+        const Epilogue e = AtTile(epilogue, i0, j0);
+        tile(a_rows, 1, packed_.data() + j0 / width * k_ * width, k_, e, c + i0 * ldc + j0, ldc,
+             std::min(rows, m - i0), std::min(width, n_ - j0));
+      }
     }
   }
 #else

@@ -58,8 +58,11 @@ void ExpectProduct(const std::vector<float>& c, std::int64_t m, std::int64_t k, 
   }
 }
 
+// The last one is deep enough that RightPackedSgemm takes B's 100 columns a strip at a time (32
+// columns on AVX-512, 16 on AVX2), the last one partial.
 const std::vector<std::array<std::int64_t, 3>> kSizes = {
-    {7, 5, 19}, {1, 1, 1}, {12, 33, 32}, {6, 0, 3}, {65, 128, 256}, {50, 256, 14}, {16, 75, 96}};
+    {7, 5, 19},     {1, 1, 1},     {12, 33, 32}, {6, 0, 3},
+    {65, 128, 256}, {50, 256, 14}, {16, 75, 96}, {20, 2100, 100}};
 
 TEST(PackedSgemmTest, LeftPackedMatchesANaiveProductWithEachEpilogue) {
   if (!PackedSgemm::Available()) GTEST_SKIP() << "this CPU has no AVX2/FMA";
@@ -110,7 +113,7 @@ TEST(PackedSgemmTest, RightPackedMatchesANaiveProductWithEachEpilogue) {
 
 // Each element is one k-ordered chain of FMAs whatever the tile, so both products give the same
 // bits on every SIMD kernel path: AVX2's 6 x 16 tile, AVX-512's 8 x 32 and its shorter tiles for a
-// last panel of 1 to 7 rows (the sizes' m leave 7, 1, 4, 1, 2 and 0).
+// last panel of 1 to 7 rows (the sizes' m leave 7, 1, 4, 1, 2, 0 and 4).
 TEST(PackedSgemmTest, EveryKernelPathGivesTheSameBits) {
   if (!PackedSgemm::Available()) GTEST_SKIP() << "this CPU has no AVX2/FMA";
   const rsim::testing::KernelPathGuard restore;  // the path this test found
