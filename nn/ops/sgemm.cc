@@ -32,8 +32,6 @@ constexpr std::int64_t kChannelBand = 1024;
 constexpr std::int64_t kChannelPrefetch = 32;  // floats ahead of a tile's first position
 // The bytes of RightPackedSgemm's B that one pass over A's row panels reads (half of a 1 MiB L2).
 constexpr std::int64_t kRightBlockBytes = 256 * 1024;
-// L1 data cache per core (AMD Zen 4 and 5, Intel since Ice Lake: 48 KiB).
-constexpr std::int64_t kL1Bytes = 48 * 1024;
 
 bool HasAvx512() {
 #ifdef RSIM_SGEMM_AVX2
@@ -386,7 +384,7 @@ __attribute__((target("avx512f"))) void TilePadded512(const float* a, const Padd
 template <int NB, int P>
 __attribute__((target("avx512f"))) void ChannelTile(const float* w, const float* x,
                                                     const std::int32_t* offsets, std::int64_t k,
-                                                    std::int64_t step, float* raw, bool resume) {
+                                                    float* raw, bool resume) {
   __m512 acc[P][NB];
 #pragma GCC unroll 12
   for (int j = 0; j < P; ++j) {
@@ -395,13 +393,14 @@ __attribute__((target("avx512f"))) void ChannelTile(const float* w, const float*
       acc[j][o] = resume ? _mm512_loadu_ps(raw + j * kChannelGroup + o * 16) : _mm512_setzero_ps();
     }
   }
-  for (std::int64_t p = 0; p < k; ++p, w += step) {
+  for (std::int64_t p = 0; p < k; ++p, w += NB * 16) {
     const float* row = x + offsets[p];
-    // The input line two or three tiles ahead on this row. A strided convolution reads each of
-    // its phase planes' rows for fewer output rows than a stride-1 one reads its input's, so more
-    // of them come from L3; ahead of time they cost no wait. Paired in one process: ResNet-18's
-    // strided conv1s 0.69 to 0.77 (layer 2) and 0.86 to 0.95 (layer 3), its 7x7 stem 0.97, its
-    // stride-1 convolutions within 1 %; 64 or 96 floats ahead did about the same.
+    // The input line 32 floats (three to five tiles) ahead on this row. A strided convolution
+    // reads each row of its phase planes for fewer output rows than a stride-1 one reads its
+    // input's, so more of them come from L3; asked for ahead they cost no wait. Paired in one
+    // process (with 64-channel groups still split into halves): ResNet-18's strided conv1s 0.69
+    // to 0.77 (layer 2) and 0.86 to 0.95 (layer 3), its 7x7 stem 0.97, its stride-1
+    // convolutions within 1 %; 64 or 96 floats ahead did about the same.
     _mm_prefetch(reinterpret_cast<const char*>(row + kChannelPrefetch), _MM_HINT_T0);
     __m512 weight[NB];
 #pragma GCC unroll 4
@@ -421,7 +420,7 @@ __attribute__((target("avx512f"))) void ChannelTile(const float* w, const float*
 }
 
 using ChannelTileFn = void (*)(const float*, const float*, const std::int32_t*, std::int64_t,
-                               std::int64_t, float*, bool);
+                               float*, bool);
 template <int NB, std::size_t... P>
 constexpr std::array<ChannelTileFn, sizeof...(P)> ChannelTilesOf(std::index_sequence<P...>) {
   return {&ChannelTile<NB, static_cast<int>(P) + 1>...};
@@ -656,18 +655,12 @@ void ChannelTiledConv::Multiply(const PaddedRowsB& b, const Epilogue& epilogue, 
   for (std::int64_t g0 = 0; g0 < m_; g0 += kChannelGroup) {
     const std::int64_t lanes = std::min(kChannelGroup, m_ - g0);
     const std::int64_t vectors = (lanes + 15) / 16;
-    // A full group runs as two halves of 32 channels by 12 positions where its block of weights
-    // is larger than L1 (they stream from L2 for every tile, and a 12-position tile uses each
-    // weight vector twice as often) and a row holds two such tiles. Paired in one process on
-    // ResNet-18 at 480x640: the strided conv1s of layers 2 and 3 ran 3 to 10 % faster, the other
-    // 3x3 convolutions within 1.5 %, the whole network 4 to 9 % faster. Halves everywhere made
-    // layer 4 (rows of 20) 4 to 6 % slower and the stem (37 KiB of weights) no faster.
-    const bool halves = vectors == 4 && b.out_w >= 2 * kChannelTilePositionsOf[1] &&
-                        std::min(kChannelDepth, k_) * kChannelGroup * 4 > kL1Bytes;
-    const std::int64_t tile_vectors = halves ? 2 : vectors;
-    const auto& tiles = kChannelTiles[static_cast<std::size_t>(tile_vectors - 1)];
+    // (A full group ran as two halves of 32 channels by 12 positions over wide rows where its
+    // weights stream from L2, until the tiles prefetched their input: since then halves made
+    // ResNet-18's 3x3 convolutions 3 to 7 % slower, the whole network 3.6 %.)
+    const auto& tiles = kChannelTiles[static_cast<std::size_t>(vectors - 1)];
     const std::int64_t tile_positions =
-        kChannelTilePositionsOf[static_cast<std::size_t>(tile_vectors - 1)];
+        kChannelTilePositionsOf[static_cast<std::size_t>(vectors - 1)];
     const float* w = Aligned64(packed_.data()) + g0 * k_;  // earlier groups: kChannelGroup lanes
     // A row's tiles: full ones and a shorter last one, or, where that one would have under half
     // the positions (fewer accumulators than the FMA latency wants), all of about equal size:
@@ -682,15 +675,12 @@ void ChannelTiledConv::Multiply(const PaddedRowsB& b, const Epilogue& epilogue, 
       for (std::int64_t p0 = 0; p0 == 0 || p0 < k_; p0 += kChannelDepth) {
         const std::int64_t depth = std::min(kChannelDepth, k_ - p0);
         for (std::int64_t oh = 0; oh < rows; ++oh) {
-          for (std::int64_t half = 0; half < (halves ? 2 : 1); ++half) {
-            for (std::int64_t t = 0, ow = 0, positions = 0; t < row_tiles; ++t, ow += positions) {
-              positions = even ? b.out_w / row_tiles + (t < b.out_w % row_tiles ? 1 : 0)
-                               : std::min(tile_positions, b.out_w - ow);
-              tiles[static_cast<std::size_t>(positions - 1)](
-                  w + p0 * vectors * 16 + half * 32, b.padded + (oh0 + oh) * b.pitch + ow,
-                  b.offsets + p0, depth, vectors * 16,
-                  raw + (oh * b.out_w + ow) * kChannelGroup + half * 32, p0 > 0);
-            }
+          for (std::int64_t t = 0, ow = 0, positions = 0; t < row_tiles; ++t, ow += positions) {
+            positions = even ? b.out_w / row_tiles + (t < b.out_w % row_tiles ? 1 : 0)
+                             : std::min(tile_positions, b.out_w - ow);
+            tiles[static_cast<std::size_t>(positions - 1)](
+                w + p0 * vectors * 16, b.padded + (oh0 + oh) * b.pitch + ow, b.offsets + p0, depth,
+                raw + (oh * b.out_w + ow) * kChannelGroup, p0 > 0);
           }
         }
       }

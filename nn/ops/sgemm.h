@@ -112,8 +112,7 @@ class PackedSgemm {
 
 // A convolution's product on the AVX-512 path with the output channels across the vector lanes
 // (a direct convolution). A register tile is 6 output positions of one row by 64 channels (24
-// accumulators; a last group of 48, 32 or 16 channels takes 8, 12 or 12 positions, and a group
-// whose weights stream from L2 runs as two halves of 32 by 12 over wide rows): per tap it
+// accumulators; a last group of 48, 32 or 16 channels takes 8, 12 or 12 positions): per tap it
 // loads the weight's channels as vectors and broadcasts each position's input, read in place
 // from the padded (phase) planes as PaddedRowsB says, so no position past a row's end is
 // computed. The raw sums of a band of output rows wait in a scratch buffer, position-major (k in
