@@ -37,25 +37,51 @@ void CopyReshaped(const Tensor& x, std::span<const std::int64_t> shape, Tensor& 
   if (!in_place && x.bytes() > 0) std::memcpy(y.raw(), x.raw(), x.bytes());
 }
 
+// dst [rows][cols] = from[r + c * stride]: a transpose whose input runs along dst's rows, in
+// 16 x 16 blocks so that a block's 16 input lines and 16 output lines stay in L1. Element by
+// element down each output row read a new line for every element: attention's K^T ([302, 8, 64]
+// to [8, 64, 302] in lerobot's ACT at 480x640) took 0.26 ms, where the copy is 0.6 MB.
+template <typename E>
+void TransposeBlocked(const E* from, std::int64_t rows, std::int64_t cols, std::int64_t stride,
+                      E* dst) {
+  constexpr std::int64_t kBlock = 16;
+  for (std::int64_t r0 = 0; r0 < rows; r0 += kBlock) {
+    const std::int64_t r1 = std::min(rows, r0 + kBlock);
+    for (std::int64_t c0 = 0; c0 < cols; c0 += kBlock) {
+      const std::int64_t c1 = std::min(cols, c0 + kBlock);
+      for (std::int64_t r = r0; r < r1; ++r) {
+        for (std::int64_t c = c0; c < c1; ++c) dst[r * cols + c] = from[r + c * stride];
+      }
+    }
+  }
+}
+
 // StridedCopy for elements of type E (an unsigned integer of the element's size): typed loops
 // the compiler unrolls and vectorises, where a memcpy per element or per run of 16 floats (an
-// attention head's transpose) was a library call each.
+// attention head's transpose) was a library call each. Where the last dimension is strided and
+// the one before it is contiguous in the input, the last two go as one blocked transpose.
 template <typename E>
 void StridedCopyOf(const E* src, std::int64_t base, std::span<const std::int64_t> shape,
                    std::span<const std::int64_t> strides, E* dst) {
   std::array<std::int64_t, kMaxRank> counter{};
-  const std::size_t last = shape.size() - 1;
+  std::size_t last = shape.size() - 1;
   const std::int64_t inner = shape[last];
   const std::int64_t inner_stride = strides[last];
+  const bool transpose = last > 0 && inner_stride != 1 && strides[last - 1] == 1;
   std::int64_t offset = base;
+  if (transpose) --last;  // the loop below steps the dimensions before the transposed pair
   while (true) {
     const E* from = src + offset;
-    if (inner_stride == 1) {
+    if (transpose) {
+      TransposeBlocked(from, shape[last], inner, inner_stride, dst);
+      dst += shape[last] * inner;
+    } else if (inner_stride == 1) {
       for (std::int64_t j = 0; j < inner; ++j) dst[j] = from[j];
+      dst += inner;
     } else {
       for (std::int64_t j = 0; j < inner; ++j) dst[j] = from[j * inner_stride];
+      dst += inner;
     }
-    dst += inner;
     std::size_t d = last;
     while (true) {
       if (d == 0) return;

@@ -219,6 +219,42 @@ TEST(ExecutorTest, BroadcastsLikeNumpy) {
                     HasSubstr("shapes [2, 3] and [3, 2] do not broadcast")));
 }
 
+// Every permutation of a [37, 3, 21] input, against the index arithmetic: three of them take
+// StridedCopy's blocked transpose (the last output dimension strided in the input, the one
+// before it contiguous), with blocks of 16 left partial in both directions.
+TEST(ExecutorTest, TransposeGivesEveryPermutation) {
+  const std::vector<std::int64_t> shape = {37, 3, 21};
+  std::vector<float> xv(37 * 3 * 21);
+  for (std::size_t i = 0; i < xv.size(); ++i) xv[i] = static_cast<float>(i);
+  const Tensor x = Tensor::From<float>(shape, std::span<const float>(xv));
+  std::vector<std::int64_t> perm = {0, 1, 2};
+  do {
+    GraphBuilder b;
+    b.Input("x", onnx::TensorProto::FLOAT, shape).Output("y");
+    GraphBuilder::SetInts(b.Node("Transpose", {"x"}, {"y"}), "perm", perm);
+    const Model model = b.Build("test.onnx");
+    Executor executor(model);
+    const Tensor y = executor.Run({{"x", x}}).at("y");
+    const std::vector<std::int64_t> want_shape = {shape[static_cast<std::size_t>(perm[0])],
+                                                  shape[static_cast<std::size_t>(perm[1])],
+                                                  shape[static_cast<std::size_t>(perm[2])]};
+    ASSERT_EQ(y.shape(), want_shape) << "perm " << perm[0] << perm[1] << perm[2];
+    std::int64_t o = 0;
+    std::array<std::int64_t, 3> at{};
+    for (at[0] = 0; at[0] < want_shape[0]; ++at[0]) {
+      for (at[1] = 0; at[1] < want_shape[1]; ++at[1]) {
+        for (at[2] = 0; at[2] < want_shape[2]; ++at[2], ++o) {
+          std::array<std::int64_t, 3> in{};
+          for (std::size_t d = 0; d < 3; ++d) in[static_cast<std::size_t>(perm[d])] = at[d];
+          const std::int64_t i = (in[0] * 3 + in[1]) * 21 + in[2];
+          ASSERT_EQ(y.data<float>()[o], static_cast<float>(i))
+              << "perm " << perm[0] << perm[1] << perm[2] << " at output " << o;
+        }
+      }
+    }
+  } while (std::next_permutation(perm.begin(), perm.end()));
+}
+
 TEST(ExecutorTest, BatchedMatMulBroadcastsBatchDimensions) {
   GraphBuilder b;
   b.Input("a", onnx::TensorProto::FLOAT, {2, 1, 3, 4})
