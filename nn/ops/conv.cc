@@ -464,7 +464,7 @@ class ConvKernel final : public Kernel {
       for (std::int64_t g = 0; g < group_; ++g) {
         const float* xg = x + (b * group_ + g) * cg * w_.in_size();
         Epilogue epilogue = GroupEpilogue(bias, g, mg);
-        if (product != Product::kStrips) FillPadded(xg, cg);
+        if (ReadsPadded(product)) FillPadded(xg, cg);
         float* yg = y + (b * m + g * mg) * pooled_plane;
         // band_ holds the convolution's rows [base, done); rows [0, pooled) are pooled
         std::int64_t base = 0, done = 0, pooled = 0;
@@ -522,8 +522,8 @@ class ConvKernel final : public Kernel {
   //   at 480x640, lerobot's ResNet-18 spent a sixth of layer 1's time there. A strided window
   //   reads its input's phase planes (PreparePadded): a stride-2 convolution over a small
   //   output, as act-aloha's stem and head have, spent more time gathering strips than
-  //   multiplying. A strided 1x1 window keeps its strips (its B rows, one per input channel, are
-  //   as many streams through memory: 10 % slower on lerobot's downsampling convolutions).
+  //   multiplying. A strided 1x1 window does not (its B rows, one per input channel, are as many
+  //   streams through memory: 10 % slower on lerobot's downsampling convolutions than strips).
   // - kPaddedRows, for fewer than 32 channels, computes the padded grid's extra columns and
   //   drops them: taken while that is at most 5 % more tiles.
   // - kChannelTiles (ChannelTiledConv: the output channels across the vector, no extra columns)
@@ -534,7 +534,16 @@ class ConvKernel final : public Kernel {
   //   neighbours), where the whole ResNet-18 ran 1 to 6 % faster and lerobot's ACT at 240x320
   //   12 %. Act-aloha's 16-channel stem, one vector of channels a tile, ran 25 % slower than on
   //   padded rows: it keeps them.
-  enum class Product { kStrips, kPaddedRows, kChannelTiles };
+  // - kInPlaceTiles: the channel tiles reading an unpadded window's input where it is, at a
+  //   column step of 1 or 2, with no copy at all; for 32 channels or more but not for a 1x1
+  //   unit-stride window (one 512-channel input projection ran 2 % faster on its strips, a
+  //   64-channel one 7 % slower). ResNet's strided 1x1 downsampling convolutions ran 1.18, 1.09
+  //   and 1.17 times as long on their strips, paired in one process (layers 2, 3 and 4); those
+  //   strips are why a strided 1x1 window takes no phase planes.
+  enum class Product { kStrips, kPaddedRows, kChannelTiles, kInPlaceTiles };
+  static bool ReadsPadded(Product product) {
+    return product == Product::kPaddedRows || product == Product::kChannelTiles;
+  }
   Product ChooseProduct(bool pointwise, std::int64_t rows, std::int64_t mg) const {
     if (pointwise || !ChannelTiledConv::Available()) return Product::kStrips;
     if (w_.in[0] != 1 || w_.kernel[0] != 1 || w_.pad_begin[0] != 0 || w_.pad_end[0] != 0) {
@@ -545,6 +554,9 @@ class ConvKernel final : public Kernel {
     if (rows / w_.kernel_size() * phases.count * phases.plane() >= (std::int64_t{1} << 31) - 64) {
       return Product::kStrips;
     }
+    const bool unpadded =
+        w_.pad_begin[1] == 0 && w_.pad_begin[2] == 0 && w_.pad_end[1] == 0 && w_.pad_end[2] == 0;
+    if (unpadded && w_.stride[2] <= 2 && mg >= 32) return Product::kInPlaceTiles;
     const bool strided = w_.stride[1] != 1 || w_.stride[2] != 1;
     if (w_.kernel_size() == 1 && strided) return Product::kStrips;
     const std::int64_t strips = (w_.out[1] * w_.out[2] + 31) / 32;
@@ -605,6 +617,23 @@ class ConvKernel final : public Kernel {
     }
   }
 
+  // B's row offsets into one group's cg unpadded input planes for kInPlaceTiles: tap (kh, kw)
+  // of channel c at c's plane, row kh d1 and column kw d2; an output row is stride[1] input
+  // rows further on.
+  void PrepareInPlace(std::int64_t cg) {
+    const std::int64_t in_w = w_.in[2];
+    pitch_ = w_.stride[1] * in_w;
+    offsets_.clear();
+    for (std::int64_t c = 0; c < cg; ++c) {
+      for (std::int64_t i = 0; i < w_.kernel[1]; ++i) {
+        for (std::int64_t j = 0; j < w_.kernel[2]; ++j) {
+          offsets_.push_back(static_cast<std::int32_t>(
+              c * w_.in_size() + i * w_.dilation[1] * in_w + j * w_.dilation[2]));
+        }
+      }
+    }
+  }
+
   // Copies one group's cg input planes into the interiors of the phase planes a tap reads.
   void FillPadded(const float* x, std::int64_t cg) {
     const std::int64_t in_h = w_.in[1], in_w = w_.in[2];
@@ -657,7 +686,7 @@ class ConvKernel final : public Kernel {
   Product PreparePacked(const float* weight, std::int64_t m, std::int64_t rows, std::int64_t cg,
                         bool pointwise) {
     const Product product = ChooseProduct(pointwise, rows, m / group_);
-    if (product == Product::kChannelTiles) {
+    if (product == Product::kChannelTiles || product == Product::kInPlaceTiles) {
       if (!packed_at_load_ || channel_packs_.empty()) PackChannels(weight, m, rows);
       packs_.clear();
     } else {
@@ -666,7 +695,8 @@ class ConvKernel final : public Kernel {
     }
     transposed_packs_.clear();
     ResolveTaps(w_, taps_);
-    if (product != Product::kStrips) PreparePadded(cg);
+    if (ReadsPadded(product)) PreparePadded(cg);
+    if (product == Product::kInPlaceTiles) PrepareInPlace(cg);
     return product;
   }
 
@@ -680,7 +710,12 @@ class ConvKernel final : public Kernel {
     const std::size_t gi = static_cast<std::size_t>(g);
     Epilogue at = e;
     if (at.addend != nullptr) at.addend += j0;
-    if (product != Product::kStrips) {
+    if (product == Product::kInPlaceTiles) {
+      const std::int64_t out_w = w_.out[2];
+      const PaddedRowsB b{
+          xg + j0 / out_w * pitch_, offsets_.data(), pitch_, count / out_w, out_w, w_.stride[2]};
+      channel_packs_[gi].Multiply(b, at, c, ldc, strip_);
+    } else if (product != Product::kStrips) {
       const std::int64_t out_w = w_.out[2];
       const PaddedRowsB b{padded_.data() + j0 / out_w * pitch_, offsets_.data(), pitch_,
                           count / out_w, out_w};
@@ -785,7 +820,7 @@ class ConvKernel final : public Kernel {
               epilogue.addend_ld = cols;
               epilogue.addend_first = residual_first_;
             }
-            if (product != Product::kStrips) FillPadded(xg, cg);
+            if (ReadsPadded(product)) FillPadded(xg, cg);
             MultiplyColumns(product, g, xg, 0, cols, epilogue, y + first * cols, cols, pointwise,
                             rows, cols);
           }

@@ -380,8 +380,8 @@ __attribute__((target("avx512f"))) void TilePadded512(const float* a, const Padd
 }
 
 // raw [P][kChannelGroup] = (resume ? raw : 0) + the tile's P positions of B times W [k][NB * 16]:
-// B's row p at the tile's positions is x[offsets[p]], x[offsets[p] + 1], ...
-template <int NB, int P>
+// B's row p at the tile's positions is x[offsets[p]], x[offsets[p] + S], x[offsets[p] + 2 S], ...
+template <int NB, int P, int S>
 __attribute__((target("avx512f"))) void ChannelTile(const float* w, const float* x,
                                                     const std::int32_t* offsets, std::int64_t k,
                                                     float* raw, bool resume) {
@@ -407,7 +407,7 @@ __attribute__((target("avx512f"))) void ChannelTile(const float* w, const float*
     for (int o = 0; o < NB; ++o) weight[o] = _mm512_loadu_ps(w + o * 16);
 #pragma GCC unroll 12
     for (int j = 0; j < P; ++j) {
-      const __m512 s = _mm512_set1_ps(row[j]);
+      const __m512 s = _mm512_set1_ps(row[j * S]);
 #pragma GCC unroll 4
       for (int o = 0; o < NB; ++o) acc[j][o] = _mm512_fmadd_ps(s, weight[o], acc[j][o]);
     }
@@ -421,18 +421,22 @@ __attribute__((target("avx512f"))) void ChannelTile(const float* w, const float*
 
 using ChannelTileFn = void (*)(const float*, const float*, const std::int32_t*, std::int64_t,
                                float*, bool);
-template <int NB, std::size_t... P>
+template <int NB, int S, std::size_t... P>
 constexpr std::array<ChannelTileFn, sizeof...(P)> ChannelTilesOf(std::index_sequence<P...>) {
-  return {&ChannelTile<NB, static_cast<int>(P) + 1>...};
+  return {&ChannelTile<NB, static_cast<int>(P) + 1, S>...};
 }
 // [vectors - 1][positions - 1], and the tile's positions by its vectors: at least 12
 // accumulators (FMA latency) and at most 24
 constexpr std::array<std::int64_t, 4> kChannelTilePositionsOf = {12, 12, 8, 6};
-constexpr std::array<std::array<ChannelTileFn, 12>, 4> kChannelTiles = {
-    ChannelTilesOf<1>(std::make_index_sequence<12>()),
-    ChannelTilesOf<2>(std::make_index_sequence<12>()),
-    ChannelTilesOf<3>(std::make_index_sequence<12>()),
-    ChannelTilesOf<4>(std::make_index_sequence<12>())};
+// [step - 1][vectors - 1][positions - 1]: a row's positions 1 or 2 floats apart
+template <int S>
+constexpr std::array<std::array<ChannelTileFn, 12>, 4> kChannelTilesOf = {
+    ChannelTilesOf<1, S>(std::make_index_sequence<12>()),
+    ChannelTilesOf<2, S>(std::make_index_sequence<12>()),
+    ChannelTilesOf<3, S>(std::make_index_sequence<12>()),
+    ChannelTilesOf<4, S>(std::make_index_sequence<12>())};
+constexpr std::array<std::array<std::array<ChannelTileFn, 12>, 4>, 2> kChannelTiles = {
+    kChannelTilesOf<1>, kChannelTilesOf<2>};
 
 // rows[r] = channel r of the 16 positions from `first`, for r < 4 (kChannelGroup floats a
 // position): 16 loads of four channels each, then a 4 x 4 transpose within every 128-bit lane.
@@ -658,7 +662,8 @@ void ChannelTiledConv::Multiply(const PaddedRowsB& b, const Epilogue& epilogue, 
     // (A full group ran as two halves of 32 channels by 12 positions over wide rows where its
     // weights stream from L2, until the tiles prefetched their input: since then halves made
     // ResNet-18's 3x3 convolutions 3 to 7 % slower, the whole network 3.6 %.)
-    const auto& tiles = kChannelTiles[static_cast<std::size_t>(vectors - 1)];
+    const auto& tiles =
+        kChannelTiles[static_cast<std::size_t>(b.step - 1)][static_cast<std::size_t>(vectors - 1)];
     const std::int64_t tile_positions =
         kChannelTilePositionsOf[static_cast<std::size_t>(vectors - 1)];
     const float* w = Aligned64(packed_.data()) + g0 * k_;  // earlier groups: kChannelGroup lanes
@@ -679,8 +684,8 @@ void ChannelTiledConv::Multiply(const PaddedRowsB& b, const Epilogue& epilogue, 
             positions = even ? b.out_w / row_tiles + (t < b.out_w % row_tiles ? 1 : 0)
                              : std::min(tile_positions, b.out_w - ow);
             tiles[static_cast<std::size_t>(positions - 1)](
-                w + p0 * vectors * 16, b.padded + (oh0 + oh) * b.pitch + ow, b.offsets + p0, depth,
-                raw + (oh * b.out_w + ow) * kChannelGroup, p0 > 0);
+                w + p0 * vectors * 16, b.padded + (oh0 + oh) * b.pitch + ow * b.step,
+                b.offsets + p0, depth, raw + (oh * b.out_w + ow) * kChannelGroup, p0 > 0);
           }
         }
       }

@@ -69,6 +69,9 @@ struct PaddedRowsB {
   const std::int32_t* offsets;  // [k]
   std::int64_t pitch;
   std::int64_t out_h, out_w;
+  // Floats between a row's positions: 1, or 2 for ChannelTiledConv reading a stride-2 window's
+  // unpadded input in place (position ow at padded + oh * pitch + 2 ow + offsets[p]).
+  std::int64_t step = 1;
 };
 
 // C = A * B with A packed once ahead of time (a conv's weight) and B produced strip by strip.
@@ -128,8 +131,8 @@ class ChannelTiledConv {
   void Pack(const float* w, std::int64_t m, std::int64_t k);
   // C [m, out_h * out_w] (leading dimension ldc) = W * B with `epilogue` (no column bias; the
   // addend in C's layout). Reads B only at the output's own positions (none past out_w).
-  // `scratch` holds one band's raw sums between calls (allocated once). Requires Available()
-  // and a packed W.
+  // `scratch` holds one band's raw sums between calls (allocated once). Requires Available(),
+  // a packed W and b.step 1 or 2.
   void Multiply(const PaddedRowsB& b, const Epilogue& epilogue, float* c, std::int64_t ldc,
                 std::vector<float>& scratch) const;
 

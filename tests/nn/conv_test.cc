@@ -570,8 +570,10 @@ void ExpectSameBits(const Tensor& a, const Tensor& b, const std::string& what) {
 // PreparePadded) instead of gathering im2col strips, and must give their bits: the AVX2 path's
 // product (strips, another tile) sums each output in the same k order. Odd sizes, output
 // channels that leave a partial tile, mixed and odd strides, dilation, even and 1x1 kernels. The
-// last three take the channel tiles (conv.cc's ChooseProduct): a 7x7 stem of 40 channels, one
-// of 24 whose padded grid is more than 5 % wider, and 2 groups of 32.
+// next three take the channel tiles (conv.cc's ChooseProduct): a 7x7 stem of 40 channels, one
+// of 24 whose padded grid is more than 5 % wider, and 2 groups of 32. The last three have no
+// pads and 32 channels or more, so the channel tiles read their input in place: a strided 1x1
+// downsampling, a 3x3 at strides 1 and 2, a dilated 2x2 at strides 3 and 1.
 TEST(ConvTest, PhasePlanesGiveTheBitsOfTheIm2colStrips) {
   struct Geometry {
     std::vector<std::int64_t> x, w, strides, pads, dilations;
@@ -589,6 +591,9 @@ TEST(ConvTest, PhasePlanesGiveTheBitsOfTheIm2colStrips) {
       {{1, 3, 24, 130}, {40, 3, 7, 7}, {2, 2}, {3, 3, 3, 3}, {1, 1}},
       {{1, 16, 14, 18}, {24, 16, 3, 3}, {2, 2}, {1, 1, 1, 1}, {1, 1}},
       {{1, 8, 10, 12}, {64, 4, 3, 3}, {1, 1}, {1, 1, 1, 1}, {1, 1}, 2},
+      {{1, 8, 12, 40}, {40, 8, 1, 1}, {2, 2}, {0, 0, 0, 0}, {1, 1}},
+      {{1, 4, 11, 30}, {64, 4, 3, 3}, {1, 2}, {0, 0, 0, 0}, {1, 1}},
+      {{1, 3, 13, 45}, {32, 3, 2, 2}, {3, 1}, {0, 0, 0, 0}, {2, 2}},
   };
   if (!KernelPathSupported(KernelPath::kAvx2)) GTEST_SKIP() << "this CPU has no AVX2/FMA";
   for (const Geometry& g : geometries) {
