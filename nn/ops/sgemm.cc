@@ -425,10 +425,10 @@ template <int NB, int S, std::size_t... P>
 constexpr std::array<ChannelTileFn, sizeof...(P)> ChannelTilesOf(std::index_sequence<P...>) {
   return {&ChannelTile<NB, static_cast<int>(P) + 1, S>...};
 }
-// [vectors - 1][positions - 1], and the tile's positions by its vectors: at least 12
-// accumulators (FMA latency) and at most 24
+// A tile's positions by its vectors [vectors - 1]: at least 12 accumulators (FMA latency) and
+// at most 24
 constexpr std::array<std::int64_t, 4> kChannelTilePositionsOf = {12, 12, 8, 6};
-// [step - 1][vectors - 1][positions - 1]: a row's positions 1 or 2 floats apart
+// The tiles by [step - 1][vectors - 1][positions - 1], a row's positions 1 or 2 floats apart
 template <int S>
 constexpr std::array<std::array<ChannelTileFn, 12>, 4> kChannelTilesOf = {
     ChannelTilesOf<1, S>(std::make_index_sequence<12>()),
