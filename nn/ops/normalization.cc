@@ -116,19 +116,28 @@ class LayerNormKernel final : public Kernel {
       }
       const T* px = x.data<T>();
       T* py = out[0]->data<T>();
+      if constexpr (std::is_same_v<T, float>) {
+        // AVX2: a [65, 128] LayerNorm went from 17-19 us (scalar doubles, one add chain) to ~9,
+        // then (four rows' chains interleaved) to about 3
+        if (VectorMathAvailable()) {
+          const bool stats = mean_out != nullptr || inv_out != nullptr;
+          if (stats) {
+            row_mean_.resize(static_cast<std::size_t>(outer));
+            row_inv_.resize(static_cast<std::size_t>(outer));
+          }
+          LayerNormRows(px, outer, inner, scale_.data(), bias != nullptr ? bias_.data() : nullptr,
+                        static_cast<double>(epsilon_), py, stats ? row_mean_.data() : nullptr,
+                        stats ? row_inv_.data() : nullptr);
+          for (std::int64_t o = 0; stats && o < outer; ++o) {
+            const std::size_t i = static_cast<std::size_t>(o);
+            if (mean_out != nullptr) mean_out[o] = static_cast<T>(row_mean_[i]);
+            if (inv_out != nullptr) inv_out[o] = static_cast<T>(row_inv_[i]);
+          }
+          return;
+        }
+      }
       for (std::int64_t o = 0; o < outer; ++o) {
         const T* row = px + o * inner;
-        if constexpr (std::is_same_v<T, float>) {
-          // AVX2: a [65, 128] LayerNorm went from 17-19 us (scalar doubles, one add chain) to ~9
-          if (VectorMathAvailable()) {
-            double mean = 0.0, inv = 0.0;
-            LayerNormRow(row, inner, scale_.data(), bias != nullptr ? bias_.data() : nullptr,
-                         static_cast<double>(epsilon_), py + o * inner, mean, inv);
-            if (mean_out != nullptr) mean_out[o] = static_cast<T>(mean);
-            if (inv_out != nullptr) inv_out[o] = static_cast<T>(inv);
-            continue;
-          }
-        }
         double sum = 0.0;
         for (std::int64_t j = 0; j < inner; ++j) sum += static_cast<double>(row[j]);
         const double mean = inner > 0 ? sum / static_cast<double>(inner) : 0.0;
@@ -171,6 +180,7 @@ class LayerNormKernel final : public Kernel {
   float epsilon_;
   std::vector<std::int64_t> stat_shape_, check_;
   std::vector<double> scale_, bias_;
+  std::vector<double> row_mean_, row_inv_;  // the vector rows' statistics, before rounding to T
 };
 
 }  // namespace

@@ -187,99 +187,141 @@ __attribute__((target("avx2,fma"))) double HorizontalSum(__m256d v) {
   return _mm_cvtsd_f64(_mm_add_sd(h, _mm_unpackhi_pd(h, h)));
 }
 
-__attribute__((target("avx2,fma"))) void LayerNormRowAvx2(const float* x, std::int64_t n,
-                                                          const double* scale, const double* bias,
-                                                          double epsilon, float* y, double& mean,
-                                                          double& inv) {
-  const std::int64_t full = n - n % 4;
-  __m256d sum4 = _mm256_setzero_pd();
-  for (std::int64_t i = 0; i < full; i += 4) {
-    sum4 = _mm256_add_pd(sum4, _mm256_cvtps_pd(_mm_loadu_ps(x + i)));
-  }
-  double sum = HorizontalSum(sum4);
-  for (std::int64_t i = full; i < n; ++i) sum += static_cast<double>(x[i]);
-  mean = n > 0 ? sum / static_cast<double>(n) : 0.0;
-  const __m256d mean4 = _mm256_set1_pd(mean);
-  __m256d var4 = _mm256_setzero_pd();
-  for (std::int64_t i = 0; i < full; i += 4) {
-    const __m256d d = _mm256_sub_pd(_mm256_cvtps_pd(_mm_loadu_ps(x + i)), mean4);
-    var4 = _mm256_add_pd(var4, _mm256_mul_pd(d, d));
-  }
-  double var = HorizontalSum(var4);
-  for (std::int64_t i = full; i < n; ++i) {
-    const double d = static_cast<double>(x[i]) - mean;
-    var += d * d;
-  }
-  var = n > 0 ? var / static_cast<double>(n) : 0.0;
-  inv = 1.0 / std::sqrt(var + epsilon);
-  // ((x - mean) * inv) * scale + bias, each step rounded as the scalar loop rounds it (no FMA)
-  const __m256d inv4 = _mm256_set1_pd(inv);
-  for (std::int64_t i = 0; i < full; i += 4) {
-    const __m256d d = _mm256_sub_pd(_mm256_cvtps_pd(_mm_loadu_ps(x + i)), mean4);
-    __m256d v = _mm256_mul_pd(_mm256_mul_pd(d, inv4), _mm256_loadu_pd(scale + i));
-    if (bias != nullptr) v = _mm256_add_pd(v, _mm256_loadu_pd(bias + i));
-    _mm_storeu_ps(y + i, _mm256_cvtpd_ps(v));
-  }
-  for (std::int64_t i = full; i < n; ++i) {
-    double v = (static_cast<double>(x[i]) - mean) * inv * scale[i];
-    if (bias != nullptr) v += bias[i];
-    y[i] = static_cast<float>(v);
-  }
-}
-
-// The sum of a + b's 8 lanes, pairwise in a fixed order (through memory: GCC 12's
-// _mm512_reduce_add_pd warns of an uninitialised value under -Werror).
-__attribute__((target("avx512f"))) double SumOfPair(__m512d a, __m512d b) {
-  alignas(64) double lanes[8];
-  _mm512_store_pd(lanes, _mm512_add_pd(a, b));
-  return ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) +
-         ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
-}
-
-// LayerNormRowAvx2 in 8 double lanes and two independent sums: AVX2's one chain of adds was
-// the row's time (about 7 us for act-aloha's [65, 128]). Another summation order, so other bits
-// than AVX2's: the AVX-512 kernel path's own.
-__attribute__((target("avx512f"))) void LayerNormRowAvx512(const float* x, std::int64_t n,
+// kRows rows of n floats at once, each summed exactly as one 4-lane chain of adds (then lanes
+// (0 + 2) + (1 + 3), then the last n % 4 in order) would sum it alone: the bits of every vector
+// path. Interleaving the rows' chains keeps kRows adds in flight (act-aloha's [65, 128]: 7.5 us
+// row by row, 6.6 four rows at a time).
+template <int kRows>
+__attribute__((target("avx2,fma"))) void LayerNormRowsAvx2(const float* x, std::int64_t n,
                                                            const double* scale, const double* bias,
-                                                           double epsilon, float* y, double& mean,
-                                                           double& inv) {
-  const std::int64_t full = n - n % 16;
-  __m512d s0 = _mm512_setzero_pd(), s1 = _mm512_setzero_pd();
-  for (std::int64_t i = 0; i < full; i += 16) {
-    s0 = _mm512_add_pd(s0, _mm512_maskz_cvtps_pd(0xFF, _mm256_loadu_ps(x + i)));
-    s1 = _mm512_add_pd(s1, _mm512_maskz_cvtps_pd(0xFF, _mm256_loadu_ps(x + i + 8)));
+                                                           double epsilon, float* y, double* mean,
+                                                           double* inv) {
+  const std::int64_t full = n - n % 4;
+  __m256d acc[kRows];
+  for (int r = 0; r < kRows; ++r) acc[r] = _mm256_setzero_pd();
+  for (std::int64_t i = 0; i < full; i += 4) {
+    for (int r = 0; r < kRows; ++r) {
+      acc[r] = _mm256_add_pd(acc[r], _mm256_cvtps_pd(_mm_loadu_ps(x + r * n + i)));
+    }
   }
-  double sum = SumOfPair(s0, s1);
-  for (std::int64_t i = full; i < n; ++i) sum += static_cast<double>(x[i]);
-  mean = n > 0 ? sum / static_cast<double>(n) : 0.0;
-  const __m512d mean8 = _mm512_set1_pd(mean);
-  __m512d v0 = _mm512_setzero_pd(), v1 = _mm512_setzero_pd();
-  for (std::int64_t i = 0; i < full; i += 16) {
-    const __m512d d0 = _mm512_sub_pd(_mm512_maskz_cvtps_pd(0xFF, _mm256_loadu_ps(x + i)), mean8);
-    const __m512d d1 =
-        _mm512_sub_pd(_mm512_maskz_cvtps_pd(0xFF, _mm256_loadu_ps(x + i + 8)), mean8);
-    v0 = _mm512_add_pd(v0, _mm512_mul_pd(d0, d0));
-    v1 = _mm512_add_pd(v1, _mm512_mul_pd(d1, d1));
+  __m256d mean4[kRows];
+  for (int r = 0; r < kRows; ++r) {
+    double sum = HorizontalSum(acc[r]);
+    for (std::int64_t i = full; i < n; ++i) sum += static_cast<double>(x[r * n + i]);
+    mean[r] = n > 0 ? sum / static_cast<double>(n) : 0.0;
+    mean4[r] = _mm256_set1_pd(mean[r]);
+    acc[r] = _mm256_setzero_pd();
   }
-  double var = SumOfPair(v0, v1);
-  for (std::int64_t i = full; i < n; ++i) {
-    const double d = static_cast<double>(x[i]) - mean;
-    var += d * d;
+  for (std::int64_t i = 0; i < full; i += 4) {
+    for (int r = 0; r < kRows; ++r) {
+      const __m256d d = _mm256_sub_pd(_mm256_cvtps_pd(_mm_loadu_ps(x + r * n + i)), mean4[r]);
+      acc[r] = _mm256_add_pd(acc[r], _mm256_mul_pd(d, d));
+    }
   }
-  var = n > 0 ? var / static_cast<double>(n) : 0.0;
-  inv = 1.0 / std::sqrt(var + epsilon);
-  const __m512d inv8 = _mm512_set1_pd(inv);
+  for (int r = 0; r < kRows; ++r) {
+    const float* row = x + r * n;
+    float* out = y + r * n;
+    double var = HorizontalSum(acc[r]);
+    for (std::int64_t i = full; i < n; ++i) {
+      const double d = static_cast<double>(row[i]) - mean[r];
+      var += d * d;
+    }
+    var = n > 0 ? var / static_cast<double>(n) : 0.0;
+    inv[r] = 1.0 / std::sqrt(var + epsilon);
+    // ((x - mean) * inv) * scale + bias, each step rounded as the scalar loop rounds it (no FMA)
+    const __m256d inv4 = _mm256_set1_pd(inv[r]);
+    for (std::int64_t i = 0; i < full; i += 4) {
+      const __m256d d = _mm256_sub_pd(_mm256_cvtps_pd(_mm_loadu_ps(row + i)), mean4[r]);
+      __m256d v = _mm256_mul_pd(_mm256_mul_pd(d, inv4), _mm256_loadu_pd(scale + i));
+      if (bias != nullptr) v = _mm256_add_pd(v, _mm256_loadu_pd(bias + i));
+      _mm_storeu_ps(out + i, _mm256_cvtpd_ps(v));
+    }
+    for (std::int64_t i = full; i < n; ++i) {
+      double v = (static_cast<double>(row[i]) - mean[r]) * inv[r] * scale[i];
+      if (bias != nullptr) v += bias[i];
+      out[i] = static_cast<float>(v);
+    }
+  }
+}
+
+// Four rows as LayerNormRowsAvx2<4> sums them, two rows to a 512-bit vector (row 2 r in lanes
+// 0-3, row 2 r + 1 in lanes 4-7: each lane the same chain as in AVX2's 4 lanes), and the output
+// 8 elements at a time (elementwise: the same roundings at any width). The same bits in fewer
+// instructions: act-aloha's [65, 128] in 3.3 to 3.5 us (4.5 for the 16-lane sums this path had
+// before).
+__attribute__((target("avx512f"))) inline __m512d TwoRows(const float* a, const float* b) {
+  // (the maskz forms: GCC 12's unmasked ones warn of an uninitialised value under -Werror)
+  return _mm512_maskz_cvtps_pd(
+      0xFF, _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(a)), _mm_loadu_ps(b), 1));
+}
+
+__attribute__((target("avx512f"))) inline __m512d TwoValues(double a, double b) {
+  return _mm512_set_pd(b, b, b, b, a, a, a, a);
+}
+
+// Lanes (0 + 2) + (1 + 3) of each half, as HorizontalSum adds AVX2's 4 lanes.
+__attribute__((target("avx512f"))) void HalfSums(__m512d v, double& first, double& second) {
+  alignas(64) double lanes[8];
+  _mm512_store_pd(lanes, v);
+  first = (lanes[0] + lanes[2]) + (lanes[1] + lanes[3]);
+  second = (lanes[4] + lanes[6]) + (lanes[5] + lanes[7]);
+}
+
+__attribute__((target("avx512f"))) void LayerNormFourRowsAvx512(const float* x, std::int64_t n,
+                                                                const double* scale,
+                                                                const double* bias, double epsilon,
+                                                                float* y, double* mean,
+                                                                double* inv) {
+  const std::int64_t full = n - n % 4;
+  const float* r0 = x;
+  const float* r1 = x + n;
+  const float* r2 = x + 2 * n;
+  const float* r3 = x + 3 * n;
+  __m512d s01 = _mm512_setzero_pd(), s23 = _mm512_setzero_pd();
+  for (std::int64_t i = 0; i < full; i += 4) {
+    s01 = _mm512_add_pd(s01, TwoRows(r0 + i, r1 + i));
+    s23 = _mm512_add_pd(s23, TwoRows(r2 + i, r3 + i));
+  }
+  double sum[4];
+  HalfSums(s01, sum[0], sum[1]);
+  HalfSums(s23, sum[2], sum[3]);
+  for (int r = 0; r < 4; ++r) {
+    for (std::int64_t i = full; i < n; ++i) sum[r] += static_cast<double>(x[r * n + i]);
+    mean[r] = n > 0 ? sum[r] / static_cast<double>(n) : 0.0;
+  }
+  const __m512d m01 = TwoValues(mean[0], mean[1]), m23 = TwoValues(mean[2], mean[3]);
+  s01 = s23 = _mm512_setzero_pd();
+  for (std::int64_t i = 0; i < full; i += 4) {
+    const __m512d d01 = _mm512_sub_pd(TwoRows(r0 + i, r1 + i), m01);
+    const __m512d d23 = _mm512_sub_pd(TwoRows(r2 + i, r3 + i), m23);
+    s01 = _mm512_add_pd(s01, _mm512_mul_pd(d01, d01));
+    s23 = _mm512_add_pd(s23, _mm512_mul_pd(d23, d23));
+  }
+  double var[4];
+  HalfSums(s01, var[0], var[1]);
+  HalfSums(s23, var[2], var[3]);
   const std::int64_t full8 = n - n % 8;
-  for (std::int64_t i = 0; i < full8; i += 8) {
-    const __m512d d = _mm512_sub_pd(_mm512_maskz_cvtps_pd(0xFF, _mm256_loadu_ps(x + i)), mean8);
-    __m512d v = _mm512_mul_pd(_mm512_mul_pd(d, inv8), _mm512_loadu_pd(scale + i));
-    if (bias != nullptr) v = _mm512_add_pd(v, _mm512_loadu_pd(bias + i));
-    _mm256_storeu_ps(y + i, _mm512_maskz_cvtpd_ps(0xFF, v));
-  }
-  for (std::int64_t i = full8; i < n; ++i) {
-    double v = (static_cast<double>(x[i]) - mean) * inv * scale[i];
-    if (bias != nullptr) v += bias[i];
-    y[i] = static_cast<float>(v);
+  for (int r = 0; r < 4; ++r) {
+    const float* row = x + r * n;
+    float* out = y + r * n;
+    for (std::int64_t i = full; i < n; ++i) {
+      const double d = static_cast<double>(row[i]) - mean[r];
+      var[r] += d * d;
+    }
+    var[r] = n > 0 ? var[r] / static_cast<double>(n) : 0.0;
+    inv[r] = 1.0 / std::sqrt(var[r] + epsilon);
+    const __m512d mean8 = _mm512_set1_pd(mean[r]), inv8 = _mm512_set1_pd(inv[r]);
+    for (std::int64_t i = 0; i < full8; i += 8) {
+      const __m512d d = _mm512_sub_pd(_mm512_maskz_cvtps_pd(0xFF, _mm256_loadu_ps(row + i)), mean8);
+      __m512d v = _mm512_mul_pd(_mm512_mul_pd(d, inv8), _mm512_loadu_pd(scale + i));
+      if (bias != nullptr) v = _mm512_add_pd(v, _mm512_loadu_pd(bias + i));
+      _mm256_storeu_ps(out + i, _mm512_maskz_cvtpd_ps(0xFF, v));
+    }
+    for (std::int64_t i = full8; i < n; ++i) {
+      double v = (static_cast<double>(row[i]) - mean[r]) * inv[r] * scale[i];
+      if (bias != nullptr) v += bias[i];
+      out[i] = static_cast<float>(v);
+    }
   }
 }
 
@@ -327,15 +369,33 @@ void DotProducts(const float* a, const float* b, std::int64_t ldb, std::int64_t 
 #endif
 }
 
-void LayerNormRow(const float* x, std::int64_t n, const double* scale, const double* bias,
-                  double epsilon, float* y, double& mean, double& inv) {
+void LayerNormRows(const float* x, std::int64_t rows, std::int64_t n, const double* scale,
+                   const double* bias, double epsilon, float* y, double* mean, double* inv) {
 #ifdef RSIM_VECTOR_MATH_AVX2
-  if (ActiveKernelPath() == KernelPath::kAvx512) {
-    return LayerNormRowAvx512(x, n, scale, bias, epsilon, y, mean, inv);
+  constexpr std::int64_t kGroup = 4;
+  double group_mean[kGroup], group_inv[kGroup];
+  std::int64_t r = 0;
+  const bool avx512 = ActiveKernelPath() == KernelPath::kAvx512;
+  for (; r + kGroup <= rows; r += kGroup) {
+    if (avx512) {
+      LayerNormFourRowsAvx512(x + r * n, n, scale, bias, epsilon, y + r * n, group_mean, group_inv);
+    } else {
+      LayerNormRowsAvx2<kGroup>(x + r * n, n, scale, bias, epsilon, y + r * n, group_mean,
+                                group_inv);
+    }
+    for (std::int64_t g = 0; g < kGroup; ++g) {
+      if (mean != nullptr) mean[r + g] = group_mean[g];
+      if (inv != nullptr) inv[r + g] = group_inv[g];
+    }
   }
-  LayerNormRowAvx2(x, n, scale, bias, epsilon, y, mean, inv);
+  for (; r < rows; ++r) {
+    LayerNormRowsAvx2<1>(x + r * n, n, scale, bias, epsilon, y + r * n, group_mean, group_inv);
+    if (mean != nullptr) mean[r] = group_mean[0];
+    if (inv != nullptr) inv[r] = group_inv[0];
+  }
 #else
-  (void)x, (void)n, (void)scale, (void)bias, (void)epsilon, (void)y, (void)mean, (void)inv;
+  (void)x, (void)rows, (void)n, (void)scale, (void)bias, (void)epsilon, (void)y, (void)mean,
+      (void)inv;
 #endif
 }
 

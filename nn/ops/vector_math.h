@@ -21,13 +21,14 @@ bool VectorMathAvailable();
 // VectorMathAvailable().
 void SoftmaxRow(const float* x, float* y, std::int64_t n);
 
-// LayerNormalization of one row of n floats, in double as the scalar kernel computes it: mean and
-// variance summed in 4 lanes in a fixed order (for floats of one row's range the mean's sum is
-// exact either way), y = (x - mean) * inv * scale + bias rounded to float, inv = 1 / sqrt(var +
-// epsilon). `bias` may be null. The AVX-512 kernel path sums in 16 lanes (two 8-lane sums), so
-// its bits differ in the last places. Requires VectorMathAvailable().
-void LayerNormRow(const float* x, std::int64_t n, const double* scale, const double* bias,
-                  double epsilon, float* y, double& mean, double& inv);
+// LayerNormalization of `rows` rows of n floats each (row r at x + r n, its result at y + r n),
+// in double as the scalar kernel computes it: mean and variance summed in 4 lanes in a fixed
+// order (for floats of one row's range the mean's sum is exact either way), y = (x - mean) * inv
+// * scale + bias rounded to float, inv = 1 / sqrt(var + epsilon). The same bits on the avx2 and
+// avx512 kernel paths. `bias`, `mean` and `inv` may be null; otherwise mean and inv get `rows`
+// values. Requires VectorMathAvailable().
+void LayerNormRows(const float* x, std::int64_t rows, std::int64_t n, const double* scale,
+                   const double* bias, double epsilon, float* y, double* mean, double* inv);
 
 // y[j] = sum over i < n of a[i] * b[j * ldb + i], for j < columns (1 to 4): four dot products
 // in one pass over a. Each is summed in 16 lanes (two 8-lane halves added at the end), then the

@@ -121,39 +121,65 @@ TEST(VectorMathTest, SoftmaxRowGivesTheSameBitsOnEveryKernelPath) {
   }
 }
 
-// The vector LayerNorm rows against the scalar formula in double.
-TEST(VectorMathTest, LayerNormRowMatchesTheScalarFormula) {
+// The vector LayerNorm rows against the scalar formula in double, for row counts that fill the
+// four-row groups and leave one to three over; a row's bits do not depend on its neighbours, and
+// every vector path gives the same ones.
+TEST(VectorMathTest, LayerNormRowsMatchTheScalarFormula) {
   if (!VectorMathAvailable()) GTEST_SKIP() << "this CPU has no AVX2/FMA";
   std::mt19937 rng(23);
   std::uniform_real_distribution<float> dist(-4.0f, 4.0f);
   for (const std::int64_t n : {1, 3, 4, 7, 16, 17, 33, 128}) {
-    std::vector<float> x(static_cast<std::size_t>(n));
-    std::vector<double> scale(x.size()), bias(x.size());
-    for (float& v : x) v = dist(rng);
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      scale[i] = dist(rng);
-      bias[i] = dist(rng);
-    }
-    double sum = 0, var = 0;
-    for (float v : x) sum += v;
-    const double mean = sum / static_cast<double>(n);
-    for (float v : x) var += (v - mean) * (v - mean);
-    const double inv = 1.0 / std::sqrt(var / static_cast<double>(n) + 1e-5);
-    ForEachVectorPath([&](const std::string& path) {
-      for (const bool with_bias : {false, true}) {
-        std::vector<float> y(x.size());
-        double got_mean = 0, got_inv = 0;
-        LayerNormRow(x.data(), n, scale.data(), with_bias ? bias.data() : nullptr, 1e-5, y.data(),
-                     got_mean, got_inv);
-        EXPECT_NEAR(got_mean, mean, 1e-12) << path << " n=" << n;
-        EXPECT_NEAR(got_inv, inv, 1e-9 * inv) << path << " n=" << n;
-        for (std::size_t i = 0; i < x.size(); ++i) {
-          const double want = (x[i] - mean) * inv * scale[i] + (with_bias ? bias[i] : 0.0);
-          EXPECT_NEAR(y[i], want, 1e-6 * std::abs(want) + 1e-6)
-              << path << " n=" << n << " at " << i;
-        }
+    for (const std::int64_t rows : {1, 3, 4, 6, 9}) {
+      const std::size_t count = static_cast<std::size_t>(rows * n);
+      std::vector<float> x(count);
+      std::vector<double> scale(static_cast<std::size_t>(n)), bias(scale.size());
+      for (float& v : x) v = dist(rng);
+      for (std::size_t i = 0; i < scale.size(); ++i) {
+        scale[i] = dist(rng);
+        bias[i] = dist(rng);
       }
-    });
+      std::vector<float> first_path;
+      ForEachVectorPath([&](const std::string& path) {
+        for (const bool with_bias : {false, true}) {
+          std::vector<float> y(count);
+          std::vector<double> got_mean(static_cast<std::size_t>(rows));
+          std::vector<double> got_inv(got_mean.size());
+          LayerNormRows(x.data(), rows, n, scale.data(), with_bias ? bias.data() : nullptr, 1e-5,
+                        y.data(), got_mean.data(), got_inv.data());
+          for (std::int64_t r = 0; r < rows; ++r) {
+            const float* row = x.data() + r * n;
+            double sum = 0, var = 0;
+            for (std::int64_t i = 0; i < n; ++i) sum += row[i];
+            const double mean = sum / static_cast<double>(n);
+            for (std::int64_t i = 0; i < n; ++i) var += (row[i] - mean) * (row[i] - mean);
+            const double inv = 1.0 / std::sqrt(var / static_cast<double>(n) + 1e-5);
+            const std::size_t rr = static_cast<std::size_t>(r);
+            EXPECT_NEAR(got_mean[rr], mean, 1e-12) << path << " n=" << n << " row " << r;
+            EXPECT_NEAR(got_inv[rr], inv, 1e-9 * inv) << path << " n=" << n << " row " << r;
+            for (std::int64_t i = 0; i < n; ++i) {
+              const double want = (row[i] - mean) * inv * scale[static_cast<std::size_t>(i)] +
+                                  (with_bias ? bias[static_cast<std::size_t>(i)] : 0.0);
+              EXPECT_NEAR(y[static_cast<std::size_t>(r * n + i)], want,
+                          1e-6 * std::abs(want) + 1e-6)
+                  << path << " n=" << n << " row " << r << " at " << i;
+            }
+            // alone, the row gives the same bits
+            std::vector<float> alone(static_cast<std::size_t>(n));
+            LayerNormRows(row, 1, n, scale.data(), with_bias ? bias.data() : nullptr, 1e-5,
+                          alone.data(), nullptr, nullptr);
+            EXPECT_EQ(std::memcmp(alone.data(), y.data() + r * n, alone.size() * sizeof(float)), 0)
+                << path << " n=" << n << " row " << r << " of " << rows;
+          }
+          if (!with_bias) continue;
+          if (first_path.empty()) {
+            first_path = y;
+          } else {
+            EXPECT_EQ(std::memcmp(first_path.data(), y.data(), count * sizeof(float)), 0)
+                << path << " gives other bits than the first vector path, n=" << n;
+          }
+        }
+      });
+    }
   }
 }
 
