@@ -137,7 +137,6 @@ class ConstantWeightMatMulKernel final : public Kernel {
       packed_.PackB(weight, k_, n_, n_);
     }
     if (bias != nullptr) bias_.assign(bias, bias + n);
-    gemm_ = true;
   }
 
   bool Absorb(const NodeInfo& next, std::size_t input) override {
@@ -160,9 +159,6 @@ class ConstantWeightMatMulKernel final : public Kernel {
 
   void Run(Inputs in, Outputs out) override {
     const Tensor& a = RequireInput(in, 0);
-    if (gemm_ && a.rank() != 2) {
-      throw Error("Gemm needs a 2-D A; got " + ShapeString(a.shape()));
-    }
     const std::int64_t rows = StartConstantWeightProduct(a, k_, n_, out_shape_, *out[0]);
     if (rows == 0) return;
     const Epilogue epilogue{nullptr, bias_.empty() ? nullptr : bias_.data(), relu_};
@@ -174,7 +170,6 @@ class ConstantWeightMatMulKernel final : public Kernel {
   RightPackedSgemm packed_;
   std::vector<float> bias_;  // an absorbed Add's [n] bias, or empty
   bool relu_ = false;        // an absorbed Relu
-  bool gemm_ = false;        // a Gemm's: A must be 2-D
   std::vector<std::int64_t> out_shape_;
 };
 
@@ -301,9 +296,36 @@ std::unique_ptr<Kernel> CreateMatMul(const NodeInfo& node) {
   }
   return std::make_unique<MatMulKernel>();
 }
-// On the AVX-512 path, a Gemm by a constant float32 weight with alpha and beta 1 and a constant
-// bias of [n] or [1, n] (nn.MultiheadAttention's input projection as torch exports it) runs as a
-// MatMul by a constant weight. The AVX2 path keeps Eigen's product, whose bits its records hold.
+// A Gemm by a constant float32 weight (alpha = beta = 1, A not transposed, a constant bias of [n]
+// or [1, n]: a linear layer torch exports on a 2-D input, nn.MultiheadAttention's output
+// projection) over at least kMinSgemmGemmRows rows of A runs on the sgemm; fewer rows stay on
+// Eigen's product. One row is a matrix-vector product bound by reading W, which Eigen does as
+// fast; over lerobot's ACT's 302 tokens Eigen's SSE product took 17.5 ms for six such Gemms, the
+// sgemm 3.7. The rule is the same on every vector path, so avx2 and avx512 keep one set of bits.
+class ConstantWeightGemmKernel final : public Kernel {
+ public:
+  static constexpr std::int64_t kMinSgemmGemmRows = 8;
+
+  ConstantWeightGemmKernel(const NodeInfo& node, const Tensor& weight, const Tensor* bias,
+                           std::int64_t k, std::int64_t n, bool trans_b)
+      : eigen_(node),
+        product_(weight.data<float>(), k, n, trans_b,
+                 bias == nullptr ? nullptr : bias->data<float>()) {}
+
+  void Run(Inputs in, Outputs out) override {
+    const Tensor& a = RequireInput(in, 0);
+    if (a.rank() == 2 && a.dtype() == DType::kFloat32 && a.dim(0) >= kMinSgemmGemmRows) {
+      product_.Run(in.first(1), out);
+    } else {
+      eigen_.Run(in, out);  // checks the shapes and types, as for any Gemm
+    }
+  }
+
+ private:
+  GemmKernel eigen_;
+  ConstantWeightMatMulKernel product_;
+};
+
 std::unique_ptr<Kernel> CreateGemm(const NodeInfo& node) {
   const Tensor* weight = node.constant_inputs.size() > 1 ? node.constant_inputs[1] : nullptr;
   const Tensor* bias = node.HasInput(2) ? node.constant_inputs[2] : nullptr;
@@ -311,18 +333,15 @@ std::unique_ptr<Kernel> CreateGemm(const NodeInfo& node) {
   const bool plain = node.attributes.Float("alpha", 1.0f) == 1.0f &&
                      node.attributes.Float("beta", 1.0f) == 1.0f &&
                      node.attributes.Int("transA", 0) == 0;
-  if (ActiveKernelPath() == KernelPath::kAvx512 && plain && weight != nullptr &&
+  if (plain && PackedSgemm::Available() && weight != nullptr &&
       weight->dtype() == DType::kFloat32 && weight->rank() == 2 && weight->size() > 0) {
     const std::int64_t k = trans_b ? weight->dim(1) : weight->dim(0);
     const std::int64_t n = trans_b ? weight->dim(0) : weight->dim(1);
     const bool bias_ok =
         !node.HasInput(2) || (bias != nullptr && bias->dtype() == DType::kFloat32 &&
                               bias->size() == n && bias->shape().back() == n && bias->rank() <= 2);
-    // (any width: a narrow Gemm is rare, and the fingerprint probe's is 12 wide, so that this
-    // path's fingerprint tells its bits from avx2's)
     if (bias_ok) {
-      return std::make_unique<ConstantWeightMatMulKernel>(
-          weight->data<float>(), k, n, trans_b, bias == nullptr ? nullptr : bias->data<float>());
+      return std::make_unique<ConstantWeightGemmKernel>(node, *weight, bias, k, n, trans_b);
     }
   }
   return std::make_unique<GemmKernel>(node);

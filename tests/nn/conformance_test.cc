@@ -82,7 +82,7 @@ TEST_P(ConformanceTest, Passes) {
   const auto skip = Skips().find(c.name);
   if (skip != Skips().end()) GTEST_SKIP() << skip->second;
   // on every kernel path this CPU offers: each has kernels of its own (AVX-512's padded-row
-  // convolution, its Gemm on the sgemm)
+  // convolution, its vector MaxPool rows)
   const rsim::testing::KernelPathGuard restore;  // the path this test found
   for (KernelPath path : SupportedKernelPaths()) {
     SetKernelPath(path);

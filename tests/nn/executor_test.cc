@@ -1,7 +1,7 @@
 // The model loader, the executor and the op registry on small graphs built here with the ONNX
 // protobuf API: load errors, the listing of unsupported ops, broadcasting, dynamic batch, input
-// checks, constant folding, fusion, kernel errors, buffer reuse, the constant-weight MatMul path,
-// Relu's special values, per-node profiling.
+// checks, constant folding, fusion, kernel errors, buffer reuse, the constant-weight MatMul and
+// Gemm paths, Relu's special values, per-node profiling.
 
 #include <onnx/onnx_pb.h>
 
@@ -556,6 +556,56 @@ TEST(ExecutorTest, MatMulByAConstantWeightIsNumpysMatmul) {
           for (int k = 0; k < kK; ++k) expect += double(xv[r * kK + k]) * w[k * kN + j];
           EXPECT_NEAR(y.data<float>()[r * kN + j], expect, 1e-5)
               << "N " << kN << " row " << r << " col " << j;
+        }
+      }
+    }
+  }
+}
+
+// A Gemm by a constant weight (transB, as torch exports a linear layer) with a bias of [n] or
+// [1, n] is x W^T + b for 1 and 7 rows (Eigen's product) and for 8 and 33 (the sgemm), on every
+// kernel path; the vector paths give one set of bits (nn::BitsOf).
+TEST(ExecutorTest, GemmByAConstantWeightIsXTimesWTransposedPlusBias) {
+  constexpr int kK = 37, kN = 21;
+  std::vector<float> w(kK * kN), bias(kN);
+  for (std::size_t i = 0; i < w.size(); ++i) w[i] = 0.125f * static_cast<float>(i % 11) - 0.5f;
+  for (std::size_t j = 0; j < bias.size(); ++j) bias[j] = 0.25f * static_cast<float>(j) - 2.0f;
+  const rsim::testing::KernelPathGuard restore;
+  for (const std::vector<std::int64_t>& bias_shape :
+       {std::vector<std::int64_t>{kN}, std::vector<std::int64_t>{1, kN}}) {
+    for (const std::int64_t rows : {1, 7, 8, 33}) {
+      std::vector<float> xv(static_cast<std::size_t>(rows * kK));
+      for (std::size_t i = 0; i < xv.size(); ++i) xv[i] = 0.01f * static_cast<float>(i) - 1.0f;
+      std::vector<float> vector_bits;
+      for (KernelPath path : SupportedKernelPaths()) {
+        SetKernelPath(path);
+        GraphBuilder b;
+        b.Input("x", onnx::TensorProto::FLOAT, {rows, kK})
+            .FloatInitializer("w", {kN, kK}, w)
+            .FloatInitializer("b", bias_shape, bias)
+            .Output("y");
+        GraphBuilder::SetInt(b.Node("Gemm", {"x", "w", "b"}, {"y"}), "transB", 1);
+        const Model model = b.Build("test.onnx");
+        Executor executor(model);
+        const std::map<std::string, Tensor> out =
+            executor.Run({{"x", Tensor::From<float>({rows, kK}, std::span<const float>(xv))}});
+        const Tensor& y = out.at("y");
+        ASSERT_EQ(y.shape(), std::vector<std::int64_t>({rows, kN}));
+        for (std::int64_t r = 0; r < rows; ++r) {
+          for (int j = 0; j < kN; ++j) {
+            double expect = bias[static_cast<std::size_t>(j)];
+            for (int k = 0; k < kK; ++k) expect += double(xv[r * kK + k]) * w[j * kK + k];
+            EXPECT_NEAR(y.data<float>()[r * kN + j], expect, 1e-5 + 1e-6 * std::abs(expect))
+                << KernelPathName(path) << ", " << rows << " rows, row " << r << " col " << j;
+          }
+        }
+        if (path == KernelPath::kScalar) continue;
+        const std::vector<float> bits(y.data<float>(), y.data<float>() + y.size());
+        if (vector_bits.empty()) {
+          vector_bits = bits;
+        } else {
+          EXPECT_EQ(std::memcmp(bits.data(), vector_bits.data(), bits.size() * sizeof(float)), 0)
+              << KernelPathName(path) << " gives other bits, " << rows << " rows";
         }
       }
     }
