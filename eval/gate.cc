@@ -26,13 +26,16 @@ nlohmann::json SceneHashes(const nlohmann::json& provenance) {
   return out;
 }
 
-// Why the record's kernel path cannot replay here, or "" when this run used it. Records made
+// Why the record's kernel path cannot replay here, or "" when this run used it or another path
+// with its bits (nn::BitsOf: avx512 replays avx2's records and avx2 avx512's). Records made
 // before kernel paths were named carry none and are not refused.
 std::string KernelPathStaleness(const nlohmann::json& recorded, const nlohmann::json& fresh) {
   const std::string path = recorded.value("kernel_path", "");
   const std::string here = fresh.value("kernel_path", "");
   if (path.empty() || path == here) return "";
   const std::optional<nn::KernelPath> known = nn::ParseKernelPath(path);
+  const std::optional<nn::KernelPath> running = nn::ParseKernelPath(here);
+  if (known && running && nn::BitsOf(*known) == nn::BitsOf(*running)) return "";
   if (!known || !nn::KernelPathSupported(*known)) {
     return "recorded on kernel path " + path + ", which this CPU lacks (it offers " +
            nn::OfferedKernelPaths() + "), so it cannot be replayed here: replay it on a CPU with " +

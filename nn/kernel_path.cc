@@ -29,6 +29,7 @@ bool CpuHas(KernelPath path) {
 }
 
 KernelPath DefaultPath() {
+  if (CpuHas(KernelPath::kAvx512)) return KernelPath::kAvx512;
   return CpuHas(KernelPath::kAvx2) ? KernelPath::kAvx2 : KernelPath::kScalar;
 }
 
@@ -64,6 +65,10 @@ std::string OfferedKernelPaths() {
     list += (list.empty() ? "" : ", ") + std::string(KernelPathName(p));
   }
   return list;
+}
+
+KernelPath BitsOf(KernelPath path) {
+  return path == KernelPath::kAvx512 ? KernelPath::kAvx2 : path;
 }
 
 KernelPath ActiveKernelPath() { return Active().load(std::memory_order_relaxed); }

@@ -6,13 +6,14 @@
 //   scalar  Eigen and plain loops only (every CPU, every architecture).
 //   avx2    the AVX2/FMA sgemm and vector loops (nn/ops/sgemm.h, nn/ops/vector_math.h).
 //   avx512  as avx2, with the sgemm's 8 x 32 AVX-512 register tile and kernels of its own
-//           (padded-row, phase-plane, channel-tiled and transposed convolutions, Gemm on the
-//           sgemm, vector MaxPool rows, 16-lane softmax and LayerNorm rows).
+//           (padded-row, phase-plane, channel-tiled and transposed convolutions, vector MaxPool
+//           rows, 16-lane softmax rows, LayerNorm two rows to a vector). Every one of them sums
+//           in avx2's order: the same bits as avx2, faster (BitsOf).
 //
-// The default is avx2 where the CPU has AVX2 and FMA, else scalar: rsim's records are made on
-// avx2, and a faster path that changed bits from one machine to the next would make "replays
-// bit-identically" mean "on the recording machine". RSIM_ISA selects another path for a whole
-// process (rsim's main reads it once, before any model is built).
+// The default is the fastest path the CPU has: avx512, else avx2 (AVX2 and FMA), else scalar.
+// A record names the path that made it and replays wherever a path with the same bits runs
+// (avx2 and avx512 alike), so the faster default changes no replay. RSIM_ISA selects another path
+// for a whole process (rsim's main reads it once, before any model is built).
 
 #include <optional>
 #include <string>
@@ -31,6 +32,10 @@ std::vector<KernelPath> SupportedKernelPaths();
 bool KernelPathSupported(KernelPath path);
 // "scalar, avx2": the supported paths, for messages.
 std::string OfferedKernelPaths();
+
+// The path whose bits `path` computes: avx512 computes avx2's, the others their own. Two paths
+// with the same BitsOf give identical results on every model (tests/nn/kernel_path_test.cc).
+KernelPath BitsOf(KernelPath path);
 
 // The path kernels use now.
 KernelPath ActiveKernelPath();

@@ -253,6 +253,13 @@ TEST(GateTest, KernelPathAndFingerprintsExplainWhyAReplayCannotMatch) {
   EXPECT_EQ(drift.verdict, Verdict::kDrifted);
   EXPECT_THAT(drift.reason, HasSubstr("(t #1); the executor computes other bits than the record's "
                                       "build (fingerprint 1111 recorded, 3333 now); re-record"));
+  // avx512 computes avx2's bits (nn::BitsOf): a record of either replays on the other, so this
+  // is the same drift, not a refusal, and the other way round too.
+  fresh["provenance"]["kernel_path"] = "avx512";
+  EXPECT_EQ(JudgeAgainstRecord(recorded, fresh, "skill", true).verdict, Verdict::kDrifted);
+  std::swap(recorded["provenance"]["kernel_path"], fresh["provenance"]["kernel_path"]);
+  EXPECT_EQ(JudgeAgainstRecord(recorded, fresh, "skill", true).verdict, Verdict::kDrifted);
+  recorded["provenance"]["kernel_path"] = fresh["provenance"]["kernel_path"] = "avx2";
   fresh["provenance"]["fingerprint"]["executor"] = "1111";
   EXPECT_THAT(JudgeAgainstRecord(recorded, fresh, "skill", true).reason,
               HasSubstr("the executor and physics fingerprints match the record's, so the change "
