@@ -117,8 +117,8 @@ class LayerNormKernel final : public Kernel {
       const T* px = x.data<T>();
       T* py = out[0]->data<T>();
       if constexpr (std::is_same_v<T, float>) {
-        // AVX2: a [65, 128] LayerNorm went from 17-19 us (scalar doubles, one add chain) to ~9,
-        // then (four rows' chains interleaved) to about 3
+        // a [65, 128] LayerNorm: 17-19 us in scalar doubles (one add chain), 7.5 one AVX2 row at
+        // a time, 6.6 four rows at a time, 3.3-3.5 on AVX-512 (two rows to a vector)
         if (VectorMathAvailable()) {
           const bool stats = mean_out != nullptr || inv_out != nullptr;
           if (stats) {
